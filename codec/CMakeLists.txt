@@ -1,0 +1,34 @@
+# Decoder side: standard library, Draco and zstd only, so viewers can embed it cheaply.
+semiwave_module(semiwave_common common)
+semiwave_module(semiwave_decoder decoder
+  DEPS semiwave_common semiwave_format draco::draco zstd::libzstd_shared)
+
+if(NOT SEMIWAVE_BUILD_ENCODER)
+  return()
+endif()
+
+# Encoder side: one static library per stage (see cmake/SemiwaveModule.cmake).
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
+
+semiwave_module(semiwave_mesh encoder/mesh DEPS semiwave_common PRIVATE_DEPS OpenMeshCore)
+semiwave_module(semiwave_param encoder/param DEPS semiwave_common semiwave_mesh Eigen3::Eigen)
+semiwave_module(semiwave_base_domain encoder/base_domain
+  DEPS semiwave_common semiwave_mesh semiwave_param Eigen3::Eigen)
+semiwave_module(semiwave_remesh encoder/remesh
+  DEPS semiwave_common semiwave_mesh semiwave_param semiwave_base_domain Eigen3::Eigen)
+semiwave_module(semiwave_metric encoder/metric DEPS semiwave_common PRIVATE_DEPS CGAL::CGAL)
+semiwave_module(semiwave_wavelet encoder/wavelet DEPS semiwave_common semiwave_decoder)
+semiwave_module(semiwave_stream encoder/stream
+  DEPS semiwave_common semiwave_format semiwave_decoder semiwave_wavelet draco::draco
+       zstd::libzstd_shared)
+
+# Everything the encoder has, for the CLI and the tests.
+add_library(semiwave_encoder INTERFACE)
+foreach(lib semiwave_mesh semiwave_param semiwave_base_domain semiwave_remesh semiwave_metric
+            semiwave_wavelet semiwave_stream)
+  if(TARGET ${lib})
+    target_link_libraries(semiwave_encoder INTERFACE ${lib})
+  endif()
+endforeach()

@@ -1,0 +1,21 @@
+find_package(Catch2 2 CONFIG REQUIRED)
+
+# Shared by every test executable: Catch2's main, procedural meshes, real-mesh paths.
+file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+add_library(semiwave_test_support STATIC ${support_sources})
+target_link_libraries(semiwave_test_support PUBLIC Catch2::Catch2 semiwave_common)
+target_include_directories(semiwave_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+semiwave_warnings(semiwave_test_support)
+
+# One executable per source folder, mirroring the tree.
+semiwave_test(test_common codec/common DEPS semiwave_common)
+semiwave_test(test_format format DEPS semiwave_format)
+semiwave_test(test_decoder codec/decoder DEPS semiwave_decoder)
+semiwave_test(test_mesh codec/encoder/mesh DEPS semiwave_mesh)
+semiwave_test(test_param codec/encoder/param DEPS semiwave_param semiwave_mesh)
+semiwave_test(test_base_domain codec/encoder/base_domain DEPS semiwave_base_domain semiwave_mesh)
+semiwave_test(test_remesh codec/encoder/remesh DEPS semiwave_remesh semiwave_metric semiwave_mesh)
+semiwave_test(test_metric codec/encoder/metric DEPS semiwave_metric semiwave_mesh)
+semiwave_test(test_wavelet codec/encoder/wavelet DEPS semiwave_wavelet semiwave_mesh)
+semiwave_test(test_stream codec/encoder/stream DEPS semiwave_stream semiwave_decoder semiwave_mesh)
+semiwave_test(test_tools tools DEPS semiwave_mesh)
