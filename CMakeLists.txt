@@ -18,6 +18,12 @@ set(SEMIWAVE_DATA_DIR "$ENV{HOME}/.cache/semiwave/meshes" CACHE PATH
 
 include(cmake/SemiwaveModule.cmake)
 
+# The encoder runs the decoder's reconstruction in its closed loop and both must agree bit
+# for bit: no fused multiply-add contraction anywhere.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
+
 # The decoder side needs only Draco, zstd and the standard library.
 find_package(draco CONFIG REQUIRED)
 find_package(zstd CONFIG REQUIRED)

@@ -14,8 +14,9 @@ find_package(CGAL CONFIG REQUIRED)
 
 semiwave_module(semiwave_mesh encoder/mesh DEPS semiwave_common PRIVATE_DEPS OpenMeshCore)
 semiwave_module(semiwave_param encoder/param DEPS semiwave_common semiwave_mesh Eigen3::Eigen)
+semiwave_module(semiwave_tiling encoder/tiling DEPS semiwave_common semiwave_mesh)
 semiwave_module(semiwave_base_domain encoder/base_domain
-  DEPS semiwave_common semiwave_mesh semiwave_param Eigen3::Eigen)
+  DEPS semiwave_common semiwave_mesh semiwave_param semiwave_tiling Eigen3::Eigen)
 semiwave_module(semiwave_remesh encoder/remesh
   DEPS semiwave_common semiwave_mesh semiwave_param semiwave_base_domain Eigen3::Eigen)
 semiwave_module(semiwave_metric encoder/metric DEPS semiwave_common PRIVATE_DEPS CGAL::CGAL)
@@ -26,7 +27,7 @@ semiwave_module(semiwave_stream encoder/stream
 
 # Everything the encoder has, for the CLI and the tests.
 add_library(semiwave_encoder INTERFACE)
-foreach(lib semiwave_mesh semiwave_param semiwave_base_domain semiwave_remesh semiwave_metric
+foreach(lib semiwave_mesh semiwave_param semiwave_tiling semiwave_base_domain semiwave_remesh semiwave_metric
             semiwave_wavelet semiwave_stream)
   if(TARGET ${lib})
     target_link_libraries(semiwave_encoder INTERFACE ${lib})
