@@ -1,0 +1,85 @@
+// Voronoi tiling of a triangle mesh and its dual base triangulation (Eck et al. 1995, as
+// refined by the seed paper, section 4).
+//
+// Tiles are sets of input FACES grown by multi-source Dijkstra from sites (input vertices), so
+// tile boundaries are chains of input edges and tile corners (Voronoi vertices) are input
+// vertices. Sites are placed by geodesic farthest-point sampling, relaxed toward the centres of
+// their tiles, then more sites are added (and degenerate corners resolved locally) until every
+// condition below holds and the dual is a valid triangulation with the input's topology.
+//
+// Conditions on the final tiling (what check_eck_conditions verifies, in this order):
+//  (0) every face has a tile; tile t's site sites[t] is a vertex of at least one face of tile t;
+//      sites are distinct.
+//  (1) every tile is a topological disc: its faces are connected through shared edges, at every
+//      vertex its faces form ONE interval of the vertex's fan (no self-touching), and its Euler
+//      characteristic V - E + F is 1.
+//  (2) two tiles share at most one connected chain of edges, and that chain is not closed (it
+//      has two distinct end vertices).
+//  (3) at most three tiles meet at an interior input vertex; at most two at a boundary vertex.
+//  (4) input boundaries: a tile that has an input boundary edge has all of its boundary edges in
+//      ONE connected chain, and its site lies on that chain. The points where two tiles meet on
+//      an input boundary are Voronoi vertices of valence 2 (two tiles + the outside) and give
+//      no base triangle. A chain between two tiles never has both ends on an input boundary.
+//      Every input boundary loop meets at least 3 tiles.
+//  (5) a tile with no input boundary edge has at least 3 neighbouring tiles.
+//  (6) base_triangles / corner_vertex are exactly the interior vertices where 3 tiles meet, each
+//      with its tiles in counter-clockwise order around that vertex.
+// Then the base triangles over the sites form an oriented 2-manifold with the input's genus,
+// boundary-loop count and component count (the builder verifies this too and adds sites where
+// it fails); each input boundary loop becomes a loop of base boundary edges between consecutive
+// boundary sites.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "codec/common/halfedge.h"
+#include "codec/common/status.h"
+#include "codec/common/tri_mesh.h"
+
+namespace semiwave {
+
+struct Tiling {
+  std::vector<uint32_t> sites;          // per tile: the input vertex that is its site (a base vertex)
+  std::vector<uint32_t> face_tile;      // per input face: its tile
+  std::vector<Triangle> base_triangles; // per Voronoi vertex (3 tiles meet): the 3 tiles, ccw like the input
+  std::vector<uint32_t> corner_vertex;  // per base triangle: the input vertex where its 3 tiles meet
+};
+
+struct TilingOptions {
+  // Wanted number of base triangles. 0 = automatic: about 250 for a scan the size of the bunny,
+  // fewer for small meshes (at least ~20 input faces per tile on average). The conditions may
+  // force more sites, so the result is near, not at, the target.
+  int target_base_faces = 0;
+  int relaxation_rounds = 3;  // Lloyd-like moves of each site toward the centre of its tile
+  uint32_t seed = 1;          // picks the first site of each component (deterministic per seed)
+};
+
+// Builds the tiling and its dual.
+// Preconditions: `adjacency` was built from mesh.triangles (so the input is an oriented
+// 2-manifold, possibly with boundary: HalfedgeConnectivity::build refuses non-manifold input);
+// positions are finite. Unreferenced vertices are ignored. Several components are tiled
+// independently (one base component each).
+// Errors: kInvalidMesh for an empty mesh or a component too small to tile ("component N has only
+// K faces ..."; a closed component needs at least 4 tiles, a bounded one 3 per boundary loop);
+// kInvalidArgument for a negative target or relaxation count; kLimitExceeded if the conditions
+// still fail after the bounded number of repair rounds (never loops forever).
+Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                                    const TilingOptions& options);
+
+// Independent check of conditions (0)-(6) above on any tiling (it shares no bookkeeping with the
+// builder). Returns ok or the first violation found, naming the tiles / vertices involved.
+Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                            const Tiling& tiling);
+
+// Tile of every input vertex: the tile of its faces when they agree, else the tile whose site is
+// nearest among those of its faces (tile-boundary vertices); kInvalid for unreferenced vertices.
+std::vector<uint32_t> vertex_tiles(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                                   const Tiling& tiling);
+
+// A distinct, deterministic RGB colour per tile (neighbouring tiles get different hues most of
+// the time), for debugging output such as coloured PLY files.
+std::vector<std::array<uint8_t, 3>> tile_colors(const Tiling& tiling);
+
+}  // namespace semiwave
