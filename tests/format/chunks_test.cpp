@@ -1,0 +1,100 @@
+#include "format/chunks.h"
+
+#include <catch2/catch.hpp>
+#include <limits>
+
+using namespace semiwave::format;
+
+namespace {
+
+StreamHeader sample_header() {
+  StreamHeader h;
+  h.transform = kTransformButterfly;
+  h.levels = 2;
+  h.base_vertex_count = 12;
+  h.base_face_count = 20;
+  h.bbox_min = {-1, -2, -3};
+  h.bbox_max = {1, 2, 3.5};
+  h.steps = {{0.01, 0.02, 0.03}, {0.005, 0.01, 0.015}};
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("stream header round trip and size", "[chunks]") {
+  const StreamHeader h = sample_header();
+  const auto bytes = serialize_header(h);
+  REQUIRE(bytes.size() == kHeaderFixedSize + 2 * kHeaderStepBytesPerLevel);
+  StreamHeader back;
+  std::string why;
+  REQUIRE(parse_header(bytes.data(), bytes.size(), &back, &why) == FormatStatus::kOk);
+  CHECK(back.transform == h.transform);
+  CHECK(back.levels == 2);
+  CHECK(back.base_vertex_count == 12);
+  CHECK(back.base_face_count == 20);
+  CHECK(back.bbox_max[2] == 3.5);
+  CHECK(back.steps == h.steps);
+}
+
+TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and values",
+          "[chunks]") {
+  const auto good = serialize_header(sample_header());
+  StreamHeader out;
+  std::string why;
+  auto with = [&](size_t offset, uint8_t value) {
+    auto b = good;
+    b[offset] = value;
+    return parse_header(b.data(), b.size(), &out, &why);
+  };
+  CHECK(with(0, 1) == FormatStatus::kMalformed);  // flags
+  CHECK(with(3, 0x80) == FormatStatus::kMalformed);  // flags, top byte
+  CHECK(with(4, 3) == FormatStatus::kUnsupportedFeature);  // transform
+  CHECK(with(6, 1) == FormatStatus::kUnsupportedFeature);  // coefficient coding
+  CHECK(with(7, 1) == FormatStatus::kMalformed);           // reserved
+  CHECK(with(5, 3) == FormatStatus::kMalformed);           // levels vs length
+  CHECK(with(5, kMaxLevels + 1) == FormatStatus::kMalformed);
+  CHECK(with(8, 2) == FormatStatus::kMalformed);  // 2 base vertices
+  for (size_t n = 0; n < good.size(); ++n) {
+    CHECK(parse_header(good.data(), n, &out, &why) == FormatStatus::kMalformed);
+  }
+  StreamHeader h = sample_header();
+  h.steps[1][2] = 0.0;
+  auto b = serialize_header(h);
+  CHECK(parse_header(b.data(), b.size(), &out, &why) == FormatStatus::kMalformed);
+  h = sample_header();
+  h.bbox_min[0] = std::numeric_limits<double>::quiet_NaN();
+  b = serialize_header(h);
+  CHECK(parse_header(b.data(), b.size(), &out, &why) == FormatStatus::kMalformed);
+  CHECK_FALSE(why.empty());
+}
+
+TEST_CASE("level chunk header round trip and checks", "[chunks]") {
+  LevelChunkHeader h;
+  h.level = 3;
+  h.part = 1;
+  h.part_count = 4;
+  h.first_vertex = 100;
+  h.vertex_count = 77;
+  ByteWriter w;
+  write_level_chunk_header(w, h);
+  REQUIRE(w.size() == kLevelChunkHeaderSize);
+  LevelChunkHeader back;
+  std::string why;
+  REQUIRE(parse_level_chunk_header(w.bytes().data(), w.size(), &back, &why) == FormatStatus::kOk);
+  CHECK(back.level == 3);
+  CHECK(back.part == 1);
+  CHECK(back.part_count == 4);
+  CHECK(back.first_vertex == 100);
+  CHECK(back.vertex_count == 77);
+  auto b = w.bytes();
+  b[1] = 1;  // unknown split kind
+  CHECK(parse_level_chunk_header(b.data(), b.size(), &back, &why) ==
+        FormatStatus::kUnsupportedFeature);
+  b = w.bytes();
+  b[2] = 4;  // part == part_count
+  CHECK(parse_level_chunk_header(b.data(), b.size(), &back, &why) == FormatStatus::kMalformed);
+  b = w.bytes();
+  b[6] = 1;
+  CHECK(parse_level_chunk_header(b.data(), b.size(), &back, &why) == FormatStatus::kMalformed);
+  CHECK(parse_level_chunk_header(b.data(), 15, &back, &why) == FormatStatus::kMalformed);
+}
