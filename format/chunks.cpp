@@ -18,7 +18,7 @@ std::vector<uint8_t> serialize_header(const StreamHeader& h) {
   w.u8(h.transform);
   w.u8(h.levels);
   w.u8(h.coefficient_coding);
-  w.u8(0);
+  w.u8(h.update);
   w.u32(h.base_vertex_count);
   w.u32(h.base_face_count);
   for (double v : h.bbox_min) w.f64(v);
@@ -33,9 +33,8 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
                           std::string* why) {
   ByteReader r(payload, length);
   StreamHeader h;
-  uint8_t reserved = 0;
   if (!r.u32(&h.flags) || !r.u8(&h.transform) || !r.u8(&h.levels) ||
-      !r.u8(&h.coefficient_coding) || !r.u8(&reserved) || !r.u32(&h.base_vertex_count) ||
+      !r.u8(&h.coefficient_coding) || !r.u8(&h.update) || !r.u32(&h.base_vertex_count) ||
       !r.u32(&h.base_face_count)) {
     return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
   }
@@ -46,7 +45,10 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
     if (!r.f64(&v)) return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
   }
   if (h.flags != 0) return fail(FormatStatus::kMalformed, why, "reserved header flags set");
-  if (reserved != 0) return fail(FormatStatus::kMalformed, why, "reserved header byte set");
+  if (h.update > kUpdateEdgeEighth) {
+    return fail(FormatStatus::kUnsupportedFeature, why,
+                "unknown lifting update " + std::to_string(h.update));
+  }
   if (h.transform > kTransformButterfly) {
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown wavelet transform " + std::to_string(h.transform));

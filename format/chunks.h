@@ -21,21 +21,25 @@ inline constexpr uint8_t kTransformLoop = 1;
 inline constexpr uint8_t kTransformButterfly = 2;
 // On-disk values of the coefficient coding (frozen).
 inline constexpr uint8_t kCodingZigzagVarintPlanarZstd = 0;
+// On-disk values of the lifting update step (frozen; same numbers as WaveletUpdate).
+inline constexpr uint8_t kUpdateNone = 0;
+inline constexpr uint8_t kUpdateEdgeEighth = 1;
 
 struct StreamHeader {
   uint32_t flags = 0;  // reserved, must be 0 in 1.x
   uint8_t transform = kTransformLoop;
   uint8_t levels = 0;  // J: number of refinement levels after the base mesh
   uint8_t coefficient_coding = kCodingZigzagVarintPlanarZstd;
+  uint8_t update = kUpdateNone;
   uint32_t base_vertex_count = 0;
   uint32_t base_face_count = 0;
   std::array<double, 3> bbox_min{}, bbox_max{};  // of the encoder's input mesh
-  // Quantization step of each component (normal, tangent, bitangent) for levels 1..J.
-  std::vector<std::array<double, 3>> steps;
+  // Quantization steps (normal, tangential) of levels 1..J: a detail is q * step.
+  std::vector<std::array<double, 2>> steps;
 };
 
 inline constexpr size_t kHeaderFixedSize = 64;
-inline constexpr size_t kHeaderStepBytesPerLevel = 24;
+inline constexpr size_t kHeaderStepBytesPerLevel = 16;
 
 std::vector<uint8_t> serialize_header(const StreamHeader& header);
 FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* out,

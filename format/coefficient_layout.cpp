@@ -2,11 +2,11 @@
 
 namespace semiwave::format {
 
-void pack_coefficients(const int32_t* coefficients, size_t vertex_count,
+void pack_coefficients(const int32_t* const components[3], size_t vertex_count,
                        std::vector<uint8_t>* out) {
   for (int k = 0; k < 3; ++k) {
     for (size_t i = 0; i < vertex_count; ++i) {
-      uint32_t u = zigzag_encode(coefficients[3 * i + k]);
+      uint32_t u = zigzag_encode(components[k][i]);
       while (u >= 0x80u) {
         out->push_back(static_cast<uint8_t>(u | 0x80u));
         u >>= 7;
@@ -16,7 +16,8 @@ void pack_coefficients(const int32_t* coefficients, size_t vertex_count,
   }
 }
 
-bool unpack_coefficients(const uint8_t* data, size_t size, size_t vertex_count, int32_t* out) {
+bool unpack_coefficients(const uint8_t* data, size_t size, size_t vertex_count,
+                         int32_t* const components[3]) {
   size_t pos = 0;
   for (int k = 0; k < 3; ++k) {
     for (size_t i = 0; i < vertex_count; ++i) {
@@ -29,7 +30,7 @@ bool unpack_coefficients(const uint8_t* data, size_t size, size_t vertex_count, 
         u |= static_cast<uint32_t>(byte & 0x7Fu) << (7 * b);
         if (!(byte & 0x80u)) break;
       }
-      out[3 * i + k] = zigzag_decode(u);
+      components[k][i] = zigzag_decode(u);
     }
   }
   return pos == size;

@@ -15,7 +15,8 @@ StreamHeader sample_header() {
   h.base_face_count = 20;
   h.bbox_min = {-1, -2, -3};
   h.bbox_max = {1, 2, 3.5};
-  h.steps = {{0.01, 0.02, 0.03}, {0.005, 0.01, 0.015}};
+  h.steps = {{0.01, 0.02}, {0.005, 0.01}};
+  h.update = kUpdateEdgeEighth;
   return h;
 }
 
@@ -34,6 +35,7 @@ TEST_CASE("stream header round trip and size", "[chunks]") {
   CHECK(back.base_face_count == 20);
   CHECK(back.bbox_max[2] == 3.5);
   CHECK(back.steps == h.steps);
+  CHECK(back.update == kUpdateEdgeEighth);
 }
 
 TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and values",
@@ -50,7 +52,7 @@ TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and v
   CHECK(with(3, 0x80) == FormatStatus::kMalformed);  // flags, top byte
   CHECK(with(4, 3) == FormatStatus::kUnsupportedFeature);  // transform
   CHECK(with(6, 1) == FormatStatus::kUnsupportedFeature);  // coefficient coding
-  CHECK(with(7, 1) == FormatStatus::kMalformed);           // reserved
+  CHECK(with(7, 2) == FormatStatus::kUnsupportedFeature);  // lifting update
   CHECK(with(5, 3) == FormatStatus::kMalformed);           // levels vs length
   CHECK(with(5, kMaxLevels + 1) == FormatStatus::kMalformed);
   CHECK(with(8, 2) == FormatStatus::kMalformed);  // 2 base vertices
@@ -58,7 +60,7 @@ TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and v
     CHECK(parse_header(good.data(), n, &out, &why) == FormatStatus::kMalformed);
   }
   StreamHeader h = sample_header();
-  h.steps[1][2] = 0.0;
+  h.steps[1][1] = 0.0;
   auto b = serialize_header(h);
   CHECK(parse_header(b.data(), b.size(), &out, &why) == FormatStatus::kMalformed);
   h = sample_header();

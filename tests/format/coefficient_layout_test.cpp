@@ -21,9 +21,12 @@ TEST_CASE("zigzag maps small magnitudes to small codes", "[layout]") {
 }
 
 TEST_CASE("coefficient layout: planar order, exact round trip, strict parsing", "[layout]") {
-  const std::vector<int32_t> c = {0, 1, -1, 2, 300, -70000, std::numeric_limits<int32_t>::min(), 5, 6};
+  const std::vector<int32_t> n = {0, 2, std::numeric_limits<int32_t>::min()};
+  const std::vector<int32_t> t = {1, 300, 5};
+  const std::vector<int32_t> b = {-1, -70000, 6};
+  const int32_t* in[3] = {n.data(), t.data(), b.data()};
   std::vector<uint8_t> bytes;
-  pack_coefficients(c.data(), 3, &bytes);
+  pack_coefficients(in, 3, &bytes);
   // Normal components first: 0, 2, min -> varints 00 | 04 | ff ff ff ff 0f.
   REQUIRE(bytes.size() >= 7);
   CHECK(bytes[0] == 0x00);
@@ -31,29 +34,36 @@ TEST_CASE("coefficient layout: planar order, exact round trip, strict parsing", 
   CHECK(bytes[2] == 0xFF);
   CHECK(bytes[6] == 0x0F);
   CHECK(bytes.size() <= max_packed_size(3));
-  std::vector<int32_t> back(9);
-  REQUIRE(unpack_coefficients(bytes.data(), bytes.size(), 3, back.data()));
-  CHECK(back == c);
-  for (size_t n = 0; n < bytes.size(); ++n) {
-    CHECK_FALSE(unpack_coefficients(bytes.data(), n, 3, back.data()));
+  std::vector<int32_t> bn(3), bt(3), bb(3);
+  int32_t* out[3] = {bn.data(), bt.data(), bb.data()};
+  REQUIRE(unpack_coefficients(bytes.data(), bytes.size(), 3, out));
+  CHECK(bn == n);
+  CHECK(bt == t);
+  CHECK(bb == b);
+  for (size_t k = 0; k < bytes.size(); ++k) {
+    CHECK_FALSE(unpack_coefficients(bytes.data(), k, 3, out));
   }
   auto longer = bytes;
   longer.push_back(0);
-  CHECK_FALSE(unpack_coefficients(longer.data(), longer.size(), 3, back.data()));
+  CHECK_FALSE(unpack_coefficients(longer.data(), longer.size(), 3, out));
   const std::vector<uint8_t> redundant = {0x80, 0x00, 0, 0, 0, 0, 0, 0, 0};
-  CHECK_FALSE(unpack_coefficients(redundant.data(), redundant.size(), 3, back.data()));
-  const std::vector<uint8_t> oversized = {0xFF, 0xFF, 0xFF, 0xFF, 0x1F};
-  std::vector<int32_t> one(3);
-  CHECK_FALSE(unpack_coefficients(oversized.data(), oversized.size(), 1, one.data()));
+  CHECK_FALSE(unpack_coefficients(redundant.data(), redundant.size(), 3, out));
+  const std::vector<uint8_t> oversized = {0xFF, 0xFF, 0xFF, 0xFF, 0x1F, 0, 0};
+  CHECK_FALSE(unpack_coefficients(oversized.data(), oversized.size(), 1, out));
 }
 
 TEST_CASE("coefficient layout round trips random data", "[layout]") {
   std::mt19937 rng(3);
-  std::vector<int32_t> c(3 * 1000);
-  for (auto& v : c) v = static_cast<int32_t>(rng()) >> (rng() % 32);
+  std::vector<int32_t> c[3], back[3];
+  for (auto& comp : c) {
+    comp.resize(1000);
+    for (auto& v : comp) v = static_cast<int32_t>(rng()) >> (rng() % 32);
+  }
+  const int32_t* in[3] = {c[0].data(), c[1].data(), c[2].data()};
   std::vector<uint8_t> bytes;
-  pack_coefficients(c.data(), 1000, &bytes);
-  std::vector<int32_t> back(c.size());
-  REQUIRE(unpack_coefficients(bytes.data(), bytes.size(), 1000, back.data()));
-  CHECK(back == c);
+  pack_coefficients(in, 1000, &bytes);
+  for (auto& comp : back) comp.resize(1000);
+  int32_t* out[3] = {back[0].data(), back[1].data(), back[2].data()};
+  REQUIRE(unpack_coefficients(bytes.data(), bytes.size(), 1000, out));
+  for (int k = 0; k < 3; ++k) CHECK(back[k] == c[k]);
 }
