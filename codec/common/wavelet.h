@@ -1,0 +1,106 @@
+// Subdivision wavelets in lifting form on a SemiRegularHierarchy: the synthesis the decoder
+// runs (and the encoder's closed loop runs too, so both agree bit for bit), plus the local
+// frames detail vectors are expressed in. Standard library only (decoder side).
+//
+// Level j (>= 1) is rebuilt from level j-1 ("coarse", V_{j-1} positions) and one detail
+// vector per vertex new at level j (V_j - V_{j-1} of them, in the hierarchy's order):
+//   1. frames:  F_o = local_frame(coarse) of the parent edge of new vertex o;
+//   2. world:   d_o = F_o * local_o            (local = (normal, tangent, bitangent));
+//   3. update:  x_e = c_e - U(d)_e             (only with WaveletUpdate::kEdgeEighth:
+//                                                U(d)_e = 1/8 * sum of d_o over the new
+//                                                vertices o on coarse edges incident to e);
+//   4. predict: x_o = d_o + P(x_e)_o           (Loop / butterfly / linear stencil).
+// Analysis (encoder, codec/encoder/wavelet) runs the same steps backwards, so
+// synthesis(analysis(x)) == x up to rounding whatever the stencils, and synthesis is exact
+// for any coefficients. Frames use the coarse input only, so the decoder can derive them.
+// Everything here is deterministic IEEE double arithmetic (the build uses -ffp-contract=off).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "codec/common/semi_regular.h"
+#include "codec/common/status.h"
+#include "codec/common/vec3.h"
+
+namespace semiwave {
+
+enum class WaveletTransform : uint8_t { kLinear = 0, kLoop = 1, kButterfly = 2 };  // on disk
+enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1 };                 // on disk
+
+const char* wavelet_transform_name(WaveletTransform transform);  // "linear", "loop", "butterfly"
+
+// Orthonormal frame of one detail vector: local (x, y, z) = (normal, tangent, bitangent).
+struct LocalFrame {
+  Vec3 normal, tangent, bitangent;
+};
+inline Vec3 to_world(const LocalFrame& f, const Vec3& local) {
+  return local.x * f.normal + local.y * f.tangent + local.z * f.bitangent;
+}
+inline Vec3 to_local(const LocalFrame& f, const Vec3& world) {
+  return {dot(world, f.normal), dot(world, f.tangent), dot(world, f.bitangent)};
+}
+
+// Frame of a new vertex on coarse halfedge x -> y of face (x, y, c); d is the vertex
+// opposite in the twin face (y, x, d), or nullptr on a boundary edge. normal = normalized sum
+// of the two unit face normals; tangent = x -> y made orthogonal to it; bitangent = n x t.
+// Degenerate input falls back deterministically (one face's normal; then a coordinate axis).
+LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d);
+
+// Connectivity-only data to go from level j-1 to level j: built once per level, reused for
+// every synthesis/analysis of that level (cost and memory linear in level j's size).
+struct LevelStencil {
+  static constexpr uint32_t kNone = 0xffffffffu;
+  WaveletTransform transform = WaveletTransform::kLinear;
+  int level = 0;
+  uint32_t coarse_count = 0;  // V_{j-1}
+  uint32_t fine_count = 0;    // V_j
+  // Prediction of new vertex o (0-based among the new): sum over
+  // [predict_offsets[o], predict_offsets[o+1]) of predict_weights * coarse[predict_vertices].
+  std::vector<uint32_t> predict_offsets, predict_vertices;
+  std::vector<double> predict_weights;
+  // Frame of new vertex o: coarse halfedge x -> y, its face's third vertex c, the twin
+  // face's third vertex d (kNone on a boundary edge).
+  std::vector<std::array<uint32_t, 4>> frame_vertices;
+  // Update of coarse vertex e: the new vertices (0-based) on its incident coarse edges, in
+  // [update_offsets[e], update_offsets[e+1]).
+  std::vector<uint32_t> update_offsets, update_details;
+
+  uint32_t new_count() const { return fine_count - coarse_count; }
+};
+
+// Precondition: 1 <= level <= hierarchy.levels(). Builds the stencils of `transform`:
+//   linear: 1/2 (a + b);
+//   Loop edge rule: 3/8 (a + b) + 1/8 (c + d); boundary edge 1/2 (a + b);
+//   butterfly (Zorin et al. 1996): regular 10-point stencil when both ends are interior of
+//     valence 6, the k = 3, 4, >= 5 stencils around irregular interior ends (averaged when
+//     both are irregular, the interior one when the other end is on the boundary), the
+//     4-point rule 9/16 (a + b) - 1/16 (a' + b') on boundary edges, and on an interior edge
+//     between two boundary vertices the 10-point stencil with missing wing vertices
+//     replaced by their parallelogram reflection.
+// Fails (kInvalidArgument) for a bad level; kInternal if the hierarchy is inconsistent.
+Result<LevelStencil> build_level_stencil(WaveletTransform transform,
+                                         const SemiRegularHierarchy& hierarchy, int level);
+
+// Frames of every new vertex of the stencil's level from the coarse positions.
+// Precondition: coarse.size() == stencil.coarse_count. Linear time; resizes *frames only.
+void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse,
+                    std::vector<LocalFrame>* frames);
+
+// Level j from level j-1: fine gets V_j positions (its first V_{j-1} are the coarse
+// positions minus the update, exactly the coarse ones without update). local_details has
+// one (normal, tangent, bitangent) vector per new vertex. Fails (kInvalidArgument) on size
+// mismatches. Linear time; allocates only the frames (level-sized) and *fine.
+Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
+                        const std::vector<Vec3>& coarse, const std::vector<Vec3>& local_details,
+                        std::vector<Vec3>* fine);
+
+// Convenience: builds the stencil of `level` then synthesizes (use the stencil form when
+// rebuilding the same level repeatedly).
+Status synthesize_level(WaveletTransform transform, const SemiRegularHierarchy& hierarchy,
+                        int level, const std::vector<Vec3>& coarse,
+                        const std::vector<Vec3>& local_details, std::vector<Vec3>* fine,
+                        WaveletUpdate update = WaveletUpdate::kNone);
+
+}  // namespace semiwave
