@@ -13,7 +13,7 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
 
 semiwave_module(semiwave_mesh encoder/mesh DEPS semiwave_common PRIVATE_DEPS OpenMeshCore)
-semiwave_module(semiwave_param encoder/param DEPS semiwave_common semiwave_mesh Eigen3::Eigen)
+semiwave_module(semiwave_param encoder/param DEPS semiwave_common Eigen3::Eigen)
 semiwave_module(semiwave_tiling encoder/tiling DEPS semiwave_common semiwave_mesh)
 semiwave_module(semiwave_base_domain encoder/base_domain
   DEPS semiwave_common semiwave_mesh semiwave_param semiwave_tiling Eigen3::Eigen)
