@@ -1,0 +1,170 @@
+// The C API of semiwave_decoder.h over StreamDecoder. No exception crosses the boundary:
+// std::bad_alloc becomes SWV_ERROR_OUT_OF_MEMORY, anything else SWV_ERROR_INTERNAL.
+#include <new>
+
+#include "codec/decoder/semiwave_decoder.h"
+#include "codec/decoder/stream_decoder.h"
+
+struct swv_decoder {
+  explicit swv_decoder(const swv_limits& limits) : impl(limits) {}
+  semiwave::decoder::StreamDecoder impl;
+  swv_status api_error = SWV_OK;  // an exception caught at the boundary (sticky)
+};
+
+namespace {
+
+template <typename T>
+swv_status copy_mesh(const swv_decoder* d, int level, T* vertices, size_t vertex_capacity,
+                     uint32_t* indices, size_t index_capacity, size_t* vertex_count,
+                     size_t* triangle_count) {
+  if (d == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (level < 0 || level >= d->impl.levels_ready()) return SWV_ERROR_LEVEL_NOT_READY;
+  const auto& positions = d->impl.positions(level);
+  const auto& triangles = d->impl.triangles(level);
+  if (vertex_count) *vertex_count = positions.size();
+  if (triangle_count) *triangle_count = triangles.size();
+  if ((vertices && vertex_capacity < positions.size()) ||
+      (indices && index_capacity < 3 * triangles.size())) {
+    return SWV_ERROR_BUFFER_TOO_SMALL;
+  }
+  if (vertices) {
+    for (const semiwave::Vec3& p : positions) {
+      *vertices++ = static_cast<T>(p.x);
+      *vertices++ = static_cast<T>(p.y);
+      *vertices++ = static_cast<T>(p.z);
+    }
+  }
+  if (indices) {
+    for (const semiwave::Triangle& t : triangles) {
+      *indices++ = t[0];
+      *indices++ = t[1];
+      *indices++ = t[2];
+    }
+  }
+  return SWV_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+void swv_limits_default(swv_limits* limits) {
+  if (limits == nullptr) return;
+  limits->max_stream_bytes = uint64_t{1} << 30;
+  limits->max_chunk_bytes = uint32_t{1} << 28;
+  limits->max_vertices = uint32_t{1} << 25;
+  limits->max_faces = uint32_t{1} << 26;
+  limits->max_levels = 12;
+}
+
+swv_decoder* swv_decoder_create(const swv_limits* limits) {
+  try {
+    return new swv_decoder(semiwave::decoder::resolve_limits(limits));
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void swv_decoder_destroy(swv_decoder* decoder) { delete decoder; }
+
+swv_status swv_decoder_feed(swv_decoder* decoder, const uint8_t* data, size_t size) {
+  if (decoder == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (decoder->api_error != SWV_OK) return decoder->api_error;
+  try {
+    return decoder->impl.feed(data, size);
+  } catch (const std::bad_alloc&) {
+    return decoder->api_error = SWV_ERROR_OUT_OF_MEMORY;
+  } catch (...) {
+    return decoder->api_error = SWV_ERROR_INTERNAL;
+  }
+}
+
+swv_status swv_decoder_finish(swv_decoder* decoder) {
+  if (decoder == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (decoder->api_error != SWV_OK) return decoder->api_error;
+  try {
+    return decoder->impl.finish();
+  } catch (...) {
+    return decoder->api_error = SWV_ERROR_OUT_OF_MEMORY;
+  }
+}
+
+int swv_decoder_levels_ready(const swv_decoder* decoder) {
+  return decoder ? decoder->impl.levels_ready() : 0;
+}
+
+int swv_decoder_level_count(const swv_decoder* decoder) {
+  return decoder ? decoder->impl.level_count() : 0;
+}
+
+int swv_decoder_complete(const swv_decoder* decoder) {
+  return decoder && decoder->impl.complete() ? 1 : 0;
+}
+
+swv_status swv_decoder_header_info(const swv_decoder* decoder, swv_header_info* info) {
+  if (decoder == nullptr || info == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (!decoder->impl.have_header()) return SWV_ERROR_LEVEL_NOT_READY;
+  const auto& h = decoder->impl.header();
+  info->format_major = 1;
+  info->format_minor = decoder->impl.format_minor();
+  info->transform = h.transform;
+  info->update = h.update;
+  info->levels = h.levels;
+  info->base_vertex_count = h.base_vertex_count;
+  info->base_face_count = h.base_face_count;
+  for (int k = 0; k < 3; ++k) {
+    info->bbox_min[k] = h.bbox_min[k];
+    info->bbox_max[k] = h.bbox_max[k];
+  }
+  return SWV_OK;
+}
+
+swv_status swv_decoder_mesh(const swv_decoder* decoder, int level, float* vertices,
+                            size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
+                            size_t* vertex_count, size_t* triangle_count) {
+  return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity,
+                   vertex_count, triangle_count);
+}
+
+swv_status swv_decoder_mesh_double(const swv_decoder* decoder, int level, double* vertices,
+                                   size_t vertex_capacity, uint32_t* indices,
+                                   size_t index_capacity, size_t* vertex_count,
+                                   size_t* triangle_count) {
+  return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity,
+                   vertex_count, triangle_count);
+}
+
+swv_status swv_decoder_error(const swv_decoder* decoder) {
+  if (decoder == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  return decoder->api_error != SWV_OK ? decoder->api_error : decoder->impl.error();
+}
+
+const char* swv_decoder_error_message(const swv_decoder* decoder) {
+  if (decoder == nullptr) return "";
+  if (decoder->api_error != SWV_OK) return swv_decoder_error_name(decoder->api_error);
+  return decoder->impl.error_message().c_str();
+}
+
+const char* swv_decoder_error_name(swv_status code) {
+  switch (code) {
+    case SWV_OK: return "ok";
+    case SWV_ERROR_NOT_A_STREAM: return "not a Semiwave stream";
+    case SWV_ERROR_UNSUPPORTED_VERSION: return "unsupported format version";
+    case SWV_ERROR_UNSUPPORTED_FEATURE: return "unsupported feature";
+    case SWV_ERROR_CHECKSUM: return "checksum mismatch";
+    case SWV_ERROR_MALFORMED: return "malformed stream";
+    case SWV_ERROR_TRUNCATED: return "truncated stream";
+    case SWV_ERROR_TRAILING_DATA: return "trailing data after the end chunk";
+    case SWV_ERROR_LIMIT_EXCEEDED: return "limit exceeded";
+    case SWV_ERROR_BASE_MESH: return "invalid base mesh";
+    case SWV_ERROR_COEFFICIENTS: return "invalid coefficient data";
+    case SWV_ERROR_INVALID_ARGUMENT: return "invalid argument";
+    case SWV_ERROR_BUFFER_TOO_SMALL: return "buffer too small";
+    case SWV_ERROR_LEVEL_NOT_READY: return "level not ready";
+    case SWV_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case SWV_ERROR_INTERNAL: return "internal error";
+  }
+  return "unknown status";
+}
+
+}  // extern "C"

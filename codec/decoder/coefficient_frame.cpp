@@ -1,0 +1,45 @@
+#include "codec/decoder/coefficient_frame.h"
+
+#include <zstd.h>
+
+#include <string>
+
+#include "format/coefficient_layout.h"
+
+namespace semiwave::decoder {
+
+Status decode_coefficient_frame(ZSTD_DCtx* context, const uint8_t* frame, size_t size,
+                                size_t vertex_count, std::vector<uint8_t>* scratch,
+                                int32_t* const components[3]) {
+  const unsigned long long content = ZSTD_getFrameContentSize(frame, size);
+  if (content == ZSTD_CONTENTSIZE_ERROR) {
+    return Status(StatusCode::kMalformedInput, "not a zstd frame");
+  }
+  if (content == ZSTD_CONTENTSIZE_UNKNOWN) {
+    return Status(StatusCode::kMalformedInput, "zstd frame does not declare its content size");
+  }
+  if (content > format::max_packed_size(vertex_count) || content < 3 * vertex_count) {
+    return Status(StatusCode::kMalformedInput,
+                  "zstd content size " + std::to_string(content) + " impossible for " +
+                      std::to_string(vertex_count) + " vertices");
+  }
+  const size_t frame_size = ZSTD_findFrameCompressedSize(frame, size);
+  if (ZSTD_isError(frame_size) || frame_size != size) {
+    return Status(StatusCode::kMalformedInput, "zstd frame truncated or followed by extra bytes");
+  }
+  scratch->resize(static_cast<size_t>(content));
+  const size_t got = ZSTD_decompressDCtx(context, scratch->data(), scratch->size(), frame, size);
+  if (ZSTD_isError(got)) {
+    return Status(StatusCode::kMalformedInput,
+                  std::string("zstd: ") + ZSTD_getErrorName(got));
+  }
+  if (got != content) {
+    return Status(StatusCode::kMalformedInput, "zstd frame shorter than its declared size");
+  }
+  if (!format::unpack_coefficients(scratch->data(), got, vertex_count, components)) {
+    return Status(StatusCode::kMalformedInput, "coefficient varints invalid or of wrong count");
+  }
+  return Status::ok();
+}
+
+}  // namespace semiwave::decoder

@@ -1,0 +1,127 @@
+/* Semiwave stream decoder: C API (usable from C and C++; the C++ wrapper is
+ * semiwave_decoder.hpp). Links against Draco, zstd and the C++ standard library only.
+ *
+ * A stream (spec/FORMAT.md) is a header, a Draco-coded base mesh (level 0), then one
+ * coefficient chunk group per refinement level 1..J. Feed bytes as they arrive, in pieces
+ * of any size; after each feed, levels_ready() says how many levels (0..J+1) can be read.
+ *
+ * Contract, for every call:
+ *   - Never reads outside the buffers passed in, whatever the bytes (fuzzed).
+ *   - Every count and length in the stream is checked against the swv_limits BEFORE
+ *     anything is allocated from it; memory stays within O(limits): about 120 bytes per
+ *     finest-level vertex plus the largest chunk (the current chunk is buffered only while
+ *     it is incomplete).
+ *   - Errors are sticky: after the first error, feed() does nothing and returns it; levels
+ *     completed before the error stay readable. swv_decoder_error_message() names the
+ *     chunk (index, type, byte offset) and the problem.
+ *   - A stream cut short is not an error until swv_decoder_finish() is called; the levels
+ *     complete so far are readable either way.
+ * Cost: refining level j-1 to level j happens inside the feed() that completes level j's
+ * last coefficient chunk, in time linear in level j's size; it reuses level j-1 and never
+ * redoes work. The connectivity of all levels is built once, when the base mesh arrives
+ * (linear in the finest level; bounded by max_faces). Not thread-safe per context;
+ * distinct contexts are independent. */
+#ifndef SEMIWAVE_DECODER_H_
+#define SEMIWAVE_DECODER_H_
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum swv_status {
+  SWV_OK = 0,
+  SWV_ERROR_NOT_A_STREAM = 1,       /* wrong magic: not a Semiwave stream */
+  SWV_ERROR_UNSUPPORTED_VERSION = 2, /* a major version this decoder does not know */
+  SWV_ERROR_UNSUPPORTED_FEATURE = 3, /* unknown critical chunk, transform or coding */
+  SWV_ERROR_CHECKSUM = 4,           /* a chunk's CRC-32 does not match: corrupt bytes */
+  SWV_ERROR_MALFORMED = 5,          /* a field out of range, reserved bits set, bad order */
+  SWV_ERROR_TRUNCATED = 6,          /* finish() before the end chunk */
+  SWV_ERROR_TRAILING_DATA = 7,      /* bytes after the end chunk */
+  SWV_ERROR_LIMIT_EXCEEDED = 8,     /* the stream declares more than the limits allow */
+  SWV_ERROR_BASE_MESH = 9,          /* Draco could not decode the base mesh, or it is invalid */
+  SWV_ERROR_COEFFICIENTS = 10,      /* a zstd frame or its coefficient layout is invalid */
+  SWV_ERROR_INVALID_ARGUMENT = 11,  /* the caller passed a bad argument */
+  SWV_ERROR_BUFFER_TOO_SMALL = 12,  /* mesh(): capacity below the level's size */
+  SWV_ERROR_LEVEL_NOT_READY = 13,   /* mesh(): level >= levels_ready() */
+  SWV_ERROR_OUT_OF_MEMORY = 14,
+  SWV_ERROR_INTERNAL = 15           /* a bug */
+} swv_status;
+
+/* Resource limits, all checked before allocation. Zero fields take the defaults. */
+typedef struct swv_limits {
+  uint64_t max_stream_bytes; /* total bytes fed; default 1 GiB */
+  uint32_t max_chunk_bytes;  /* payload of any one chunk; default 256 MiB */
+  uint32_t max_vertices;     /* vertices of the finest level; default 2^25 */
+  uint32_t max_faces;        /* faces of the finest level; default 2^26 */
+  uint32_t max_levels;       /* refinement levels J (at most 12); default 12 */
+} swv_limits;
+
+typedef struct swv_decoder swv_decoder;
+
+/* Header fields, available once the header chunk is in (see swv_decoder_header_info). */
+typedef struct swv_header_info {
+  uint32_t format_major, format_minor;
+  uint32_t transform; /* 0 linear, 1 Loop, 2 butterfly */
+  uint32_t update;    /* 0 none, 1 edge-eighth lifting update */
+  uint32_t levels;    /* J: the stream holds levels 0..J */
+  uint32_t base_vertex_count, base_face_count;
+  double bbox_min[3], bbox_max[3];
+} swv_header_info;
+
+/* Fills *limits with the defaults. */
+void swv_limits_default(swv_limits* limits);
+
+/* A new decoder; limits may be NULL (defaults). NULL only when out of memory. O(1). */
+swv_decoder* swv_decoder_create(const swv_limits* limits);
+/* Frees everything; NULL is a no-op. */
+void swv_decoder_destroy(swv_decoder* decoder);
+
+/* Appends the next `size` bytes of the stream (data may be NULL when size is 0). Decodes
+ * every chunk these bytes complete. Returns SWV_OK (also when a chunk is still incomplete)
+ * or the (sticky) error. Cost: CRC over the bytes, plus the decoding of completed chunks. */
+swv_status swv_decoder_feed(swv_decoder* decoder, const uint8_t* data, size_t size);
+
+/* Declares the end of input: SWV_OK if the end chunk was seen, SWV_ERROR_TRUNCATED
+ * otherwise (the completed levels stay readable; the error becomes sticky). */
+swv_status swv_decoder_finish(swv_decoder* decoder);
+
+/* Number of levels that can be read: level k is ready for k < levels_ready. 0 until the
+ * base mesh is decoded, J + 1 when the stream is complete. O(1). */
+int swv_decoder_levels_ready(const swv_decoder* decoder);
+/* J + 1 once the header is in, 0 before. O(1). */
+int swv_decoder_level_count(const swv_decoder* decoder);
+/* SWV_OK and *info filled once the header is in; SWV_ERROR_LEVEL_NOT_READY before. */
+swv_status swv_decoder_header_info(const swv_decoder* decoder, swv_header_info* info);
+/* 1 after the end chunk has been read, else 0. */
+int swv_decoder_complete(const swv_decoder* decoder);
+
+/* Mesh of a ready level: vertex positions (x, y, z per vertex, float or double) and
+ * triangles (3 indices each, counter-clockwise, 0-based). Capacities are counts of vertices
+ * and of indices (3 per triangle). Size query: pass NULL buffers (capacities ignored) and
+ * read *vertex_count and *triangle_count. Either buffer may be NULL to skip it. Fails with
+ * SWV_ERROR_LEVEL_NOT_READY or SWV_ERROR_BUFFER_TOO_SMALL (counts still written) and
+ * writes nothing into the buffers then. Cost: one copy of the level. */
+swv_status swv_decoder_mesh(const swv_decoder* decoder, int level, float* vertices,
+                            size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
+                            size_t* vertex_count, size_t* triangle_count);
+swv_status swv_decoder_mesh_double(const swv_decoder* decoder, int level, double* vertices,
+                                   size_t vertex_capacity, uint32_t* indices,
+                                   size_t index_capacity, size_t* vertex_count,
+                                   size_t* triangle_count);
+
+/* The sticky error (SWV_OK if none) and its message ("" if none): the message names the
+ * chunk, e.g. "chunk #3 'LEVL' (level 2) at byte 1180: checksum mismatch". The pointer
+ * stays valid until the decoder is destroyed. */
+swv_status swv_decoder_error(const swv_decoder* decoder);
+const char* swv_decoder_error_message(const swv_decoder* decoder);
+/* Static name of a status code, e.g. "checksum mismatch". Never NULL. */
+const char* swv_decoder_error_name(swv_status code);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* SEMIWAVE_DECODER_H_ */

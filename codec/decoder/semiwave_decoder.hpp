@@ -1,0 +1,67 @@
+// Thin C++ wrapper over the C API (semiwave_decoder.h): RAII ownership and std::vector
+// outputs. Same promises and costs as the C calls it forwards to.
+#pragma once
+
+#include <cstdint>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "codec/decoder/semiwave_decoder.h"
+
+namespace semiwave {
+
+class Decoder {
+ public:
+  explicit Decoder(const swv_limits* limits = nullptr) : d_(swv_decoder_create(limits)) {
+    if (d_ == nullptr) throw std::bad_alloc();
+  }
+  ~Decoder() { swv_decoder_destroy(d_); }
+  Decoder(const Decoder&) = delete;
+  Decoder& operator=(const Decoder&) = delete;
+
+  swv_status feed(const uint8_t* data, size_t size) { return swv_decoder_feed(d_, data, size); }
+  swv_status feed(const std::vector<uint8_t>& bytes) { return feed(bytes.data(), bytes.size()); }
+  swv_status finish() { return swv_decoder_finish(d_); }
+  int levels_ready() const { return swv_decoder_levels_ready(d_); }
+  int level_count() const { return swv_decoder_level_count(d_); }
+  bool complete() const { return swv_decoder_complete(d_) != 0; }
+  swv_status error() const { return swv_decoder_error(d_); }
+  std::string error_message() const { return swv_decoder_error_message(d_); }
+
+  // Level `level` as flat xyz positions and 3 indices per triangle (cleared on failure).
+  template <typename Real>
+  swv_status mesh(int level, std::vector<Real>* positions, std::vector<uint32_t>* indices) const {
+    size_t v = 0, t = 0;
+    swv_status s = query(level, static_cast<Real*>(nullptr), &v, &t);
+    if (s != SWV_OK) return s;
+    positions->resize(3 * v);
+    indices->resize(3 * t);
+    s = fill(level, positions->data(), v, indices->data(), 3 * t);
+    if (s != SWV_OK) {
+      positions->clear();
+      indices->clear();
+    }
+    return s;
+  }
+
+  const swv_decoder* get() const { return d_; }
+
+ private:
+  swv_status query(int level, float*, size_t* v, size_t* t) const {
+    return swv_decoder_mesh(d_, level, nullptr, 0, nullptr, 0, v, t);
+  }
+  swv_status query(int level, double*, size_t* v, size_t* t) const {
+    return swv_decoder_mesh_double(d_, level, nullptr, 0, nullptr, 0, v, t);
+  }
+  swv_status fill(int level, float* p, size_t v, uint32_t* i, size_t n) const {
+    return swv_decoder_mesh(d_, level, p, v, i, n, nullptr, nullptr);
+  }
+  swv_status fill(int level, double* p, size_t v, uint32_t* i, size_t n) const {
+    return swv_decoder_mesh_double(d_, level, p, v, i, n, nullptr, nullptr);
+  }
+
+  swv_decoder* d_;
+};
+
+}  // namespace semiwave

@@ -1,0 +1,97 @@
+// The decoder behind the C API (semiwave_decoder.h): an incremental state machine over the
+// chunks of a stream. C++ callers inside Semiwave (the CLI, tests) may use it directly; the
+// contract is the C API's (see there): sticky errors, limits checked before allocation,
+// level j built from level j-1 in time linear in level j's size.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "codec/common/quantization.h"
+#include "codec/common/semi_regular.h"
+#include "codec/common/tri_mesh.h"
+#include "codec/common/wavelet.h"
+#include "codec/decoder/semiwave_decoder.h"
+#include "format/chunks.h"
+#include "format/container.h"
+
+struct ZSTD_DCtx_s;
+
+namespace semiwave::decoder {
+
+// swv_limits with zero fields replaced by the defaults (and max_levels capped at 12).
+swv_limits resolve_limits(const swv_limits* limits);
+
+class StreamDecoder {
+ public:
+  explicit StreamDecoder(const swv_limits& limits);
+  ~StreamDecoder();
+  StreamDecoder(const StreamDecoder&) = delete;
+  StreamDecoder& operator=(const StreamDecoder&) = delete;
+
+  swv_status feed(const uint8_t* data, size_t size);
+  swv_status finish();
+
+  int levels_ready() const { return static_cast<int>(positions_.size()); }
+  int level_count() const { return have_header_ ? header_.levels + 1 : 0; }
+  bool have_header() const { return have_header_; }
+  const format::StreamHeader& header() const { return header_; }
+  uint8_t format_minor() const { return preamble_.minor; }
+  bool complete() const { return stage_ == Stage::kDone; }
+
+  // Preconditions: level < levels_ready().
+  const std::vector<Vec3>& positions(int level) const { return positions_[level]; }
+  const std::vector<Triangle>& triangles(int level) const {
+    return hierarchy_->triangles(level);
+  }
+
+  swv_status error() const { return error_; }
+  const std::string& error_message() const { return error_message_; }
+  // Bytes accepted so far (the stream offset of the next byte).
+  uint64_t bytes_fed() const { return bytes_fed_; }
+
+ private:
+  enum class Stage { kPreamble, kHeader, kBase, kLevels, kDone };
+
+  // Consumes one unit (the preamble or one chunk) from data[0, size) if it is complete.
+  // *used = its size, 0 if it needs more bytes (then *needed = bytes it needs in total).
+  swv_status step(const uint8_t* data, size_t size, size_t* used, size_t* needed);
+  swv_status handle_chunk(const format::ChunkView& chunk);
+  swv_status handle_header(const format::ChunkView& chunk);
+  swv_status handle_base(const format::ChunkView& chunk);
+  swv_status handle_level(const format::ChunkView& chunk);
+  swv_status refine();  // level positions_.size() from the one before
+  swv_status fail(swv_status code, const std::string& what);
+  std::string chunk_label(uint32_t type) const;
+
+  swv_limits limits_;
+  Stage stage_ = Stage::kPreamble;
+  swv_status error_ = SWV_OK;
+  std::string error_message_;
+
+  std::vector<uint8_t> pending_;  // an incomplete unit, while its bytes arrive
+  uint64_t bytes_fed_ = 0;
+  uint64_t unit_offset_ = 0;  // stream offset of the unit being decoded
+  uint32_t chunk_index_ = 0;  // index of the chunk being decoded (the preamble is not one)
+  int label_level_ = -1;      // level of the LEVL chunk being decoded, for messages
+
+  format::Preamble preamble_;
+  format::StreamHeader header_;
+  bool have_header_ = false;
+  std::unique_ptr<SemiRegularHierarchy> hierarchy_;
+  std::vector<std::vector<Vec3>> positions_;  // one per ready level
+
+  // The level being assembled from its parts.
+  QuantizedLevel quantized_;
+  uint16_t part_count_ = 0;
+  uint16_t next_part_ = 0;
+  uint32_t next_vertex_ = 0;
+  std::vector<uint8_t> scratch_;
+  std::vector<Vec3> local_details_;
+  ZSTD_DCtx_s* zstd_ = nullptr;
+};
+
+}  // namespace semiwave::decoder

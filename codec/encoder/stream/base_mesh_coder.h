@@ -1,0 +1,35 @@
+// The base mesh coder (pins.md "stream"): the base mesh as a Draco 1.5.5 bitstream, and
+// the mesh exactly as the decoder will see it. Draco reorders vertices and faces and
+// quantizes positions, so everything after this stage must be built on `decoded`, never on
+// the mesh given here.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/common/status.h"
+#include "codec/common/tri_mesh.h"
+
+namespace semiwave::stream {
+
+enum class DracoMethod { kEdgebreaker, kSequential };
+
+// Defaults chosen by measurement on base meshes of a few hundred faces (spec/FORMAT.md,
+// section 4.2): edgebreaker, 16-bit positions, Draco speed 0 (best compression).
+struct BaseMeshCoderOptions {
+  DracoMethod method = DracoMethod::kEdgebreaker;
+  int quantization_bits = 16;  // positions, 1..30 (Draco quantizes on the bounding box)
+  int speed = 0;               // Draco encoder speed 0..10 (decoder speed is set equal)
+};
+
+struct CodedBaseMesh {
+  std::vector<uint8_t> draco_bytes;
+  TriMesh decoded;  // what Draco's decoder returns (the semiwave decoder's own code path)
+};
+
+// Precondition: `base` is a triangle mesh with every index in range. Fails with
+// kInvalidArgument for options out of range, kInvalidMesh when Draco refuses the mesh or
+// the decoded mesh has a different vertex or face count (Draco split or merged vertices).
+Result<CodedBaseMesh> encode_base_mesh(const TriMesh& base, const BaseMeshCoderOptions& options = {});
+
+}  // namespace semiwave::stream

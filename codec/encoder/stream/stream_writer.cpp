@@ -1,0 +1,156 @@
+#include "codec/encoder/stream/stream_writer.h"
+
+#include <zstd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "codec/common/semi_regular.h"
+#include "codec/encoder/wavelet/closed_loop.h"
+#include "format/byte_io.h"
+#include "format/coefficient_layout.h"
+#include "format/container.h"
+
+namespace semiwave::stream {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct CCtxDeleter {
+  void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
+};
+
+}  // namespace
+
+Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
+                                          const std::vector<uint8_t>& draco_bytes,
+                                          const std::vector<QuantizedLevel>& levels,
+                                          const WriterOptions& options, StreamStatistics* stats) {
+  if (options.zstd_level < 1 || options.zstd_level > ZSTD_maxCLevel()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "zstd level must be in 1.." + std::to_string(ZSTD_maxCLevel()));
+  }
+  if (levels.size() != static_cast<size_t>(header.levels) + 1 ||
+      header.steps.size() != header.levels) {
+    return Status(StatusCode::kInvalidArgument, "stream writer: levels and header disagree");
+  }
+  StreamStatistics local;
+  StreamStatistics& st = stats ? *stats : local;
+  st = StreamStatistics{};
+  st.level_bytes.assign(levels.size(), 0);
+  st.level_packed_bytes.assign(levels.size(), 0);
+
+  format::ByteWriter out;
+  format::write_preamble(out);
+  const std::vector<uint8_t> head = format::serialize_header(header);
+  format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
+  st.preamble_and_header_bytes = out.size();
+  format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
+  st.level_bytes[0] = out.size() - st.preamble_and_header_bytes;
+
+  std::unique_ptr<ZSTD_CCtx, CCtxDeleter> cctx(ZSTD_createCCtx());
+  if (!cctx) return Status(StatusCode::kInternal, "cannot create a zstd context");
+  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.zstd_level);
+  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_contentSizeFlag, 1);
+  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 0);  // the chunk CRC covers it
+  std::vector<uint8_t> packed, payload;
+  for (size_t j = 1; j < levels.size(); ++j) {
+    const QuantizedLevel& q = levels[j];
+    if (q.tangent.size() != q.size() || q.bitangent.size() != q.size() || q.size() == 0) {
+      return Status(StatusCode::kInvalidArgument,
+                    "stream writer: level " + std::to_string(j) + " arrays differ or are empty");
+    }
+    const size_t n = q.size();
+    const size_t per_part = options.max_vertices_per_chunk ? options.max_vertices_per_chunk : n;
+    const size_t parts = (n + per_part - 1) / per_part;
+    if (parts > 0xFFFF) {
+      return Status(StatusCode::kInvalidArgument, "stream writer: more than 65535 parts");
+    }
+    const size_t start = out.size();
+    for (size_t p = 0; p < parts; ++p) {
+      const size_t first = p * per_part, count = std::min(per_part, n - first);
+      const int32_t* components[3] = {q.normal.data() + first, q.tangent.data() + first,
+                                      q.bitangent.data() + first};
+      packed.clear();
+      format::pack_coefficients(components, count, &packed);
+      st.level_packed_bytes[j] += packed.size();
+      format::ByteWriter chunk;
+      format::LevelChunkHeader h;
+      h.level = static_cast<uint8_t>(j);
+      h.part = static_cast<uint16_t>(p);
+      h.part_count = static_cast<uint16_t>(parts);
+      h.first_vertex = static_cast<uint32_t>(first);
+      h.vertex_count = static_cast<uint32_t>(count);
+      format::write_level_chunk_header(chunk, h);
+      payload = std::move(chunk.bytes());
+      const size_t bound = ZSTD_compressBound(packed.size());
+      payload.resize(format::kLevelChunkHeaderSize + bound);
+      const size_t z = ZSTD_compress2(cctx.get(), payload.data() + format::kLevelChunkHeaderSize,
+                                      bound, packed.data(), packed.size());
+      if (ZSTD_isError(z)) {
+        return Status(StatusCode::kInternal, std::string("zstd: ") + ZSTD_getErrorName(z));
+      }
+      payload.resize(format::kLevelChunkHeaderSize + z);
+      format::write_chunk(out, format::kChunkLevel, payload.data(), payload.size());
+    }
+    st.level_bytes[j] = out.size() - start;
+  }
+  format::write_chunk(out, format::kChunkEnd, nullptr, 0);
+  st.end_bytes = format::kChunkOverhead;
+  return std::move(out.bytes());
+}
+
+Result<EncodedStream> encode_stream(const StreamInput& input) {
+  const StreamOptions& opt = input.options;
+  if (opt.levels < 0 || opt.levels > format::kMaxLevels) {
+    return Status(StatusCode::kInvalidArgument,
+                  "levels must be in 0.." + std::to_string(format::kMaxLevels));
+  }
+  const TriMesh& base = input.base.decoded;
+  auto hierarchy_or = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
+                                                  base.triangles, opt.levels);
+  if (!hierarchy_or.is_ok()) return hierarchy_or.status();
+  const SemiRegularHierarchy& hierarchy = hierarchy_or.value();
+  const double diagonal = input.bbox.diagonal();
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal)) {
+    return Status(StatusCode::kInvalidArgument, "stream: bounding box diagonal must be positive");
+  }
+  const std::vector<ComponentSteps> steps =
+      wavelet::derive_steps(opt.quantization, diagonal, opt.levels);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto loop = wavelet::encode_closed_loop(hierarchy, base.positions, input.target, opt.transform,
+                                          opt.update, steps, opt.quantization.deadzone);
+  if (!loop.is_ok()) return loop.status();
+  EncodedStream result;
+
+  format::StreamHeader header;
+  header.transform = static_cast<uint8_t>(opt.transform);
+  header.update = static_cast<uint8_t>(opt.update);
+  header.levels = static_cast<uint8_t>(opt.levels);
+  header.base_vertex_count = static_cast<uint32_t>(base.positions.size());
+  header.base_face_count = static_cast<uint32_t>(base.triangles.size());
+  header.bbox_min = {input.bbox.min.x, input.bbox.min.y, input.bbox.min.z};
+  header.bbox_max = {input.bbox.max.x, input.bbox.max.y, input.bbox.max.z};
+  for (int j = 1; j <= opt.levels; ++j) {
+    header.steps.push_back({loop.value().levels[j].steps.normal,
+                            loop.value().levels[j].steps.tangent});
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  auto bytes = write_stream(header, input.base.draco_bytes, loop.value().levels, opt.writer,
+                            &result.stats);
+  if (!bytes.is_ok()) return bytes.status();
+  result.stats.entropy_seconds = seconds_since(t1);
+  result.stats.closed_loop_seconds = std::chrono::duration<double>(t1 - t0).count();
+  result.bytes = std::move(bytes).value();
+  result.reconstruction = std::move(loop.value().reconstruction);
+  result.levels = std::move(loop.value().levels);
+  return result;
+}
+
+}  // namespace semiwave::stream

@@ -1,0 +1,74 @@
+// The stream encoder (pins.md "stream"): runs the wavelet engineer's closed loop on the
+// Draco-decoded base and writes the format 1.0 bytes (spec/FORMAT.md). The reconstruction
+// it returns for level k is bit for bit what semiwave_decoder returns for level k.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/common/quantization.h"
+#include "codec/common/status.h"
+#include "codec/common/tri_mesh.h"
+#include "codec/common/wavelet.h"
+#include "codec/encoder/stream/base_mesh_coder.h"
+#include "codec/encoder/wavelet/quantize.h"
+#include "format/chunks.h"
+
+namespace semiwave::stream {
+
+// Default zstd level: chosen by measurement (spec/FORMAT.md section 5.3).
+inline constexpr int kDefaultZstdLevel = 19;
+
+struct WriterOptions {
+  int zstd_level = kDefaultZstdLevel;  // 1..22
+  // 0: one LEVL chunk per level; otherwise a level is split into parts of at most this many
+  // new vertices (contiguous ranges), so a viewer can refine by region as bytes arrive.
+  uint32_t max_vertices_per_chunk = 0;
+};
+
+struct StreamOptions {
+  int levels = 4;  // J
+  WaveletTransform transform = WaveletTransform::kLoop;
+  WaveletUpdate update = WaveletUpdate::kNone;
+  wavelet::QuantizationOptions quantization;  // steps relative to the bbox diagonal
+  WriterOptions writer;
+};
+
+struct StreamInput {
+  CodedBaseMesh base;
+  // Finest-level positions, V_J of them, in the order of
+  // SemiRegularHierarchy::build(V0, base.decoded.triangles, levels).
+  std::vector<Vec3> target;
+  BoundingBox bbox;  // of the encoder's input mesh: goes in the header and scales the steps
+  StreamOptions options;
+};
+
+struct StreamStatistics {
+  size_t preamble_and_header_bytes = 0;
+  std::vector<size_t> level_bytes;  // [0] the BASE chunk, [j] level j's LEVL chunks (framing included)
+  std::vector<size_t> level_packed_bytes;  // [j] coefficient bytes before zstd ([0] = 0)
+  size_t end_bytes = 0;
+  double closed_loop_seconds = 0, entropy_seconds = 0;
+};
+
+struct EncodedStream {
+  std::vector<uint8_t> bytes;
+  std::vector<std::vector<Vec3>> reconstruction;  // [j]: the decoder's level j, j = 0..J
+  std::vector<QuantizedLevel> levels;             // [j] for j = 1..J; [0] empty
+  StreamStatistics stats;
+};
+
+// Fails with kInvalidArgument (bad options, target of the wrong size), kInvalidMesh (the
+// decoded base is not an oriented manifold) or the closed loop's error.
+Result<EncodedStream> encode_stream(const StreamInput& input);
+
+// The byte writer alone: preamble, HEAD, BASE, LEVL chunks of levels 1..J, DONE.
+// Preconditions: header.levels == levels.size() - 1, levels[j].size() is level j's new
+// vertex count, header.steps[j-1] equals levels[j].steps. Fills *stats if given.
+Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
+                                          const std::vector<uint8_t>& draco_bytes,
+                                          const std::vector<QuantizedLevel>& levels,
+                                          const WriterOptions& options,
+                                          StreamStatistics* stats = nullptr);
+
+}  // namespace semiwave::stream
