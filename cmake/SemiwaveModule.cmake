@@ -10,7 +10,7 @@ function(semiwave_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                              -Wnon-virtual-dtor -Wcast-align -Wunused
-                                             -Woverloaded-virtual -Wnull-dereference)
+                                             -Woverloaded-virtual)
     if(SEMIWAVE_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()
