@@ -1,0 +1,343 @@
+#include "codec/common/wavelet.h"
+
+#include <cmath>
+#include <string>
+
+#include "codec/common/halfedge.h"
+
+namespace semiwave {
+namespace {
+
+constexpr uint32_t kInvalid = HalfedgeConnectivity::kInvalid;
+constexpr double kPi = 3.14159265358979323846;
+
+// The coordinate axis least aligned with unit vector n (ties: lowest axis), a deterministic
+// helper for degenerate frames.
+Vec3 least_aligned_axis(const Vec3& n) {
+  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  if (ax <= ay && ax <= az) return {1, 0, 0};
+  if (ay <= az) return {0, 1, 0};
+  return {0, 0, 1};
+}
+
+// Accumulates one new vertex's prediction stencil.
+class StencilWriter {
+ public:
+  explicit StencilWriter(LevelStencil* s) : s_(s) {}
+  void add(uint32_t v, double w) {
+    s_->predict_vertices.push_back(v);
+    s_->predict_weights.push_back(w);
+  }
+  void finish() { s_->predict_offsets.push_back(static_cast<uint32_t>(s_->predict_vertices.size())); }
+
+ private:
+  LevelStencil* s_;
+};
+
+// Halfedge of the coarse edge (a, b), either direction; kInvalid if absent.
+uint32_t find_halfedge(const HalfedgeConnectivity& c, uint32_t a, uint32_t b) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const uint32_t from = pass == 0 ? a : b, to = pass == 0 ? b : a;
+    const uint32_t start = c.outgoing(from);
+    if (start == kInvalid) continue;
+    uint32_t h = start;
+    do {
+      if (c.to_vertex(h) == to) return h;
+      h = c.rotate_ccw(h);
+    } while (h != kInvalid && h != start);
+  }
+  return kInvalid;
+}
+
+uint32_t opposite(const HalfedgeConnectivity& c, uint32_t h) {
+  return c.to_vertex(HalfedgeConnectivity::next(h));
+}
+
+// Valence of an interior vertex from its outgoing halfedge h (rotation wraps around).
+uint32_t interior_valence(const HalfedgeConnectivity& c, uint32_t h) {
+  uint32_t k = 0;
+  uint32_t g = h;
+  do {
+    ++k;
+    g = c.rotate_ccw(g);
+  } while (g != h);
+  return k;
+}
+
+// Zorin et al.'s stencil around interior vertex from_vertex(h) of valence k: 3/4 of the
+// vertex, s_j of its ring starting at to_vertex(h); scaled by `scale` (1/2 when averaged).
+void add_irregular(const HalfedgeConnectivity& c, uint32_t h, uint32_t k, double scale,
+                   StencilWriter* out) {
+  out->add(c.from_vertex(h), 0.75 * scale);
+  uint32_t g = h;
+  for (uint32_t j = 0; j < k; ++j, g = c.rotate_ccw(g)) {
+    double s;
+    if (k == 3) {
+      s = j == 0 ? 5.0 / 12.0 : -1.0 / 12.0;
+    } else if (k == 4) {
+      s = j == 0 ? 3.0 / 8.0 : (j == 2 ? -1.0 / 8.0 : 0.0);
+    } else {
+      const double x = 2.0 * kPi * j / k;
+      s = (0.25 + std::cos(x) + 0.5 * std::cos(2.0 * x)) / k;
+    }
+    if (s != 0.0) out->add(c.to_vertex(g), s * scale);
+  }
+}
+
+// Butterfly wing: the vertex across the edge `g` of a wing triangle, or the parallelogram
+// reflection (p + q - r: r is the wing's apex-opposite vertex) when g is on the boundary.
+void add_wing(const HalfedgeConnectivity& c, uint32_t g, uint32_t reflect_from, double w,
+              StencilWriter* out) {
+  const uint32_t t = c.twin(g);
+  if (t != kInvalid) {
+    out->add(opposite(c, t), w);
+  } else {
+    out->add(c.from_vertex(g), w);
+    out->add(c.to_vertex(g), w);
+    out->add(reflect_from, -w);
+  }
+}
+
+void add_butterfly(const HalfedgeConnectivity& c, uint32_t h, StencilWriter* out) {
+  const uint32_t a = c.from_vertex(h), b = c.to_vertex(h);
+  const uint32_t t = c.twin(h);
+  if (t == kInvalid) {  // boundary: four-point rule along the boundary
+    // Boundary halfedge a -> b (face on its left): the boundary continues at b with
+    // outgoing(b) and arrives at a from the last vertex of a's ring.
+    const uint32_t next_b = c.to_vertex(c.outgoing(b));
+    uint32_t g = c.outgoing(a);
+    while (c.rotate_ccw(g) != kInvalid) g = c.rotate_ccw(g);
+    const uint32_t prev_a = c.from_vertex(HalfedgeConnectivity::prev(g));
+    out->add(a, 9.0 / 16.0);
+    out->add(b, 9.0 / 16.0);
+    out->add(prev_a, -1.0 / 16.0);
+    out->add(next_b, -1.0 / 16.0);
+    return;
+  }
+  const bool a_inner = !c.is_boundary_vertex(a), b_inner = !c.is_boundary_vertex(b);
+  const uint32_t ka = a_inner ? interior_valence(c, h) : 0;
+  const uint32_t kb = b_inner ? interior_valence(c, t) : 0;
+  const bool a_irregular = a_inner && ka != 6, b_irregular = b_inner && kb != 6;
+  if (a_irregular && b_irregular) {
+    add_irregular(c, h, ka, 0.5, out);
+    add_irregular(c, t, kb, 0.5, out);
+    return;
+  }
+  if (a_irregular || (a_inner && !b_inner)) {
+    add_irregular(c, h, ka, 1.0, out);
+    return;
+  }
+  if (b_irregular || (b_inner && !a_inner)) {
+    add_irregular(c, t, kb, 1.0, out);
+    return;
+  }
+  // Regular 10-point stencil (both ends interior of valence 6, or both on the boundary).
+  const uint32_t cv = opposite(c, h), dv = opposite(c, t);
+  out->add(a, 0.5);
+  out->add(b, 0.5);
+  out->add(cv, 0.125);
+  out->add(dv, 0.125);
+  using H = HalfedgeConnectivity;
+  add_wing(c, H::next(h), a, -1.0 / 16.0, out);  // across (b, c)
+  add_wing(c, H::prev(h), b, -1.0 / 16.0, out);  // across (c, a)
+  add_wing(c, H::next(t), b, -1.0 / 16.0, out);  // across (a, d)
+  add_wing(c, H::prev(t), a, -1.0 / 16.0, out);  // across (d, b)
+}
+
+}  // namespace
+
+const char* wavelet_transform_name(WaveletTransform transform) {
+  switch (transform) {
+    case WaveletTransform::kLinear: return "linear";
+    case WaveletTransform::kLoop: return "loop";
+    case WaveletTransform::kButterfly: return "butterfly";
+  }
+  return "unknown";
+}
+
+LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d) {
+  const Vec3 edge = y - x;
+  const Vec3 n1 = normalized(cross(edge, c - x));
+  const Vec3 n2 = d ? normalized(cross(x - y, *d - y)) : Vec3{};
+  Vec3 n = n1 + n2;
+  const double len = norm(n);
+  bool have_normal = true;
+  if (len > 1e-6 && std::isfinite(len)) {
+    n = (1.0 / len) * n;
+  } else if (squared_norm(n1) > 0.0) {  // folded pair or boundary: one face decides
+    n = n1;
+  } else if (squared_norm(n2) > 0.0) {
+    n = n2;
+  } else {
+    have_normal = false;
+  }
+  LocalFrame f;
+  if (!have_normal) {
+    const Vec3 t = normalized(edge);
+    if (squared_norm(t) == 0.0 || !is_finite(t)) {
+      f.normal = {0, 0, 1};
+      f.tangent = {1, 0, 0};
+    } else {
+      f.tangent = t;
+      f.normal = normalized(cross(t, least_aligned_axis(t)));
+    }
+  } else {
+    f.normal = n;
+    Vec3 t = edge - dot(edge, n) * n;
+    const double tl = norm(t);
+    if (!(tl > 1e-12 * norm(edge)) || !std::isfinite(tl)) {
+      const Vec3 axis = least_aligned_axis(n);
+      t = axis - dot(axis, n) * n;
+      f.tangent = normalized(t);
+    } else {
+      f.tangent = (1.0 / tl) * t;
+    }
+  }
+  f.bitangent = cross(f.normal, f.tangent);
+  return f;
+}
+
+Result<LevelStencil> build_level_stencil(WaveletTransform transform,
+                                         const SemiRegularHierarchy& hierarchy, int level) {
+  if (level < 1 || level > hierarchy.levels()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet stencil: level " + std::to_string(level) + " outside 1.." +
+                      std::to_string(hierarchy.levels()));
+  }
+  if (transform != WaveletTransform::kLinear && transform != WaveletTransform::kLoop &&
+      transform != WaveletTransform::kButterfly) {
+    return Status(StatusCode::kInvalidArgument, "wavelet stencil: unknown transform " +
+                                                    std::to_string(static_cast<int>(transform)));
+  }
+  LevelStencil s;
+  s.transform = transform;
+  s.level = level;
+  s.coarse_count = hierarchy.vertex_count(level - 1);
+  s.fine_count = hierarchy.vertex_count(level);
+  const auto& parents = hierarchy.parents(level);
+  const uint32_t count = s.new_count();
+  auto conn_or = HalfedgeConnectivity::build(s.coarse_count, hierarchy.triangles(level - 1));
+  if (!conn_or.is_ok()) {
+    return Status(StatusCode::kInternal,
+                  "wavelet stencil: coarse level: " + conn_or.status().message());
+  }
+  const HalfedgeConnectivity& c = conn_or.value();
+
+  s.predict_offsets.reserve(count + 1);
+  s.predict_offsets.push_back(0);
+  const size_t per_vertex = transform == WaveletTransform::kButterfly ? 10 : 4;
+  s.predict_vertices.reserve(size_t{count} * per_vertex);
+  s.predict_weights.reserve(size_t{count} * per_vertex);
+  s.frame_vertices.resize(count);
+  StencilWriter out(&s);
+  for (uint32_t o = 0; o < count; ++o) {
+    const auto [a, b] = parents[o];
+    const uint32_t h = find_halfedge(c, a, b);
+    if (h == kInvalid) {
+      return Status(StatusCode::kInternal, "wavelet stencil: parent edge (" + std::to_string(a) +
+                                               ", " + std::to_string(b) + ") not in level " +
+                                               std::to_string(level - 1));
+    }
+    const uint32_t t = c.twin(h);
+    s.frame_vertices[o] = {c.from_vertex(h), c.to_vertex(h), opposite(c, h),
+                           t == kInvalid ? LevelStencil::kNone : opposite(c, t)};
+    switch (transform) {
+      case WaveletTransform::kLinear:
+        out.add(a, 0.5);
+        out.add(b, 0.5);
+        break;
+      case WaveletTransform::kLoop:
+        if (t == kInvalid) {
+          out.add(a, 0.5);
+          out.add(b, 0.5);
+        } else {
+          out.add(a, 0.375);
+          out.add(b, 0.375);
+          out.add(opposite(c, h), 0.125);
+          out.add(opposite(c, t), 0.125);
+        }
+        break;
+      case WaveletTransform::kButterfly:
+        add_butterfly(c, h, &out);
+        break;
+    }
+    out.finish();
+  }
+
+  // Update lists: every new vertex feeds both parents.
+  s.update_offsets.assign(size_t{s.coarse_count} + 1, 0);
+  for (const auto& p : parents) {
+    ++s.update_offsets[p[0] + 1];
+    ++s.update_offsets[p[1] + 1];
+  }
+  for (uint32_t v = 0; v < s.coarse_count; ++v) s.update_offsets[v + 1] += s.update_offsets[v];
+  s.update_details.resize(s.update_offsets.back());
+  std::vector<uint32_t> fill(s.update_offsets.begin(), s.update_offsets.end() - 1);
+  for (uint32_t o = 0; o < count; ++o) {
+    s.update_details[fill[parents[o][0]]++] = o;
+    s.update_details[fill[parents[o][1]]++] = o;
+  }
+  return s;
+}
+
+void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse,
+                    std::vector<LocalFrame>* frames) {
+  const uint32_t count = stencil.new_count();
+  frames->resize(count);
+  for (uint32_t o = 0; o < count; ++o) {
+    const auto& fv = stencil.frame_vertices[o];
+    const Vec3* d = fv[3] == LevelStencil::kNone ? nullptr : &coarse[fv[3]];
+    (*frames)[o] = local_frame(coarse[fv[0]], coarse[fv[1]], coarse[fv[2]], d);
+  }
+}
+
+Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
+                        const std::vector<Vec3>& coarse, const std::vector<Vec3>& local_details,
+                        std::vector<Vec3>* fine) {
+  if (coarse.size() != stencil.coarse_count || local_details.size() != stencil.new_count()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet synthesis of level " + std::to_string(stencil.level) + ": got " +
+                      std::to_string(coarse.size()) + " coarse positions and " +
+                      std::to_string(local_details.size()) + " details, expected " +
+                      std::to_string(stencil.coarse_count) + " and " +
+                      std::to_string(stencil.new_count()));
+  }
+  if (update != WaveletUpdate::kNone && update != WaveletUpdate::kEdgeEighth) {
+    return Status(StatusCode::kInvalidArgument, "wavelet synthesis: unknown update rule " +
+                                                    std::to_string(static_cast<int>(update)));
+  }
+  std::vector<LocalFrame> frames;
+  compute_frames(stencil, coarse, &frames);
+  fine->resize(stencil.fine_count);
+  Vec3* x = fine->data();
+  const uint32_t base = stencil.coarse_count;
+  // World details go straight into the odd slots; evens start as the coarse positions.
+  for (uint32_t o = 0; o < stencil.new_count(); ++o) x[base + o] = to_world(frames[o], local_details[o]);
+  for (uint32_t e = 0; e < base; ++e) x[e] = coarse[e];
+  if (update == WaveletUpdate::kEdgeEighth) {
+    for (uint32_t e = 0; e < base; ++e) {
+      Vec3 u;
+      for (uint32_t i = stencil.update_offsets[e]; i < stencil.update_offsets[e + 1]; ++i)
+        u += x[base + stencil.update_details[i]];
+      x[e] -= 0.125 * u;
+    }
+  }
+  for (uint32_t o = 0; o < stencil.new_count(); ++o) {
+    Vec3 p;
+    for (uint32_t i = stencil.predict_offsets[o]; i < stencil.predict_offsets[o + 1]; ++i)
+      p += stencil.predict_weights[i] * x[stencil.predict_vertices[i]];
+    x[base + o] += p;
+  }
+  return Status::ok();
+}
+
+Status synthesize_level(WaveletTransform transform, const SemiRegularHierarchy& hierarchy,
+                        int level, const std::vector<Vec3>& coarse,
+                        const std::vector<Vec3>& local_details, std::vector<Vec3>* fine,
+                        WaveletUpdate update) {
+  auto stencil = build_level_stencil(transform, hierarchy, level);
+  if (!stencil.is_ok()) return stencil.status();
+  return synthesize_level(stencil.value(), update, coarse, local_details, fine);
+}
+
+}  // namespace semiwave

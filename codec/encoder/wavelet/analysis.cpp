@@ -1,0 +1,82 @@
+#include "codec/encoder/wavelet/analysis.h"
+
+#include <string>
+
+namespace semiwave::wavelet {
+
+Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
+                     const std::vector<Vec3>& fine, std::vector<Vec3>* coarse,
+                     std::vector<Vec3>* local_details) {
+  if (fine.size() != stencil.fine_count) {
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet analysis of level " + std::to_string(stencil.level) + ": got " +
+                      std::to_string(fine.size()) + " positions, expected " +
+                      std::to_string(stencil.fine_count));
+  }
+  const uint32_t base = stencil.coarse_count, count = stencil.new_count();
+  std::vector<Vec3> world(count);
+  for (uint32_t o = 0; o < count; ++o) {
+    Vec3 p;
+    for (uint32_t i = stencil.predict_offsets[o]; i < stencil.predict_offsets[o + 1]; ++i)
+      p += stencil.predict_weights[i] * fine[stencil.predict_vertices[i]];
+    world[o] = fine[base + o] - p;
+  }
+  coarse->assign(fine.begin(), fine.begin() + base);
+  if (update == WaveletUpdate::kEdgeEighth) {
+    for (uint32_t e = 0; e < base; ++e) {
+      Vec3 u;
+      for (uint32_t i = stencil.update_offsets[e]; i < stencil.update_offsets[e + 1]; ++i)
+        u += world[stencil.update_details[i]];
+      (*coarse)[e] += 0.125 * u;
+    }
+  }
+  std::vector<LocalFrame> frames;
+  compute_frames(stencil, *coarse, &frames);
+  local_details->resize(count);
+  for (uint32_t o = 0; o < count; ++o) (*local_details)[o] = to_local(frames[o], world[o]);
+  return Status::ok();
+}
+
+Result<Decomposition> analyze(WaveletTransform transform, WaveletUpdate update,
+                              const SemiRegularHierarchy& hierarchy,
+                              const std::vector<Vec3>& finest) {
+  const int levels = hierarchy.levels();
+  if (finest.size() != hierarchy.vertex_count(levels)) {
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet analysis: " + std::to_string(finest.size()) +
+                      " positions for a finest level of " +
+                      std::to_string(hierarchy.vertex_count(levels)) + " vertices");
+  }
+  Decomposition d;
+  d.coarse.resize(levels + 1);
+  d.details.resize(levels + 1);
+  d.coarse[levels] = finest;
+  for (int j = levels; j >= 1; --j) {
+    auto stencil = build_level_stencil(transform, hierarchy, j);
+    if (!stencil.is_ok()) return stencil.status();
+    SEMIWAVE_RETURN_IF_ERROR(
+        analyze_level(stencil.value(), update, d.coarse[j], &d.coarse[j - 1], &d.details[j]));
+  }
+  return d;
+}
+
+Result<std::vector<Vec3>> synthesize(WaveletTransform transform, WaveletUpdate update,
+                                     const SemiRegularHierarchy& hierarchy,
+                                     const std::vector<Vec3>& base,
+                                     const std::vector<std::vector<Vec3>>& details) {
+  const int levels = hierarchy.levels();
+  if (details.size() != static_cast<size_t>(levels) + 1) {
+    return Status(StatusCode::kInvalidArgument, "wavelet synthesis: need details for levels 0.." +
+                                                    std::to_string(levels));
+  }
+  std::vector<Vec3> current = base, next;
+  for (int j = 1; j <= levels; ++j) {
+    auto stencil = build_level_stencil(transform, hierarchy, j);
+    if (!stencil.is_ok()) return stencil.status();
+    SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencil.value(), update, current, details[j], &next));
+    current.swap(next);
+  }
+  return current;
+}
+
+}  // namespace semiwave::wavelet

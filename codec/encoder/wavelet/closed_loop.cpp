@@ -1,0 +1,96 @@
+#include "codec/encoder/wavelet/closed_loop.h"
+
+#include <string>
+
+#include "codec/encoder/wavelet/analysis.h"
+#include "codec/encoder/wavelet/quantize.h"
+
+namespace semiwave::wavelet {
+namespace {
+
+Vec3 predict(const LevelStencil& s, const std::vector<Vec3>& even, uint32_t o) {
+  Vec3 p;
+  for (uint32_t i = s.predict_offsets[o]; i < s.predict_offsets[o + 1]; ++i)
+    p += s.predict_weights[i] * even[s.predict_vertices[i]];
+  return p;
+}
+
+}  // namespace
+
+Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarchy,
+                                            const std::vector<Vec3>& decoded_base,
+                                            const std::vector<Vec3>& target,
+                                            WaveletTransform transform, WaveletUpdate update,
+                                            const std::vector<ComponentSteps>& steps,
+                                            double deadzone) {
+  const int levels = hierarchy.levels();
+  if (decoded_base.size() != hierarchy.vertex_count(0) ||
+      target.size() != hierarchy.vertex_count(levels)) {
+    return Status(StatusCode::kInvalidArgument,
+                  "closed loop: " + std::to_string(decoded_base.size()) + " base and " +
+                      std::to_string(target.size()) + " target positions for a hierarchy of " +
+                      std::to_string(hierarchy.vertex_count(0)) + " and " +
+                      std::to_string(hierarchy.vertex_count(levels)) + " vertices");
+  }
+  if (steps.size() < static_cast<size_t>(levels) + 1) {
+    return Status(StatusCode::kInvalidArgument, "closed loop: need steps for levels 1.." +
+                                                    std::to_string(levels));
+  }
+  if (!(deadzone >= 0.0 && deadzone < 0.5)) {
+    return Status(StatusCode::kInvalidArgument,
+                  "closed loop: deadzone " + std::to_string(deadzone) + " outside [0, 0.5)");
+  }
+  for (int j = 1; j <= levels; ++j) SEMIWAVE_RETURN_IF_ERROR(validate_steps(steps[j]));
+
+  // Per-level targets: prefixes of the finest level without update, the open-loop
+  // analysis's coarse levels with it.
+  std::vector<std::vector<Vec3>> targets;
+  if (update != WaveletUpdate::kNone) {
+    auto decomposition = analyze(transform, update, hierarchy, target);
+    if (!decomposition.is_ok()) return decomposition.status();
+    targets = std::move(decomposition.value().coarse);
+  }
+  auto level_target = [&](int j, uint32_t v) -> const Vec3& {
+    return update == WaveletUpdate::kNone ? target[v] : targets[j][v];
+  };
+
+  ClosedLoopResult result;
+  result.levels.resize(levels + 1);
+  result.reconstruction.resize(levels + 1);
+  result.reconstruction[0] = decoded_base;
+  std::vector<LocalFrame> frames;
+  std::vector<Vec3> world, even, local;
+  for (int j = 1; j <= levels; ++j) {
+    auto stencil_or = build_level_stencil(transform, hierarchy, j);
+    if (!stencil_or.is_ok()) return stencil_or.status();
+    const LevelStencil& s = stencil_or.value();
+    const std::vector<Vec3>& coarse = result.reconstruction[j - 1];
+    const uint32_t base = s.coarse_count, count = s.new_count();
+    world.resize(count);
+    for (uint32_t o = 0; o < count; ++o) world[o] = level_target(j, base + o) - predict(s, coarse, o);
+    if (update == WaveletUpdate::kEdgeEighth) {
+      even.resize(base);
+      for (int sweep = 0; sweep < 3; ++sweep) {
+        for (uint32_t e = 0; e < base; ++e) {
+          Vec3 u;
+          for (uint32_t i = s.update_offsets[e]; i < s.update_offsets[e + 1]; ++i)
+            u += world[s.update_details[i]];
+          even[e] = coarse[e] - 0.125 * u;
+        }
+        for (uint32_t o = 0; o < count; ++o)
+          world[o] = level_target(j, base + o) - predict(s, even, o);
+      }
+    }
+    compute_frames(s, coarse, &frames);
+    local.resize(count);
+    for (uint32_t o = 0; o < count; ++o) local[o] = to_local(frames[o], world[o]);
+    result.levels[j] = quantize_level(local, steps[j], deadzone);
+    // The decoder's path, verbatim.
+    SEMIWAVE_RETURN_IF_ERROR(dequantize_level(result.levels[j], &local));
+    SEMIWAVE_RETURN_IF_ERROR(
+        synthesize_level(s, update, coarse, local, &result.reconstruction[j]));
+  }
+  return result;
+}
+
+}  // namespace semiwave::wavelet
