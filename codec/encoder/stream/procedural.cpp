@@ -54,7 +54,9 @@ Vec3 procedural_surface_point(const Vec3& p) {
 
 Result<StreamInput> procedural_stream_input(const StreamOptions& options, int base_splits,
                                             const BaseMeshCoderOptions& base_options) {
-  Result<CodedBaseMesh> coded = encode_base_mesh(procedural_base_mesh(base_splits), base_options);
+  TriMesh surface_base = procedural_base_mesh(base_splits);
+  for (Vec3& p : surface_base.positions) p = procedural_surface_point(p);  // base on the surface
+  Result<CodedBaseMesh> coded = encode_base_mesh(surface_base, base_options);
   if (!coded.is_ok()) return coded.status();
   StreamInput input;
   input.base = std::move(coded).value();

@@ -15,7 +15,8 @@ TriMesh procedural_base_mesh(int splits = 0);
 // The displaced sphere: the radial projection of p scaled by 1 + a low-degree polynomial.
 Vec3 procedural_surface_point(const Vec3& p);
 
-// A complete StreamInput: base = procedural_base_mesh(base_splits) through Draco, target =
+// A complete StreamInput: base = procedural_base_mesh(base_splits) moved onto the surface,
+// through Draco; target =
 // procedural_surface_point of every finest-level domain point (barycentric on the decoded
 // base), bbox of the target, `options` as given (options.levels decides J).
 Result<StreamInput> procedural_stream_input(const StreamOptions& options, int base_splits = 0,

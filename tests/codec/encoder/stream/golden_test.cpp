@@ -1,0 +1,89 @@
+// The golden streams of format 1.0 (tests/codec/decoder/golden/*.swv) are re-encoded here
+// and must come out byte for byte identical; the manifest pins a hash of every level the
+// encoder predicts, which test_decoder checks the decoder against.
+// To regenerate after a deliberate format change: SEMIWAVE_UPDATE_GOLDEN=1 test_stream.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "codec/encoder/stream/procedural.h"
+#include "tests/codec/decoder/golden/golden_hash.h"
+#include "tests/support/test_data.h"
+
+using namespace semiwave;
+using namespace semiwave::stream;
+
+namespace {
+
+struct Golden {
+  const char* name;
+  StreamOptions options;
+};
+
+std::vector<Golden> goldens() {
+  std::vector<Golden> g;
+  StreamOptions loop;
+  loop.levels = 3;
+  loop.transform = WaveletTransform::kLoop;
+  g.push_back({"ico_loop_j3", loop});
+  StreamOptions butterfly;
+  butterfly.levels = 2;
+  butterfly.transform = WaveletTransform::kButterfly;
+  butterfly.update = WaveletUpdate::kEdgeEighth;
+  butterfly.quantization.step = 1.0 / 512;
+  butterfly.writer.max_vertices_per_chunk = 64;  // level 2 in parts
+  g.push_back({"ico_butterfly_update_split_j2", butterfly});
+  return g;
+}
+
+std::string source_dir() {
+  const char* s = std::getenv("SEMIWAVE_SOURCE_DIR");
+  REQUIRE(s != nullptr);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
+  const std::string dir = test::golden_dir(source_dir());
+  const bool update = std::getenv("SEMIWAVE_UPDATE_GOLDEN") != nullptr;
+  std::ostringstream manifest;
+  manifest << "# name level vertices triangles fnv1a64 (written by test_stream)\n";
+  for (const Golden& g : goldens()) {
+    auto input = procedural_stream_input(g.options);
+    REQUIRE(input.is_ok());
+    auto e = encode_stream(input.value());
+    REQUIRE(e.is_ok());
+    const std::vector<uint8_t>& bytes = e.value().bytes;
+    const std::string path = dir + g.name + ".swv";
+    if (update) {
+      test::write_file(path, std::string(bytes.begin(), bytes.end()));
+    }
+    const std::string pinned = test::read_file(path);
+    INFO(g.name);
+    CHECK(pinned.size() == bytes.size());
+    CHECK(pinned == std::string(bytes.begin(), bytes.end()));
+    const auto& rec = e.value().reconstruction;
+    for (size_t k = 0; k < rec.size(); ++k) {
+      std::vector<double> xyz;
+      for (const Vec3& p : rec[k]) xyz.insert(xyz.end(), {p.x, p.y, p.z});
+      auto hierarchy = SemiRegularHierarchy::build(
+          static_cast<uint32_t>(input.value().base.decoded.positions.size()),
+          input.value().base.decoded.triangles, g.options.levels);
+      REQUIRE(hierarchy.is_ok());
+      std::vector<uint32_t> idx;
+      for (const Triangle& t : hierarchy.value().triangles(static_cast<int>(k))) {
+        idx.insert(idx.end(), t.begin(), t.end());
+      }
+      char line[160];
+      std::snprintf(line, sizeof line, "%s %zu %zu %zu %016llx\n", g.name, k, rec[k].size(),
+                    idx.size() / 3, static_cast<unsigned long long>(test::level_hash(xyz, idx)));
+      manifest << line;
+    }
+  }
+  const std::string manifest_path = dir + "manifest.txt";
+  if (update) test::write_file(manifest_path, manifest.str());
+  CHECK(test::read_file(manifest_path) == manifest.str());
+}
