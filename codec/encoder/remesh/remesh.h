@@ -1,0 +1,50 @@
+// Semi-regular remeshing: every vertex of the canonical semi-regular hierarchy placed on the
+// input surface through the base-domain parameterization (issue: subdivision connectivity by
+// geometrically uniform sampling).
+//
+// Sampling rules, level by level (a level-j vertex is the midpoint of its parent edge (a, b)):
+//   * parametric: at the midpoint of a and b in the parameter plane of the base face's chart,
+//     i.e. at the dyadic barycentric points of each base face;
+//   * geometric (Eck et al. 1995; the seed paper's Figure 4): at the middle, measured on the
+//     surface, of the curve over the chart segment a-b, so samples spread evenly on the surface
+//     instead of following the chart's distortion.
+// The seed's mix: the first `geometric_levels` levels geometric, then parametric up to J
+// (its Figure 4 (e) and (f): 3 + 1 and 3 + 2). Each vertex is computed once, so vertices on
+// shared base edges and base vertices are shared: the remesh is watertight where the input is
+// closed and keeps its boundaries (base boundary edges run along the input boundary).
+#pragma once
+
+#include <vector>
+
+#include "codec/common/domain_point.h"
+#include "codec/common/semi_regular.h"
+#include "codec/common/status.h"
+#include "codec/common/tri_mesh.h"
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/surface_locator.h"
+#include "codec/encoder/remesh/base_correspondence.h"
+
+namespace semiwave {
+
+struct RemeshOptions {
+  int geometric_levels = 0;  // levels 1..G geometric, then parametric
+};
+
+struct Remesh {
+  std::vector<Vec3> positions;           // finest level, hierarchy order (level j = prefix V_j)
+  std::vector<DomainPoint> locations;    // where each vertex was sampled, in domain faces
+  std::vector<double> level_seconds;     // per level 0..J
+};
+
+// Samples every vertex of `hierarchy` on the surface of `domain`.
+// Preconditions: `hierarchy` was built on a base mesh whose face f stands for domain face
+// face_map.domain_face[f] (identity_face_map when built on domain.base itself; see
+// match_base_meshes for a Draco-decoded base). Level 0 vertices are placed at the sites.
+Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
+                      const SemiRegularHierarchy& hierarchy, const BaseFaceMap& face_map,
+                      const RemeshOptions& options);
+
+// Level j of a remesh as a mesh (the first V_j positions and level j's triangles).
+TriMesh remesh_level(const Remesh& remesh, const SemiRegularHierarchy& hierarchy, int level);
+
+}  // namespace semiwave

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The README's first command: installs, builds, fetches the real meshes and runs the main job
+# on the scanned Stanford bunny (bunny00.off, 37,706 vertices). Usage: tools/quickstart.sh [mesh.off]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${SEMIWAVE_BUILD_DIR:-$root/build}"
+"$root/tools/setup.sh" "$build"
+"$root/tools/fetch_test_data.sh"
+data="${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}"
+mesh="${1:-$data/bunny00.off}"
+out="${SEMIWAVE_OUT_DIR:-$root/build/quickstart}"
+mkdir -p "$out"
+sw="$build/tools/semiwave"
+name="$(basename "${mesh%.*}")"
+
+echo "== 1. input mesh: $mesh"
+"$sw" info "$mesh"
+echo
+echo "== 2. encode: base domain, semi-regular remesh, wavelets, stream"
+"$sw" encode "$mesh" "$out/$name.swv"
+echo
+echo "== 3. the stream, chunk by chunk"
+"$sw" info "$out/$name.swv"
+echo
+echo "== 4. progressive decode: what a viewer has after each part of the stream"
+size=$(stat -c %s "$out/$name.swv")
+for fraction in 10 25 50 100; do
+  bytes=$((size * fraction / 100))
+  "$sw" decode "$out/$name.swv" "$out/${name}_${fraction}pct.ply" --bytes "$bytes"
+done
+echo
+echo "outputs in $out"

@@ -1,0 +1,142 @@
+// semiwave remesh IN OUT --levels J [--geometric G] [--base-faces N] [--json]
+// Builds the base domain, resamples the surface into a semi-regular mesh with subdivision
+// connectivity and writes level J; reports per-level distance to the input and triangle quality.
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "codec/common/semi_regular.h"
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/surface_locator.h"
+#include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/metric/surface_distance.h"
+#include "codec/encoder/remesh/remesh.h"
+#include "codec/encoder/remesh/remesh_quality.h"
+#include "tools/semiwave/command.h"
+
+namespace semiwave::cli {
+namespace {
+
+struct RemeshArgs {
+  std::string input, output;
+  int levels = 4;
+  int geometric = 0;
+  int base_faces = 0;
+  size_t samples = 100000;
+  bool json = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int run_remesh(const RemeshArgs& args) {
+  auto t0 = std::chrono::steady_clock::now();
+  Result<TriMesh> input = read_mesh(args.input);
+  if (!input.is_ok()) return report_error(input.status());
+  const double read_seconds = seconds_since(t0);
+
+  BaseDomainOptions base_options;
+  base_options.target_base_faces = args.base_faces;
+  Result<BaseDomain> domain = build_base_domain(input.value(), base_options);
+  if (!domain.is_ok()) return report_error(domain.status());
+  const BaseDomain& d = domain.value();
+
+  t0 = std::chrono::steady_clock::now();
+  const SurfaceLocator locator(d);
+  const double locator_seconds = seconds_since(t0);
+  auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
+                                               d.base.triangles, args.levels);
+  if (!hierarchy.is_ok()) return report_error(hierarchy.status());
+  RemeshOptions options;
+  options.geometric_levels = args.geometric;
+  t0 = std::chrono::steady_clock::now();
+  Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(),
+                                   identity_face_map(d.base.triangles.size()), options);
+  if (!remeshed.is_ok()) return report_error(remeshed.status());
+  const double resample_seconds = seconds_since(t0);
+
+  const TriMesh finest = remesh_level(remeshed.value(), hierarchy.value(), args.levels);
+  Status written = write_mesh(args.output, finest);
+  if (!written.is_ok()) return report_error(written);
+
+  DistanceOptions distance_options;
+  distance_options.samples = args.samples;
+  const SurfaceDistanceReference reference(input.value(), distance_options);
+  nlohmann::json levels = nlohmann::json::array();
+  for (int j = 0; j <= args.levels; ++j) {
+    const TriMesh level = remesh_level(remeshed.value(), hierarchy.value(), j);
+    const SurfaceDistance distance = reference.measure(level);
+    const TriangleQuality quality = triangle_quality(level);
+    levels.push_back({{"level", j},
+                      {"vertices", level.positions.size()},
+                      {"faces", level.triangles.size()},
+                      {"rms", distance.rms},
+                      {"hausdorff", distance.hausdorff},
+                      {"psnr", distance.psnr},
+                      {"min_angle_p05", quality.min_angle_p05_degrees},
+                      {"min_angle", quality.min_angle_degrees},
+                      {"edge_length_cv", quality.edge_length_cv},
+                      {"seconds", remeshed.value().level_seconds[j]}});
+  }
+  const nlohmann::json seconds = {{"read", read_seconds},
+                                  {"tiling", d.seconds.tiling},
+                                  {"curves", d.seconds.curves},
+                                  {"straightening", d.seconds.straightening},
+                                  {"parameterization", d.seconds.parameterization},
+                                  {"locator", locator_seconds},
+                                  {"resampling", resample_seconds}};
+  if (args.json) {
+    std::cout << nlohmann::json{{"input", args.input},
+                                {"output", args.output},
+                                {"base_vertices", d.base.positions.size()},
+                                {"base_faces", d.base.triangles.size()},
+                                {"geometric_levels", args.geometric},
+                                {"levels", levels},
+                                {"seconds", seconds}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << "base mesh: " << d.base.positions.size() << " vertices, "
+              << d.base.triangles.size() << " faces; levels 1.." << args.geometric
+              << " geometric, the rest parametric\n";
+    std::cout << "level    faces        rms   hausdorff   PSNR(dB)  minangle_p05  edge_cv\n";
+    for (const auto& l : levels) {
+      std::printf("%5d %8zu %10.3g %10.3g %9.2f %12.1f %9.3f\n", l["level"].get<int>(),
+                  l["faces"].get<size_t>(), l["rms"].get<double>(), l["hausdorff"].get<double>(),
+                  l["psnr"].get<double>(), l["min_angle_p05"].get<double>(),
+                  l["edge_length_cv"].get<double>());
+    }
+    std::cout << "seconds: " << seconds.dump() << "\nwrote " << args.output << "\n";
+  }
+  return 0;
+}
+
+void setup_remesh(CLI::App& app) {
+  auto args = std::make_shared<RemeshArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "remesh", "Resample a mesh into a semi-regular mesh with subdivision connectivity");
+  sub->add_option("IN", args->input, "Input mesh (OBJ, PLY, OFF, STL)")->required();
+  sub->add_option("OUT", args->output, "Output mesh: the finest level")->required();
+  sub->add_option("--levels,-J", args->levels, "Subdivision levels J")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  sub->add_option("--geometric,-G", args->geometric,
+                  "Levels sampled geometrically (arclength midpoints) before parametric")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  sub->add_option("--base-faces", args->base_faces, "Target base face count (0: automatic)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--samples", args->samples, "Distance samples per surface")
+      ->capture_default_str();
+  sub->add_flag("--json", args->json, "Print one JSON object");
+  sub->callback([args] { exit_code() = run_remesh(*args); });
+}
+
+}  // namespace
+
+SEMIWAVE_REGISTER_COMMAND("remesh", setup_remesh);
+
+}  // namespace semiwave::cli
