@@ -1,0 +1,28 @@
+// Shared by the tiling tests: the real meshes read exactly as stored (a small OFF reader: the
+// mesh I/O module welds bit-identical vertices, which makes cow.off non-manifold), and one
+// default tiling per mesh, computed once per test run.
+#pragma once
+
+#include <string>
+
+#include "codec/common/halfedge.h"
+#include "codec/common/tri_mesh.h"
+#include "codec/encoder/tiling/voronoi_tiling.h"
+
+namespace semiwave::test {
+
+struct TiledMesh {
+  std::string name;
+  TriMesh mesh;
+  HalfedgeConnectivity adjacency;
+  Tiling tiling;
+  double seconds = 0;  // build_voronoi_tiling wall time
+};
+
+// Reads a triangle OFF file; fails the test on anything else.
+TriMesh read_off_exactly(const std::string& path);
+
+// real_mesh(name) tiled with default options (cached: the same object on every call).
+const TiledMesh& tiled_real_mesh(const std::string& name);
+
+}  // namespace semiwave::test

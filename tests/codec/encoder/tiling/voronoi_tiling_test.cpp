@@ -1,0 +1,287 @@
+#include "codec/encoder/tiling/voronoi_tiling.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+#include "codec/encoder/tiling/surface_topology.h"
+#include "tests/codec/encoder/tiling/tiling_fixture.h"
+#include "tests/support/procedural_meshes.h"
+#include "tests/support/test_data.h"
+
+namespace semiwave {
+namespace {
+
+using test::tiled_real_mesh;
+
+// The properties every final tiling must have, checked on one mesh.
+void require_valid_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                          const Tiling& tiling) {
+  const Status conditions = check_eck_conditions(mesh, adjacency, tiling);
+  INFO(conditions.to_string());
+  REQUIRE(conditions.is_ok());
+  REQUIRE(tiling.face_tile.size() == mesh.face_count());
+  for (uint32_t t : tiling.face_tile) REQUIRE(t < tiling.sites.size());
+
+  const SurfaceTopology input = surface_topology(adjacency, mesh.triangles);
+  Result<SurfaceTopology> base = surface_topology(tiling.sites.size(), tiling.base_triangles);
+  INFO(base.status().to_string());
+  REQUIRE(base.is_ok());
+  CHECK(base.value().genus == input.genus);
+  CHECK(base.value().boundary_loops == input.boundary_loops);
+  CHECK(base.value().components == input.components);
+  CHECK(base.value().euler == input.euler);
+  // Every site is a base vertex (no isolated base vertex).
+  std::vector<uint8_t> used(tiling.sites.size(), 0);
+  for (const Triangle& b : tiling.base_triangles) {
+    for (uint32_t t : b) used[t] = 1;
+  }
+  CHECK(std::count(used.begin(), used.end(), 0) == 0);
+  // Sites of tiles on an input boundary are boundary vertices, and only those.
+  std::vector<uint8_t> on_boundary(tiling.sites.size(), 0);
+  for (uint32_t h = 0; h < adjacency.halfedge_count(); ++h) {
+    if (adjacency.is_boundary_halfedge(h)) on_boundary[tiling.face_tile[h / 3]] = 1;
+  }
+  for (uint32_t t = 0; t < tiling.sites.size(); ++t) {
+    CHECK(static_cast<bool>(on_boundary[t]) == adjacency.is_boundary_vertex(tiling.sites[t]));
+  }
+}
+
+void summary(const test::TiledMesh& m) {
+  Result<SurfaceTopology> base = surface_topology(m.tiling.sites.size(), m.tiling.base_triangles);
+  const SurfaceTopology input = surface_topology(m.adjacency, m.mesh.triangles);
+  std::printf("tiling %-22s vertices %6zu  sites %4zu  base faces %4zu  genus %lld/%lld  loops %u/%u  "
+              "components %u/%u  %.3f s\n",
+              m.name.c_str(), m.mesh.vertex_count(), m.tiling.sites.size(), m.tiling.base_triangles.size(),
+              static_cast<long long>(input.genus),
+              static_cast<long long>(base.is_ok() ? base.value().genus : -1), input.boundary_loops,
+              base.is_ok() ? base.value().boundary_loops : 0, input.components,
+              base.is_ok() ? base.value().components : 0, m.seconds);
+}
+
+TEST_CASE("Voronoi tiling of the real meshes satisfies Eck's conditions and keeps the topology",
+          "[tiling][real]") {
+  const char* names[] = {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off", "mushroom.off",
+                         "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off"};
+  for (const char* name : names) {
+    SECTION(name) {
+      const test::TiledMesh& m = tiled_real_mesh(name);
+      summary(m);
+      require_valid_tiling(m.mesh, m.adjacency, m.tiling);
+      // Automatic size: a few hundred base faces, tiles of a reasonable size.
+      CHECK(m.tiling.base_triangles.size() >= 8);
+      CHECK(m.tiling.base_triangles.size() <= 600);
+      CHECK(m.mesh.face_count() / m.tiling.sites.size() >= 20);
+    }
+  }
+}
+
+TEST_CASE("Known topologies come out right", "[tiling][real]") {
+  CHECK(surface_topology(tiled_real_mesh("elephant.off").tiling.sites.size(),
+                         tiled_real_mesh("elephant.off").tiling.base_triangles).value().genus == 3);
+  CHECK(surface_topology(tiled_real_mesh("knot1.off").tiling.sites.size(),
+                         tiled_real_mesh("knot1.off").tiling.base_triangles).value().genus == 1);
+  CHECK(surface_topology(tiled_real_mesh("bones.off").tiling.sites.size(),
+                         tiled_real_mesh("bones.off").tiling.base_triangles).value().components == 26);
+  CHECK(surface_topology(tiled_real_mesh("ChineseDragon-10kv.off").tiling.sites.size(),
+                         tiled_real_mesh("ChineseDragon-10kv.off").tiling.base_triangles)
+            .value().boundary_loops == 2);
+  // The automatic size for a bunny-sized scan is the seed paper's ~250 base triangles.
+  const size_t bunny_faces = tiled_real_mesh("bunny00.off").tiling.base_triangles.size();
+  CHECK(bunny_faces >= 170);
+  CHECK(bunny_faces <= 375);
+}
+
+TEST_CASE("target_base_faces controls the base size on the bunny", "[tiling][real]") {
+  const test::TiledMesh& bunny = tiled_real_mesh("bunny00.off");
+  for (int target : {100, 400}) {
+    TilingOptions options;
+    options.target_base_faces = target;
+    Result<Tiling> tiling = build_voronoi_tiling(bunny.mesh, bunny.adjacency, options);
+    REQUIRE(tiling.is_ok());
+    require_valid_tiling(bunny.mesh, bunny.adjacency, tiling.value());
+    const double faces = static_cast<double>(tiling.value().base_triangles.size());
+    std::printf("tiling bunny00.off target %d: %zu sites, %.0f base faces\n", target,
+                tiling.value().sites.size(), faces);
+    CHECK(faces >= target / 1.5);
+    CHECK(faces <= target * 1.5);
+  }
+}
+
+TEST_CASE("Relaxation moves sites toward the centres of their tiles", "[tiling][real]") {
+  const test::TiledMesh& cow = tiled_real_mesh("cow.off");
+  // Mean distance from each site to its tile's area-weighted centroid, relative to tile size.
+  auto off_centre = [&](const Tiling& tiling) {
+    const size_t nt = tiling.sites.size();
+    std::vector<Vec3> weighted(nt);
+    std::vector<double> area(nt, 0.0);
+    for (uint32_t f = 0; f < cow.mesh.face_count(); ++f) {
+      const Triangle& t = cow.mesh.triangles[f];
+      const double a = triangle_area(cow.mesh, t);
+      const Vec3 c = (1.0 / 3) * (cow.mesh.positions[t[0]] + cow.mesh.positions[t[1]] + cow.mesh.positions[t[2]]);
+      weighted[tiling.face_tile[f]] += a * c;
+      area[tiling.face_tile[f]] += a;
+    }
+    double sum = 0;
+    for (size_t t = 0; t < nt; ++t) {
+      sum += distance(cow.mesh.positions[tiling.sites[t]], (1.0 / area[t]) * weighted[t]) / std::sqrt(area[t]);
+    }
+    return sum / static_cast<double>(nt);
+  };
+  TilingOptions none;
+  none.relaxation_rounds = 0;
+  Result<Tiling> unrelaxed = build_voronoi_tiling(cow.mesh, cow.adjacency, none);
+  REQUIRE(unrelaxed.is_ok());
+  require_valid_tiling(cow.mesh, cow.adjacency, unrelaxed.value());
+  const double before = off_centre(unrelaxed.value());
+  const double after = off_centre(cow.tiling);
+  INFO("site-to-centroid distance / sqrt(tile area): unrelaxed " << before << ", relaxed " << after);
+  CHECK(after < before);
+}
+
+TEST_CASE("Tiling is deterministic for given options", "[tiling][real]") {
+  const test::TiledMesh& mushroom = tiled_real_mesh("mushroom.off");
+  Result<Tiling> again = build_voronoi_tiling(mushroom.mesh, mushroom.adjacency, TilingOptions{});
+  REQUIRE(again.is_ok());
+  CHECK(again.value().sites == mushroom.tiling.sites);
+  CHECK(again.value().face_tile == mushroom.tiling.face_tile);
+  CHECK(again.value().base_triangles == mushroom.tiling.base_triangles);
+}
+
+TEST_CASE("Procedural meshes: sphere, torus, open grid", "[tiling]") {
+  const TriMesh meshes[] = {test::icosphere(3), test::torus(48, 16), test::planar_grid(30, 30, 0.2)};
+  const int64_t genus[] = {0, 1, 0};
+  const uint32_t loops[] = {0, 0, 1};
+  for (int i = 0; i < 3; ++i) {
+    const TriMesh& mesh = meshes[i];
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    REQUIRE(adjacency.is_ok());
+    Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+    INFO("mesh " << i << ": " << tiling.status().to_string());
+    REQUIRE(tiling.is_ok());
+    require_valid_tiling(mesh, adjacency.value(), tiling.value());
+    const SurfaceTopology base = surface_topology(tiling.value().sites.size(), tiling.value().base_triangles).value();
+    CHECK(base.genus == genus[i]);
+    CHECK(base.boundary_loops == loops[i]);
+  }
+}
+
+TEST_CASE("The checker rejects broken tilings", "[tiling][real]") {
+  const test::TiledMesh& m = tiled_real_mesh("mushroom.off");
+  REQUIRE(check_eck_conditions(m.mesh, m.adjacency, m.tiling).is_ok());
+
+  SECTION("a face relabelled into a far tile") {
+    Tiling broken = m.tiling;
+    // A face whose three neighbours are all in its own tile, handed to a tile far away.
+    for (uint32_t f = 0; f < m.mesh.face_count(); ++f) {
+      bool inner = true;
+      for (uint32_t k = 0; k < 3; ++k) {
+        const uint32_t twin = m.adjacency.twin(3 * f + k);
+        inner = inner && twin != HalfedgeConnectivity::kInvalid && broken.face_tile[twin / 3] == broken.face_tile[f];
+      }
+      if (inner) {
+        broken.face_tile[f] = (broken.face_tile[f] + broken.sites.size() / 2) % broken.sites.size();
+        break;
+      }
+    }
+    CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
+  }
+  SECTION("a missing base triangle") {
+    Tiling broken = m.tiling;
+    broken.base_triangles.pop_back();
+    broken.corner_vertex.pop_back();
+    CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
+  }
+  SECTION("a base triangle with the wrong orientation") {
+    Tiling broken = m.tiling;
+    std::swap(broken.base_triangles[0][1], broken.base_triangles[0][2]);
+    CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
+  }
+  SECTION("a site outside its tile") {
+    Tiling broken = m.tiling;
+    broken.sites[0] = broken.sites[1];
+    CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
+    broken = m.tiling;
+    const uint32_t far = m.mesh.triangles[std::find(broken.face_tile.begin(), broken.face_tile.end(), 1u) -
+                                         broken.face_tile.begin()][0];
+    if (far != broken.sites[1]) {
+      broken.sites[0] = far;
+      CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
+    }
+  }
+  SECTION("two tiles merged") {
+    Tiling broken = m.tiling;
+    for (uint32_t& t : broken.face_tile) {
+      if (t == 1) t = 0;
+    }
+    CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
+  }
+}
+
+TEST_CASE("Meshes too small to tile and bad options are refused", "[tiling]") {
+  SECTION("a single triangle") {
+    TriMesh mesh{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}};
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+    REQUIRE_FALSE(tiling.is_ok());
+    CHECK(tiling.status().code() == StatusCode::kInvalidMesh);
+    CHECK(tiling.status().message().find("component 0 has only 1 faces") != std::string::npos);
+  }
+  SECTION("a tetrahedron") {
+    TriMesh mesh{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}};
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    REQUIRE(adjacency.is_ok());
+    Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+    REQUIRE_FALSE(tiling.is_ok());
+    CHECK(tiling.status().code() == StatusCode::kInvalidMesh);
+  }
+  SECTION("an octahedron: too coarse, refused with a clear error rather than a hang") {
+    TriMesh mesh{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                 {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    REQUIRE(adjacency.is_ok());
+    Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+    if (tiling.is_ok()) {
+      require_valid_tiling(mesh, adjacency.value(), tiling.value());
+    } else {
+      CHECK(tiling.status().code() == StatusCode::kLimitExceeded);
+      CHECK_FALSE(tiling.status().message().empty());
+    }
+  }
+  SECTION("an empty mesh") {
+    TriMesh mesh;
+    auto adjacency = HalfedgeConnectivity::build(0, mesh.triangles);
+    CHECK(build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{}).status().code() ==
+          StatusCode::kInvalidMesh);
+  }
+  SECTION("negative options") {
+    const TriMesh mesh = test::icosphere(2);
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    TilingOptions options;
+    options.target_base_faces = -5;
+    CHECK(build_voronoi_tiling(mesh, adjacency.value(), options).status().code() ==
+          StatusCode::kInvalidArgument);
+    options.target_base_faces = 0;
+    options.relaxation_rounds = -1;
+    CHECK(build_voronoi_tiling(mesh, adjacency.value(), options).status().code() ==
+          StatusCode::kInvalidArgument);
+  }
+}
+
+TEST_CASE("Vertex tiles and tile colours for debugging output", "[tiling][real]") {
+  const test::TiledMesh& m = tiled_real_mesh("knot1.off");
+  const std::vector<uint32_t> vt = vertex_tiles(m.mesh, m.adjacency, m.tiling);
+  REQUIRE(vt.size() == m.mesh.vertex_count());
+  for (uint32_t t = 0; t < m.tiling.sites.size(); ++t) CHECK(vt[m.tiling.sites[t]] == t);
+  const auto colors = tile_colors(m.tiling);
+  REQUIRE(colors.size() == m.tiling.sites.size());
+  // Neighbouring tiles (sharing a base edge) get different colours.
+  for (const Triangle& b : m.tiling.base_triangles) {
+    for (int k = 0; k < 3; ++k) CHECK(colors[b[k]] != colors[b[(k + 1) % 3]]);
+  }
+}
+
+}  // namespace
+}  // namespace semiwave
