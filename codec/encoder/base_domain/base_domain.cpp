@@ -1,0 +1,482 @@
+#include "codec/encoder/base_domain/base_domain.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "codec/common/halfedge.h"
+#include "codec/encoder/base_domain/cut_mesh.h"
+#include "codec/encoder/base_domain/patch.h"
+#include "codec/encoder/base_domain/segment_insertion.h"
+
+namespace semiwave {
+namespace {
+
+using base_domain::CutMesh;
+using base_domain::FaceSet;
+using base_domain::kNone;
+using base_domain::Patch;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Status internal(const std::string& message) { return Status(StatusCode::kInternal, message); }
+
+// Everything the stages share.
+struct Builder {
+  const TriMesh& input;
+  const BaseDomainOptions& options;
+  const Tiling& tiling;
+  const HalfedgeConnectivity& base_adjacency;  // over tiling.base_triangles
+  CutMesh mesh;
+  std::vector<Vec2> uv;                 // scratch: parameter of every cut vertex (current patch)
+  std::vector<uint32_t> chain_point;    // per base edge: cut vertex in the middle of its chain
+  std::vector<uint32_t> region_seed;    // per base face: one face of its region
+  std::vector<uint32_t> sites;          // per base vertex: its cut vertex (see move_site)
+  BaseDomain::Stats stats;
+
+  uint32_t base_edge_count() const { return static_cast<uint32_t>(base_adjacency.edge_count()); }
+};
+
+// A tile away from the input boundary needs its site inside, where all its curves can meet; the
+// tiling only promises that the site is a vertex of the tile. Such a site on the tile's boundary
+// moves to the interior input vertex nearest the centre of the tile's circle map (if the tile has
+// none, the site stays and becomes the chain point of the chains it lies on).
+Status move_boundary_sites(Builder& b) {
+  const uint32_t tiles = static_cast<uint32_t>(b.tiling.sites.size());
+  std::vector<uint32_t> tile_seed(tiles, kNone);
+  for (uint32_t f = 0; f < b.mesh.face_count(); ++f) {
+    if (tile_seed[b.mesh.tile[f]] == kNone) tile_seed[b.mesh.tile[f]] = f;
+  }
+  std::vector<uint8_t> on_tile_boundary(b.mesh.vertex_count(), 0);
+  std::vector<uint8_t> tile_on_input_boundary(tiles, 0);
+  for (uint32_t h = 0; h < 3 * b.mesh.face_count(); ++h) {
+    const uint32_t t = b.mesh.twin[h];
+    if (t == kNone) tile_on_input_boundary[b.mesh.tile[h / 3]] = 1;
+    if (t == kNone || b.mesh.tile[t / 3] != b.mesh.tile[h / 3]) {
+      on_tile_boundary[b.mesh.from(h)] = on_tile_boundary[b.mesh.to(h)] = 1;
+    }
+  }
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  for (uint32_t tile = 0; tile < tiles; ++tile) {
+    if (tile_on_input_boundary[tile] || !on_tile_boundary[b.sites[tile]]) continue;
+    FaceSet set{&CutMesh::tile, tile, kNone};
+    auto patch = base_domain::make_patch(
+        b.mesh, base_domain::collect_faces(b.mesh, set, {tile_seed[tile]}), "a Voronoi tile");
+    if (!patch.is_ok()) return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
+    const Patch& p = patch.value();
+    auto uv = base_domain::map_patch(p, {}, {}, map_options, &b.stats.param_fallbacks);
+    if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
+    uint32_t best = kNone;
+    for (uint32_t i = 0; i < p.vertices.size(); ++i) {
+      if (on_tile_boundary[p.vertices[i]]) continue;
+      if (best == kNone || norm(uv.value()[i]) < norm(uv.value()[best])) best = i;
+    }
+    if (best != kNone) {
+      b.sites[tile] = p.vertices[best];
+      ++b.stats.moved_sites;
+    }
+  }
+  return Status::ok();
+}
+
+// Finds the chain of input edges shared by each pair of tiles of a base edge and splits off its
+// middle vertex (by arclength) as the meeting point of the two segments of that edge's curve.
+Status find_chain_points(Builder& b) {
+  const CutMesh& mesh = b.mesh;
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_of_pair;
+  for (uint32_t e = 0; e < b.base_edge_count(); ++e) {
+    const uint32_t h = b.base_adjacency.edge_halfedge(e);
+    uint32_t x = b.base_adjacency.from_vertex(h), y = b.base_adjacency.to_vertex(h);
+    edge_of_pair[{std::min(x, y), std::max(x, y)}] = e;
+  }
+  // Chain edges of each base edge, as (vertex, vertex) pairs.
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> chain(b.base_edge_count());
+  for (uint32_t h = 0; h < 3 * mesh.face_count(); ++h) {
+    const uint32_t t = mesh.twin[h];
+    if (t == kNone || t < h) continue;
+    const uint32_t x = mesh.tile[h / 3], y = mesh.tile[t / 3];
+    if (x == y) continue;
+    auto it = edge_of_pair.find({std::min(x, y), std::max(x, y)});
+    if (it == edge_of_pair.end()) {
+      return internal("tiles " + std::to_string(x) + " and " + std::to_string(y) +
+                      " share a boundary but no base edge");
+    }
+    chain[it->second].emplace_back(mesh.from(h), mesh.to(h));
+  }
+  b.chain_point.assign(b.base_edge_count(), kNone);
+  for (uint32_t e = 0; e < b.base_edge_count(); ++e) {
+    if (b.base_adjacency.is_boundary_edge(e)) continue;  // its curve runs along the boundary
+    const auto& edges = chain[e];
+    if (edges.empty()) return internal("base edge " + std::to_string(e) + " has no tile chain");
+    std::unordered_map<uint32_t, std::vector<uint32_t>> next;
+    for (auto [u, v] : edges) {
+      next[u].push_back(v);
+      next[v].push_back(u);
+    }
+    uint32_t start = kNone;
+    for (auto& [v, n] : next) {
+      if (n.size() > 2) return internal("tile chain of base edge " + std::to_string(e) + " branches");
+      if (n.size() == 1 && (start == kNone || v < start)) start = v;
+    }
+    if (start == kNone) return internal("tile chain of base edge " + std::to_string(e) + " is closed");
+    std::vector<uint32_t> path{start};
+    uint32_t prev = kNone, cur = start;
+    while (path.size() <= edges.size()) {
+      uint32_t nxt = kNone;
+      for (uint32_t w : next[cur]) {
+        if (w != prev) nxt = w;
+      }
+      if (nxt == kNone) break;
+      path.push_back(nxt);
+      prev = cur;
+      cur = nxt;
+    }
+    if (path.size() != edges.size() + 1) {
+      return internal("tile chain of base edge " + std::to_string(e) + " is not one path");
+    }
+    std::vector<double> arc(path.size(), 0.0);
+    for (size_t i = 1; i < path.size(); ++i) {
+      arc[i] = arc[i - 1] + distance(mesh.positions[path[i - 1]], mesh.positions[path[i]]);
+    }
+    // A site left on its tile's boundary (a tile with no interior vertex) that lies on this chain
+    // is the chain point itself: the curve is then only the other tile's segment.
+    const uint32_t x = b.base_adjacency.from_vertex(b.base_adjacency.edge_halfedge(e));
+    const uint32_t y = b.base_adjacency.to_vertex(b.base_adjacency.edge_halfedge(e));
+    auto is_site = [&](uint32_t v) { return v == b.sites[x] || v == b.sites[y]; };
+    if (std::find(path.begin(), path.end(), b.sites[x]) != path.end()) {
+      b.chain_point[e] = b.sites[x];
+      continue;
+    }
+    if (std::find(path.begin(), path.end(), b.sites[y]) != path.end()) {
+      b.chain_point[e] = b.sites[y];
+      continue;
+    }
+    // The interior chain vertex nearest to half the arclength, or the middle of a chain edge
+    // when there is none near.
+    const double half = 0.5 * arc.back();
+    size_t best = SIZE_MAX;
+    for (size_t i = 1; i + 1 < path.size(); ++i) {
+      if (is_site(path[i])) continue;
+      if (best == SIZE_MAX || std::abs(arc[i] - half) < std::abs(arc[best] - half)) best = i;
+    }
+    // The chain edge holding the half-arclength point.
+    size_t middle_edge = 0;
+    while (middle_edge + 2 < path.size() && arc[middle_edge + 1] < half) ++middle_edge;
+    const double edge_length = arc[middle_edge + 1] - arc[middle_edge];
+    if (best == SIZE_MAX || std::abs(arc[best] - half) > edge_length) {
+      const uint32_t h = base_domain::find_halfedge(b.mesh, path[middle_edge], path[middle_edge + 1]);
+      const uint32_t hr = base_domain::find_halfedge(b.mesh, path[middle_edge + 1], path[middle_edge]);
+      if (h == kNone && hr == kNone) return internal("tile chain edge not found");
+      b.chain_point[e] = base_domain::split_edge(b.mesh, h != kNone ? h : hr, 0.5);
+      continue;
+    }
+    b.chain_point[e] = path[best];
+  }
+  return Status::ok();
+}
+
+// Cuts every tile along straight segments (in its circle parameterization) from its site to the
+// chain points of its interior base edges, then labels every cut face with its base face.
+Status cut_initial_curves(Builder& b) {
+  const uint32_t tiles = static_cast<uint32_t>(b.tiling.sites.size());
+  std::vector<uint32_t> tile_seed(tiles, kNone);
+  for (uint32_t f = 0; f < b.mesh.face_count(); ++f) {
+    if (tile_seed[b.mesh.tile[f]] == kNone) tile_seed[b.mesh.tile[f]] = f;
+  }
+  std::vector<uint8_t> locked;
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  for (uint32_t tile = 0; tile < tiles; ++tile) {
+    FaceSet set{&CutMesh::tile, tile, kNone};
+    auto patch = base_domain::make_patch(
+        b.mesh, base_domain::collect_faces(b.mesh, set, {tile_seed[tile]}), "a Voronoi tile");
+    if (!patch.is_ok()) return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
+    const Patch& p = patch.value();
+    auto uv = base_domain::map_patch(p, {}, {}, map_options, &b.stats.param_fallbacks);
+    if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
+    b.uv.resize(b.mesh.vertex_count());
+    locked.assign(b.mesh.vertex_count(), 0);
+    for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv.value()[i];
+    for (uint32_t l : p.loop) locked[p.vertices[l]] = 1;
+    // Interior base edges at this base vertex.
+    const uint32_t site = b.sites[tile];
+    for (uint32_t h : b.base_adjacency.outgoing_halfedges(tile)) {
+      for (uint32_t he : {h, HalfedgeConnectivity::prev(h)}) {
+        // Both edges of the face at this vertex; each interior edge is met twice, cut once.
+        const uint32_t e = b.base_adjacency.edge(he);
+        if (b.base_adjacency.is_boundary_edge(e)) continue;
+        const uint32_t target = b.chain_point[e];
+        if (target == site) continue;  // the site is on this chain: the other tile's segment
+        if (locked.size() > target && locked[target] == 2) continue;
+        base_domain::SegmentOptions so;
+        std::vector<uint32_t> path;
+        locked.resize(b.mesh.vertex_count(), 0);
+        const uint8_t was = locked[target];
+        locked[target] = 0;  // the target itself is reachable
+        Status s = base_domain::insert_segment(b.mesh, b.uv, site, target, set, so, locked, &path);
+        if (!s.is_ok()) return internal("initial curve of base edge " + std::to_string(e) +
+                                        " in tile " + std::to_string(tile) + ": " + s.message());
+        (void)was;
+        locked[target] = 2;
+        SEMIWAVE_RETURN_IF_ERROR(base_domain::mark_path(b.mesh, path, e));
+      }
+    }
+  }
+  // Regions: the pieces between the curves, each named by the three sites on it.
+  std::map<std::array<uint32_t, 3>, uint32_t> face_of_sites;
+  for (uint32_t t = 0; t < b.tiling.base_triangles.size(); ++t) {
+    std::array<uint32_t, 3> key = b.tiling.base_triangles[t];
+    std::sort(key.begin(), key.end());
+    if (!face_of_sites.emplace(key, t).second) {
+      return internal("base faces " + std::to_string(face_of_sites[key]) + " and " +
+                      std::to_string(t) + " have the same three vertices");
+    }
+  }
+  std::unordered_map<uint32_t, uint32_t> base_vertex_of;
+  for (uint32_t v = 0; v < b.sites.size(); ++v) base_vertex_of[b.sites[v]] = v;
+  b.mesh.region.assign(b.mesh.face_count(), kNone);
+  b.region_seed.assign(b.tiling.base_triangles.size(), kNone);
+  FaceSet unlabeled{&CutMesh::region, kNone, kNone};
+  const uint32_t kPending = kNone - 1;
+  for (uint32_t seed = 0; seed < b.mesh.face_count(); ++seed) {
+    if (b.mesh.region[seed] != kNone) continue;
+    const std::vector<uint32_t> faces = base_domain::collect_faces(b.mesh, unlabeled, {seed});
+    std::vector<uint32_t> corners;
+    for (uint32_t f : faces) {
+      b.mesh.region[f] = kPending;
+      for (uint32_t v : b.mesh.triangles[f]) {
+        auto it = base_vertex_of.find(v);
+        if (it != base_vertex_of.end() &&
+            std::find(corners.begin(), corners.end(), it->second) == corners.end()) {
+          corners.push_back(it->second);
+        }
+      }
+    }
+    auto where = [&] {
+      return " (input face " + std::to_string(b.mesh.input_face[seed]) + ", " +
+             std::to_string(faces.size()) + " cut faces)";
+    };
+    if (corners.size() != 3) {
+      return internal("a region between the curves touches " + std::to_string(corners.size()) +
+                      " sites instead of 3" + where());
+    }
+    std::array<uint32_t, 3> key = {corners[0], corners[1], corners[2]};
+    std::sort(key.begin(), key.end());
+    auto it = face_of_sites.find(key);
+    if (it == face_of_sites.end()) return internal("a region's three sites are no base face" + where());
+    const uint32_t t = it->second;
+    if (b.region_seed[t] != kNone) {
+      return internal("base face " + std::to_string(t) + " has two regions" + where());
+    }
+    b.region_seed[t] = seed;
+    for (uint32_t f : faces) b.mesh.region[f] = t;
+  }
+  for (uint32_t t = 0; t < b.region_seed.size(); ++t) {
+    if (b.region_seed[t] == kNone) return internal("base face " + std::to_string(t) + " has no region");
+  }
+  return Status::ok();
+}
+
+// Redraws interior base edge e as the diagonal A -> B of its diamond A, D, B, C mapped onto a
+// square. Returns false (leaving the edge as it was) when the diamond is degenerate or the
+// segment cannot be inserted.
+bool straighten_edge(Builder& b, uint32_t e) {
+  const HalfedgeConnectivity& ba = b.base_adjacency;
+  const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
+  const uint32_t t1 = h / 3, t2 = ht / 3;
+  const uint32_t A = ba.from_vertex(h), B = ba.to_vertex(h);
+  const uint32_t C = ba.to_vertex(HalfedgeConnectivity::next(h));
+  const uint32_t D = ba.to_vertex(HalfedgeConnectivity::next(ht));
+  if (t1 == t2 || C == D) return false;
+  const std::vector<uint32_t> sites = {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
+  FaceSet set{&CutMesh::region, t1, t2};
+  Patch p;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    auto patch = base_domain::make_patch(
+        b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
+        "a base edge's diamond");
+    if (!patch.is_ok()) return false;
+    p = std::move(patch.value());
+    if (base_domain::corner_positions(p, sites).empty()) return false;
+    if (base_domain::split_dividing_edges(b.mesh, p, sites) == 0) break;
+    if (attempt == 1) return false;
+  }
+  const std::vector<Vec2> square = {{0, 0}, {0.5, -0.5}, {1, 0}, {0.5, 0.5}};
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  auto uv = base_domain::map_patch(p, sites, square, map_options, &b.stats.param_fallbacks);
+  if (!uv.is_ok()) return false;
+  b.uv.resize(b.mesh.vertex_count());
+  std::vector<uint8_t> locked(b.mesh.vertex_count(), 0);
+  for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv.value()[i];
+  for (uint32_t l : p.loop) locked[p.vertices[l]] = 1;
+  locked[sites[2]] = 0;
+  const uint32_t faces_before = static_cast<uint32_t>(b.mesh.face_count());
+  base_domain::SegmentOptions so;
+  so.crossable_curve = e;
+  std::vector<uint32_t> path;
+  if (!base_domain::insert_segment(b.mesh, b.uv, sites[0], sites[2], set, so, locked, &path).is_ok()) {
+    return false;
+  }
+  // Drop the old curve, mark the new one, relabel: t1 = (A, B, C) lies left of A -> B.
+  std::vector<uint32_t> faces = p.faces;
+  for (uint32_t f = faces_before; f < b.mesh.face_count(); ++f) faces.push_back(f);
+  for (uint32_t f : faces) {
+    for (uint32_t k = 0; k < 3; ++k) {
+      if (b.mesh.curve[3 * f + k] == e) b.mesh.curve[3 * f + k] = kNone;
+    }
+  }
+  if (!base_domain::mark_path(b.mesh, path, e).is_ok()) return false;
+  const uint32_t first = base_domain::find_halfedge(b.mesh, path[0], path[1]);
+  if (first == kNone) return false;
+  const uint32_t left_seed = first / 3;
+  for (uint32_t f : faces) b.mesh.region[f] = t2;
+  FaceSet in_diamond{&CutMesh::region, t2, kNone};
+  const std::vector<uint32_t> left = base_domain::collect_faces(b.mesh, in_diamond, {left_seed});
+  for (uint32_t f : left) b.mesh.region[f] = t1;
+  b.region_seed[t1] = left_seed;
+  b.region_seed[t2] = kNone;
+  for (uint32_t f : faces) {
+    if (b.mesh.region[f] == t2) {
+      b.region_seed[t2] = f;
+      break;
+    }
+  }
+  return b.region_seed[t2] != kNone;
+}
+
+Status straighten(Builder& b) {
+  for (int pass = 0; pass < b.options.straightening_passes; ++pass) {
+    for (uint32_t e = 0; e < b.base_edge_count(); ++e) {
+      if (b.base_adjacency.is_boundary_edge(e)) continue;
+      if (straighten_edge(b, e)) {
+        ++b.stats.straightened_edges;
+      } else {
+        ++b.stats.straightening_skipped;
+      }
+    }
+  }
+  return Status::ok();
+}
+
+// Maps each base face's region onto its canonical triangle.
+Status parameterize_regions(Builder& b, BaseDomain& domain) {
+  const size_t faces = b.tiling.base_triangles.size();
+  domain.charts.assign(faces, {});
+  const std::vector<Vec2> canonical = {{0, 0}, {1, 0}, {0, 1}};
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  std::vector<std::pair<uint32_t, uint32_t>> vertex_chart;  // cut vertex -> (face, chart vertex)
+  for (uint32_t t = 0; t < faces; ++t) {
+    const Triangle& bt = b.tiling.base_triangles[t];
+    const std::vector<uint32_t> corners = {b.sites[bt[0]], b.sites[bt[1]], b.sites[bt[2]]};
+    FaceSet set{&CutMesh::region, t, kNone};
+    Patch p;
+    for (int attempt = 0;; ++attempt) {
+      auto patch = base_domain::make_patch(
+          b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t]}), "a base face region");
+      if (!patch.is_ok()) {
+        return internal("base face " + std::to_string(t) + ": " + patch.status().message());
+      }
+      p = std::move(patch.value());
+      if (base_domain::corner_positions(p, corners).empty()) {
+        return internal("base face " + std::to_string(t) +
+                        ": region boundary does not pass through its three sites in ccw order");
+      }
+      if (base_domain::split_dividing_edges(b.mesh, p, corners) == 0) break;
+      if (attempt == 2) return internal("base face " + std::to_string(t) + ": dividing edges remain");
+    }
+    auto uv = base_domain::map_patch(p, corners, canonical, map_options, &b.stats.param_fallbacks);
+    if (!uv.is_ok()) return internal("base face " + std::to_string(t) + ": " + uv.status().message());
+    Chart& chart = domain.charts[t];
+    chart.uv = std::move(uv.value());
+    chart.xyz = p.positions;
+    chart.triangles = p.triangles;
+    if (vertex_chart.size() < b.mesh.vertex_count()) {
+      vertex_chart.resize(b.mesh.vertex_count(), {kNone, kNone});
+    }
+    for (uint32_t i = 0; i < p.vertices.size(); ++i) {
+      auto& vc = vertex_chart[p.vertices[i]];
+      if (vc.first == kNone) vc = {t, i};
+    }
+  }
+  domain.vertex_map.assign(b.input.vertex_count(), DomainPoint{0, 0.0, 0.0});
+  for (uint32_t v = 0; v < b.input.vertex_count() && v < vertex_chart.size(); ++v) {
+    const auto [t, i] = vertex_chart[v];
+    if (t == kNone) continue;
+    const Vec2 q = domain.charts[t].uv[i];
+    domain.vertex_map[v] = DomainPoint{t, q.x, q.y};
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options) {
+  if (options.target_base_faces < 0 || options.straightening_passes < 0) {
+    return Status(StatusCode::kInvalidArgument,
+                  "base domain: target_base_faces and straightening_passes must be >= 0");
+  }
+  if (input.triangles.empty()) {
+    return Status(StatusCode::kInvalidMesh, "base domain: the input mesh has no triangles");
+  }
+  for (size_t i = 0; i < input.positions.size(); ++i) {
+    if (!is_finite(input.positions[i])) {
+      return Status(StatusCode::kInvalidMesh,
+                    "base domain: vertex " + std::to_string(i) + " has a non-finite position");
+    }
+  }
+  auto adjacency = HalfedgeConnectivity::build(input.vertex_count(), input.triangles);
+  if (!adjacency.is_ok()) {
+    return Status(StatusCode::kInvalidMesh, "base domain: " + adjacency.status().message());
+  }
+  BaseDomain domain;
+  auto start = std::chrono::steady_clock::now();
+  TilingOptions tiling_options = options.tiling;
+  if (options.target_base_faces > 0) tiling_options.target_base_faces = options.target_base_faces;
+  auto tiling = build_voronoi_tiling(input, adjacency.value(), tiling_options);
+  if (!tiling.is_ok()) return tiling.status();
+  const Tiling& tl = tiling.value();
+  domain.seconds.tiling = seconds_since(start);
+
+  domain.base.triangles = tl.base_triangles;
+  auto base_adjacency = HalfedgeConnectivity::build(tl.sites.size(), tl.base_triangles);
+  if (!base_adjacency.is_ok()) {
+    return internal("base domain: the tiling's base triangles are not a manifold: " +
+                    base_adjacency.status().message());
+  }
+  if (tl.corner_vertex.size() != tl.base_triangles.size() ||
+      tl.face_tile.size() != input.face_count()) {
+    return internal("base domain: tiling arrays have inconsistent sizes");
+  }
+  domain.vertex_tile = vertex_tiles(input, adjacency.value(), tl);
+
+  start = std::chrono::steady_clock::now();
+  Builder b{input, options, tl, base_adjacency.value(), base_domain::make_cut_mesh(input, adjacency.value()),
+            {}, {}, {}, {}, {}};
+  b.mesh.tile = tl.face_tile;
+  b.sites = tl.sites;
+  SEMIWAVE_RETURN_IF_ERROR(move_boundary_sites(b));
+  SEMIWAVE_RETURN_IF_ERROR(find_chain_points(b));
+  SEMIWAVE_RETURN_IF_ERROR(cut_initial_curves(b));
+  domain.seconds.curves = seconds_since(start);
+  domain.site_vertex = b.sites;  // input vertices: moved sites are interior input vertices
+  for (uint32_t s : b.sites) domain.base.positions.push_back(input.positions[s]);
+
+  start = std::chrono::steady_clock::now();
+  SEMIWAVE_RETURN_IF_ERROR(straighten(b));
+  domain.seconds.straightening = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  SEMIWAVE_RETURN_IF_ERROR(parameterize_regions(b, domain));
+  domain.seconds.parameterization = seconds_since(start);
+  b.stats.cut_vertices = b.mesh.vertex_count();
+  domain.stats = b.stats;
+  return domain;
+}
+
+}  // namespace semiwave

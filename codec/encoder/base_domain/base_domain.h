@@ -1,0 +1,70 @@
+// The base domain: a coarse triangulation of the input (one base vertex per Voronoi site) and a
+// continuous, bijective parameterization of the input over it (Eck et al. 1995, as refined by
+// the seed paper). Stages: Voronoi tiling (codec/encoder/tiling), initial base-edge curves
+// (straight segments from each site to the middle of each shared tile-boundary chain, drawn in a
+// circle parameterization of the tile), edge straightening (each interior base edge redrawn as
+// the diagonal of a planar quadrilateral parameterization of its two faces' regions), then each
+// base face's region mapped onto the canonical triangle.
+//
+// Canonical triangle of base face f: corner k = base.triangles[f][k] at c0 = (0,0), c1 = (1,0),
+// c2 = (0,1); a point has barycentric coordinates (1 - u - v, u, v).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/common/domain_point.h"
+#include "codec/common/status.h"
+#include "codec/common/tri_mesh.h"
+#include "codec/common/vec3.h"
+#include "codec/encoder/param/parameterize.h"
+#include "codec/encoder/tiling/voronoi_tiling.h"
+
+namespace semiwave {
+
+// The input surface inside one base face, overlaid (cut) along its three curves.
+struct Chart {
+  std::vector<Vec2> uv;             // planar triangulation exactly covering the canonical triangle
+  std::vector<Vec3> xyz;            // the point of the input surface at each chart vertex
+  std::vector<Triangle> triangles;  // ccw in uv, bijective (no flips)
+};
+
+struct BaseDomain {
+  TriMesh base;                       // sites (positions of input vertices), ccw like the input
+  std::vector<uint32_t> site_vertex;  // input vertex of each base vertex
+  // One per base face. Boundary vertices on a shared base edge have the same xyz on both sides
+  // and matching (mirrored) parameters: both sides space them by the same chord lengths.
+  std::vector<Chart> charts;
+  std::vector<DomainPoint> vertex_map;  // every input vertex: a base face and its (u, v) there
+  std::vector<uint32_t> vertex_tile;    // Voronoi tile of every input vertex (--patches colouring)
+  struct Seconds {
+    double tiling = 0, straightening = 0, parameterization = 0;
+    double curves = 0;  // extension: initial curves (cutting the tiles), not in the three above
+  } seconds;
+  // Extensions: how the build went.
+  struct Stats {
+    size_t cut_vertices = 0;        // vertices of the final overlay (input + curve crossings)
+    size_t moved_sites = 0;         // sites on their tile's boundary moved inside the tile
+    size_t straightened_edges = 0;  // interior base edges redrawn by straightening
+    size_t straightening_skipped = 0;  // interior base edges left as they were (degenerate diamond)
+    size_t param_fallbacks = 0;     // patch maps re-solved (direct solver / mean-value weights)
+                                    // because the first solve flipped a triangle
+  } stats;
+};
+
+struct BaseDomainOptions {
+  int target_base_faces = 0;  // 0: tiling.target_base_faces (itself 0 = automatic)
+  param::Weights weights = param::Weights::kShapePreserving;  // for every patch map
+  int straightening_passes = 1;  // 0 keeps the initial curves
+  TilingOptions tiling;
+};
+
+// Builds the base domain of `input`.
+// Preconditions: none beyond a readable mesh; the input is validated here.
+// Errors: kInvalidMesh when the input is not an oriented 2-manifold (HalfedgeConnectivity::build's
+// message), is empty, or is too small to tile (the tiling's message); kInvalidArgument for
+// negative options; kInternal when a stage breaks an invariant it should guarantee (names it).
+// Input vertices used by no face are mapped to face 0, (0, 0).
+Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options = {});
+
+}  // namespace semiwave

@@ -1,0 +1,200 @@
+#include "codec/encoder/base_domain/patch.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+
+#include "codec/common/halfedge.h"
+
+namespace semiwave::base_domain {
+
+std::vector<uint32_t> collect_faces(const CutMesh& mesh, const FaceSet& set,
+                                    const std::vector<uint32_t>& seeds, uint32_t crossable) {
+  std::vector<uint32_t> faces;
+  std::vector<uint32_t> stack;
+  std::unordered_map<uint32_t, bool> seen;
+  for (uint32_t s : seeds) {
+    if (s == kNone || !set.contains(mesh, s) || seen.count(s)) continue;
+    seen[s] = true;
+    stack.push_back(s);
+  }
+  while (!stack.empty()) {
+    const uint32_t f = stack.back();
+    stack.pop_back();
+    faces.push_back(f);
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t h = 3 * f + k;
+      const uint32_t t = mesh.twin[h];
+      if (t == kNone) continue;
+      if (mesh.curve[h] != kNone && mesh.curve[h] != crossable) continue;
+      const uint32_t g = t / 3;
+      if (!set.contains(mesh, g) || seen.count(g)) continue;
+      seen[g] = true;
+      stack.push_back(g);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const char* what) {
+  Patch patch;
+  patch.faces = std::move(faces);
+  std::unordered_map<uint32_t, uint32_t> local;
+  local.reserve(patch.faces.size());
+  patch.triangles.reserve(patch.faces.size());
+  for (uint32_t f : patch.faces) {
+    Triangle t;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.triangles[f][k];
+      auto [it, inserted] = local.emplace(v, static_cast<uint32_t>(patch.vertices.size()));
+      if (inserted) {
+        patch.vertices.push_back(v);
+        patch.positions.push_back(mesh.positions[v]);
+      }
+      t[k] = it->second;
+    }
+    patch.triangles.push_back(t);
+  }
+  auto adjacency = HalfedgeConnectivity::build(patch.vertices.size(), patch.triangles);
+  if (!adjacency.is_ok()) {
+    return Status(StatusCode::kInternal,
+                  std::string(what) + " is not a manifold: " + adjacency.status().message());
+  }
+  auto loops = adjacency.value().boundary_loops();
+  const long euler = static_cast<long>(patch.vertices.size()) -
+                     static_cast<long>(adjacency.value().edge_count()) +
+                     static_cast<long>(patch.faces.size());
+  if (loops.size() != 1 || euler != 1) {
+    return Status(StatusCode::kInternal, std::string(what) + " is not a disc (" +
+                                             std::to_string(loops.size()) +
+                                             " boundary loops, Euler characteristic " +
+                                             std::to_string(euler) + ")");
+  }
+  patch.loop = std::move(loops[0]);
+  return patch;
+}
+
+std::vector<size_t> corner_positions(const Patch& patch, const std::vector<uint32_t>& corners) {
+  std::vector<size_t> at(corners.size(), SIZE_MAX);
+  for (size_t i = 0; i < patch.loop.size(); ++i) {
+    const uint32_t v = patch.vertices[patch.loop[i]];
+    for (size_t c = 0; c < corners.size(); ++c) {
+      if (corners[c] != v) continue;
+      if (at[c] != SIZE_MAX) return {};
+      at[c] = i;
+    }
+  }
+  for (size_t p : at) {
+    if (p == SIZE_MAX) return {};
+  }
+  // Cyclic order: offsets from corner 0 strictly increasing.
+  const size_t n = patch.loop.size();
+  size_t last = 0;
+  for (size_t c = 1; c < corners.size(); ++c) {
+    const size_t offset = (at[c] + n - at[0]) % n;
+    if (offset <= last) return {};
+    last = offset;
+  }
+  return at;
+}
+
+size_t split_dividing_edges(CutMesh& mesh, const Patch& patch,
+                            const std::vector<uint32_t>& corner_vertices) {
+  const size_t n = patch.loop.size();
+  std::unordered_map<uint32_t, uint32_t> side_mask;  // cut vertex -> bit per polygon side
+  std::vector<size_t> at = corner_positions(patch, corner_vertices);
+  if (at.empty()) return 0;
+  const size_t sides = corner_vertices.size();
+  for (size_t s = 0; s < sides; ++s) {
+    const size_t begin = at[s], end = at[(s + 1) % sides];
+    for (size_t i = begin;; i = (i + 1) % n) {
+      side_mask[patch.vertices[patch.loop[i]]] |= 1u << s;
+      if (i == end) break;
+    }
+  }
+  std::unordered_map<uint32_t, bool> in_patch;
+  for (uint32_t f : patch.faces) in_patch[f] = true;
+  std::vector<uint32_t> to_split;
+  for (uint32_t f : patch.faces) {
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t h = 3 * f + k, t = mesh.twin[h];
+      if (t == kNone || t < h || !in_patch.count(t / 3)) continue;
+      auto a = side_mask.find(mesh.from(h)), b = side_mask.find(mesh.to(h));
+      if (a == side_mask.end() || b == side_mask.end()) continue;
+      if ((a->second & b->second) != 0) to_split.push_back(h);
+    }
+  }
+  // Each split only touches the two faces of its edge, which no other listed edge shares
+  // halfedges with except through those faces: re-find each edge by its end vertices.
+  std::vector<std::pair<uint32_t, uint32_t>> ends;
+  for (uint32_t h : to_split) ends.emplace_back(mesh.from(h), mesh.to(h));
+  size_t splits = 0;
+  for (auto [a, b] : ends) {
+    const uint32_t h = find_halfedge(mesh, a, b);
+    if (h == kNone) continue;
+    split_edge(mesh, h, 0.5);
+    ++splits;
+  }
+  return splits;
+}
+
+namespace {
+
+size_t count_bad_triangles(const Patch& patch, const std::vector<Vec2>& uv) {
+  size_t bad = 0;
+  for (const Triangle& t : patch.triangles) {
+    const double area = cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]);
+    if (!(area > 0)) ++bad;
+  }
+  return bad;
+}
+
+}  // namespace
+
+Result<std::vector<Vec2>> map_patch(const Patch& patch, const std::vector<uint32_t>& corners,
+                                    const std::vector<Vec2>& polygon,
+                                    const PatchMapOptions& options, size_t* fallbacks) {
+  param::FixedBoundary fixed;
+  if (polygon.empty()) {
+    fixed = param::map_boundary_to_circle(patch.positions, patch.loop);
+  } else {
+    std::vector<size_t> at = corner_positions(patch, corners);
+    if (at.empty()) {
+      return Status(StatusCode::kInternal, "patch corners missing or out of order on its boundary");
+    }
+    // Rotate the loop so that corner 0 comes first (map_boundary_to_polygon wants increasing
+    // corner indices).
+    const size_t n = patch.loop.size();
+    std::vector<uint32_t> loop(n);
+    for (size_t i = 0; i < n; ++i) loop[i] = patch.loop[(i + at[0]) % n];
+    std::vector<size_t> corner_index(at.size());
+    for (size_t c = 0; c < at.size(); ++c) corner_index[c] = (at[c] + n - at[0]) % n;
+    fixed = param::map_boundary_to_polygon(patch.positions, loop, corner_index, polygon);
+  }
+  struct Attempt {
+    param::Weights weights;
+    param::Solver solver;
+  };
+  const Attempt attempts[] = {{options.weights, param::Solver::kBiCgStab},
+                              {options.weights, param::Solver::kDirect},
+                              {param::Weights::kMeanValue, param::Solver::kDirect}};
+  Status last_error(StatusCode::kInternal, "patch map flips triangles with every weight tried");
+  for (size_t i = 0; i < 3; ++i) {
+    if (i == 2 && options.weights == param::Weights::kMeanValue) break;
+    param::ParamOptions po;
+    po.weights = attempts[i].weights;
+    po.solver = attempts[i].solver;
+    auto result = param::parameterize(patch.positions, patch.triangles, fixed, po);
+    if (!result.is_ok()) {
+      last_error = result.status();
+      if (result.status().code() == StatusCode::kInvalidMesh) break;
+    } else if (count_bad_triangles(patch, result.value().uv) == 0) {
+      if (i > 0 && fallbacks != nullptr) ++*fallbacks;
+      return std::move(result.value().uv);
+    }
+  }
+  return last_error;
+}
+
+}  // namespace semiwave::base_domain

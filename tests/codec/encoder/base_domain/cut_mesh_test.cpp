@@ -1,0 +1,148 @@
+// The overlay machinery on procedural meshes: edge splits keep a valid, consistently twinned
+// mesh on the same surface, and straight segments become chains of edges along the line.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "codec/common/halfedge.h"
+#include "codec/encoder/base_domain/cut_mesh.h"
+#include "codec/encoder/base_domain/segment_insertion.h"
+#include "tests/support/procedural_meshes.h"
+
+namespace semiwave::base_domain {
+namespace {
+
+CutMesh planar_cut_mesh(int n, double jitter, std::vector<Vec2>* uv) {
+  const TriMesh grid = test::planar_grid(n, n, jitter, 7);
+  auto adjacency = HalfedgeConnectivity::build(grid.vertex_count(), grid.triangles);
+  REQUIRE(adjacency.is_ok());
+  CutMesh mesh = make_cut_mesh(grid, adjacency.value());
+  mesh.tile.assign(mesh.face_count(), 0);
+  uv->clear();
+  for (const Vec3& p : grid.positions) uv->push_back({p.x, p.y});
+  return mesh;
+}
+
+// Twins agree with a fresh HalfedgeConnectivity, faces are ccw with positive area.
+void require_consistent(const CutMesh& mesh) {
+  auto fresh = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+  REQUIRE(fresh.is_ok());
+  for (uint32_t h = 0; h < 3 * mesh.face_count(); ++h) {
+    const uint32_t t = fresh.value().twin(h);
+    REQUIRE(mesh.twin[h] == (t == HalfedgeConnectivity::kInvalid ? kNone : t));
+  }
+  double area = 0;
+  for (const Triangle& t : mesh.triangles) {
+    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                         mesh.positions[t[2]] - mesh.positions[t[0]]);
+    REQUIRE(n.z > 0);
+    area += 0.5 * n.z;
+  }
+  REQUIRE(area == Approx(1.0).epsilon(1e-12));
+}
+
+// The vertex nearest to (x, y).
+uint32_t vertex_at(const std::vector<Vec2>& uv, double x, double y) {
+  uint32_t best = 0;
+  for (uint32_t v = 1; v < uv.size(); ++v) {
+    if (norm(uv[v] - Vec2{x, y}) < norm(uv[best] - Vec2{x, y})) best = v;
+  }
+  return best;
+}
+
+TEST_CASE("split_edge keeps twins, labels and area", "[base_domain][cut_mesh]") {
+  std::vector<Vec2> uv;
+  CutMesh mesh = planar_cut_mesh(4, 0.0, &uv);
+  mesh.curve[0] = 7;
+  mesh.curve[mesh.twin[0] == kNone ? 0 : mesh.twin[0]] = 7;
+  const uint32_t m = split_edge(mesh, 0, 0.25, &uv);
+  REQUIRE(m == uv.size() - 1);
+  require_consistent(mesh);
+  // The two halves of the marked edge stay marked.
+  size_t marked = 0;
+  for (uint32_t c : mesh.curve) marked += c == 7;
+  REQUIRE(marked >= 2);
+  // Split a boundary edge too.
+  uint32_t boundary = kNone;
+  for (uint32_t h = 0; h < mesh.twin.size(); ++h) {
+    if (mesh.twin[h] == kNone) boundary = h;
+  }
+  REQUIRE(boundary != kNone);
+  split_edge(mesh, boundary, 0.5, &uv);
+  require_consistent(mesh);
+  for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    REQUIRE(mesh.positions[v].x == Approx(uv[v].x).margin(1e-15));
+    REQUIRE(mesh.positions[v].y == Approx(uv[v].y).margin(1e-15));
+    REQUIRE(!outgoing_halfedges(mesh, v).empty());
+    for (uint32_t h : outgoing_halfedges(mesh, v)) REQUIRE(mesh.from(h) == v);
+  }
+}
+
+TEST_CASE("segments become edge chains along the line, fanning out without crossing",
+          "[base_domain][segment]") {
+  std::vector<Vec2> uv;
+  CutMesh mesh = planar_cut_mesh(12, 0.3, &uv);
+  const uint32_t centre = vertex_at(uv, 0.5, 0.5);
+  FaceSet all{&CutMesh::tile, 0, kNone};
+  std::vector<uint8_t> locked(mesh.vertex_count(), 0);
+  const std::vector<std::pair<double, double>> targets = {
+      {1, 0}, {1, 1}, {0, 1}, {0, 0}, {0.5, 1}, {1, 0.5}, {0, 0.25}, {0.25, 0}};
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const uint32_t target = vertex_at(uv, targets[k].first, targets[k].second);
+    std::vector<uint32_t> path;
+    SegmentOptions options;
+    Status s = insert_segment(mesh, uv, centre, target, all, options, locked, &path);
+    REQUIRE(s.is_ok());
+    REQUIRE(path.front() == centre);
+    REQUIRE(path.back() == target);
+    REQUIRE(mark_path(mesh, path, static_cast<uint32_t>(k)).is_ok());
+    const Vec2 a = uv[centre], d = uv[target] - a;
+    for (uint32_t v : path) {
+      const double off = std::abs(cross(d, uv[v] - a)) / norm(d);
+      REQUIRE(off < 0.02 * 0.2);  // snapping moves crossings by at most 2% of an edge
+    }
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      const uint32_t h = find_halfedge(mesh, path[i], path[i + 1]);
+      REQUIRE(h != kNone);
+      REQUIRE(mesh.curve[h] == k);
+    }
+  }
+  require_consistent(mesh);
+  // Each curve ends at the centre: no vertex other than the centre lies on two curves.
+  std::vector<uint32_t> curve_of(mesh.vertex_count(), kNone);
+  for (uint32_t h = 0; h < mesh.curve.size(); ++h) {
+    if (mesh.curve[h] == kNone) continue;
+    for (uint32_t v : {mesh.from(h), mesh.to(h)}) {
+      if (v == centre) continue;
+      REQUIRE((curve_of[v] == kNone || curve_of[v] == mesh.curve[h]));
+      curve_of[v] = mesh.curve[h];
+    }
+  }
+}
+
+TEST_CASE("a segment may not cross a curve it does not replace", "[base_domain][segment]") {
+  std::vector<Vec2> uv;
+  CutMesh mesh = planar_cut_mesh(8, 0.0, &uv);
+  FaceSet all{&CutMesh::tile, 0, kNone};
+  std::vector<uint8_t> locked(mesh.vertex_count(), 0);
+  std::vector<uint32_t> path;
+  SegmentOptions options;
+  REQUIRE(insert_segment(mesh, uv, vertex_at(uv, 0, 0.5), vertex_at(uv, 1, 0.5), all, options,
+                         locked, &path).is_ok());
+  REQUIRE(mark_path(mesh, path, 1).is_ok());
+  const uint32_t a = vertex_at(uv, 0.25, 0), b = vertex_at(uv, 0.75, 1);
+  Status blocked = insert_segment(mesh, uv, a, b, all, options, locked, &path);
+  REQUIRE(!blocked.is_ok());
+  REQUIRE(blocked.message().find("cross curve 1") != std::string::npos);
+  require_consistent(mesh);
+  // As when straightening: the curve being replaced is crossable and its vertices are free.
+  options.crossable_curve = 1;
+  locked.assign(mesh.vertex_count(), 0);
+  Status crossed = insert_segment(mesh, uv, a, b, all, options, locked, &path);
+  INFO(crossed.message());
+  REQUIRE(crossed.is_ok());
+  require_consistent(mesh);
+}
+
+}  // namespace
+}  // namespace semiwave::base_domain
