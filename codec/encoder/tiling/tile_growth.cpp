@@ -163,10 +163,12 @@ MeshGraph build_mesh_graph(const TriMesh& mesh, const HalfedgeConnectivity& he) 
 VertexDistances::VertexDistances(const MeshGraph& graph)
     : graph_(&graph), distance_(graph.vertex_count(), kInfinity) {}
 
-void VertexDistances::add_source(uint32_t source) {
+void VertexDistances::add_sources(const std::vector<uint32_t>& sources) {
   MinQueue queue;
-  distance_[source] = 0.0;
-  queue.push({0.0, source});
+  for (uint32_t source : sources) {
+    distance_[source] = 0.0;
+    queue.push({0.0, source});
+  }
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
     queue.pop();

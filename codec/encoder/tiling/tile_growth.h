@@ -60,7 +60,8 @@ MeshGraph build_mesh_graph(const TriMesh& mesh, const HalfedgeConnectivity& adja
 class VertexDistances {
  public:
   explicit VertexDistances(const MeshGraph& graph);
-  void add_source(uint32_t v);
+  void add_source(uint32_t v) { add_sources({v}); }
+  void add_sources(const std::vector<uint32_t>& sources);  // one multi-source pass
   double operator[](uint32_t v) const { return distance_[v]; }
 
  private:

@@ -17,6 +17,8 @@ constexpr uint32_t kMinComponentFaces = 8;  // below this a component cannot hol
 constexpr int kMaxRepairRounds = 200;
 constexpr uint32_t kMaxComponentRounds = 25;    // rounds with violations before a fresh start
 constexpr uint32_t kMaxComponentRestarts = 12;
+constexpr int kPruneAttempts = 12;
+constexpr double kSmallTile = 0.2;  // tiles below this fraction of the mean tile area are slivers
 constexpr int kMaxCrowdingPasses = 8;
 constexpr int kAutomaticMaxBaseFaces = 250;   // the seed paper's bunny has 252
 constexpr int kAutomaticFacesPerBaseFace = 40;  // ~80 input faces per tile
@@ -135,7 +137,7 @@ void place_initial_sites(const MeshGraph& graph, int target, uint32_t seed, uint
   }
 
   VertexDistances distances(graph);
-  for (uint32_t s : set->sites) distances.add_source(s);
+  distances.add_sources(set->sites);
   std::vector<std::vector<uint32_t>> component_vertices(graph.component_count);
   for (uint32_t v = 0; v < graph.vertex_count(); ++v) {
     if (graph.vertex_used[v]) component_vertices[graph.vertex_component[v]].push_back(v);
@@ -240,6 +242,174 @@ void relax_sites(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
   }
 }
 
+// Grows tiles and adds sites (or starts a component afresh) until every condition holds.
+Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, SiteSet set) {
+  const size_t vertex_count = graph.vertex_count();
+  FaceTiles tiles;
+  std::vector<uint32_t> restarts(graph.component_count, 0);
+  std::vector<uint32_t> rounds_in_violation(graph.component_count, 0);
+  std::string last_problem = "no tiling attempted";
+  for (int round = 0; round < kMaxRepairRounds; ++round) {
+    Status grown = grow_tiles(graph, set.sites, &tiles);
+    if (!grown.is_ok()) return Status(StatusCode::kInternal, "tiling: " + grown.message());
+    for (int pass = 0; pass < kMaxCrowdingPasses; ++pass) {
+      if (resolve_crowded_vertices(graph, &tiles) == 0) break;
+    }
+    TilingAnalysis analysis = analyze_tiling(graph, set.sites, tiles.tile);
+    if (analysis.violations.empty()) {
+      Tiling result;
+      result.sites = set.sites;
+      result.face_tile = std::move(tiles.tile);
+      result.base_triangles = std::move(analysis.base_triangles);
+      result.corner_vertex = std::move(analysis.corner_vertex);
+      return result;
+    }
+    last_problem = analysis.violations.front().message;
+    // One new site per violation, at the candidate farthest from the sites; vertices near a
+    // site added this round are skipped so one problem does not get several sites.
+    VertexDistances distances(graph);
+    distances.add_sources(set.sites);
+    std::vector<uint8_t> blocked(vertex_count, 0);
+    std::vector<uint8_t> stuck(graph.component_count, 0), troubled(graph.component_count, 0);
+    for (const Violation& violation : analysis.violations) {
+      const uint32_t component = graph.vertex_component[violation.candidates.empty()
+                                                             ? set.sites.front()
+                                                             : violation.candidates.front()];
+      troubled[component] = 1;
+      uint32_t best = kNone;
+      // The violation's own vertices first, then a wider area, then (crowded spots of coarse
+      // meshes) next to other sites.
+      for (int attempt = 0; attempt < 6 && best == kNone; ++attempt) {
+        const bool crowded = attempt >= 3;
+        for (uint32_t v : grow_by_rings(graph, violation.candidates, 2 * (attempt % 3))) {
+          if (blocked[v] || (violation.on_boundary && !graph.boundary_vertex[v])) continue;
+          if (best != kNone && distances[v] <= distances[best]) continue;
+          if (eligible(graph, set, v, graph.boundary_vertex[v] != 0, crowded)) best = v;
+        }
+      }
+      if (best == kNone) {
+        stuck[component] = 1;
+        continue;
+      }
+      set.add(best);
+      distances.add_source(best);
+      for (uint32_t w : grow_by_rings(graph, {best}, 2)) blocked[w] = 1;
+    }
+    // A component that cannot be repaired, or takes too long, starts again from other sites.
+    for (uint32_t c = 0; c < graph.component_count; ++c) {
+      rounds_in_violation[c] = troubled[c] ? rounds_in_violation[c] + 1 : 0;
+      if (!stuck[c] && rounds_in_violation[c] <= kMaxComponentRounds) continue;
+      if (++restarts[c] > kMaxComponentRestarts) {
+        return Status(StatusCode::kLimitExceeded,
+                      "cannot tile component " + std::to_string(c) + " (" +
+                          std::to_string(graph.component_faces[c]) + " faces) after " +
+                          std::to_string(kMaxComponentRestarts) +
+                          " fresh starts; last problem: " + last_problem);
+      }
+      SiteSet kept;
+      kept.site_of.assign(vertex_count, kNone);
+      for (uint32_t s : set.sites) {
+        if (graph.vertex_component[s] != c) kept.add(s);
+      }
+      place_initial_sites(graph, target, seed + 7919 * restarts[c], c, &kept);
+      set = std::move(kept);
+      rounds_in_violation[c] = 0;
+    }
+  }
+  return Status(StatusCode::kLimitExceeded, "cannot tile the mesh within " +
+                                                std::to_string(kMaxRepairRounds) +
+                                                " repair rounds; last problem: " + last_problem);
+}
+
+// Area of every tile.
+std::vector<double> tile_areas(const MeshGraph& graph, const Tiling& tiling) {
+  std::vector<double> area(tiling.sites.size(), 0.0);
+  for (uint32_t f = 0; f < graph.face_count(); ++f) area[tiling.face_tile[f]] += graph.face_area[f];
+  return area;
+}
+
+// Smallest tile area relative to the mean tile area of its component.
+double smallest_relative_area(const MeshGraph& graph, const Tiling& tiling) {
+  const std::vector<double> area = tile_areas(graph, tiling);
+  std::vector<uint32_t> count(graph.component_count, 0);
+  for (uint32_t s : tiling.sites) ++count[graph.vertex_component[s]];
+  double smallest = std::numeric_limits<double>::infinity();
+  for (uint32_t t = 0; t < tiling.sites.size(); ++t) {
+    const uint32_t c = graph.vertex_component[tiling.sites[t]];
+    smallest = std::min(smallest, area[t] * count[c] / graph.component_area[c]);
+  }
+  return smallest;
+}
+
+// Repair rounds can leave slivers (a site added to cut a thin handle or a short second chain).
+// Drops the site of the smallest tiles one at a time and repairs again; keeps the result when it
+// is valid and has fewer sites, or as many and a larger smallest tile.
+void prune_small_tiles(const MeshGraph& graph, int target, uint32_t seed, Tiling* tiling) {
+  std::vector<uint8_t> tried(graph.vertex_count(), 0);
+  for (int attempt = 0; attempt < kPruneAttempts; ++attempt) {
+    const std::vector<double> area = tile_areas(graph, *tiling);
+    std::vector<uint32_t> count(graph.component_count, 0);
+    for (uint32_t s : tiling->sites) ++count[graph.vertex_component[s]];
+    uint32_t victim = kNone;
+    double victim_area = kSmallTile;
+    for (uint32_t t = 0; t < tiling->sites.size(); ++t) {
+      const uint32_t c = graph.vertex_component[tiling->sites[t]];
+      const double relative = area[t] * count[c] / graph.component_area[c];
+      if (!tried[tiling->sites[t]] && relative < victim_area) {
+        victim_area = relative;
+        victim = t;
+      }
+    }
+    if (victim == kNone) return;
+    tried[tiling->sites[victim]] = 1;
+    SiteSet fewer;
+    fewer.site_of.assign(graph.vertex_count(), kNone);
+    for (uint32_t t = 0; t < tiling->sites.size(); ++t) {
+      if (t != victim) fewer.add(tiling->sites[t]);
+    }
+    Result<Tiling> again = repair_tiling(graph, target, seed, std::move(fewer));
+    if (!again.is_ok()) continue;
+    const bool fewer_sites = again.value().sites.size() < tiling->sites.size();
+    const bool same_but_larger = again.value().sites.size() == tiling->sites.size() &&
+                                 smallest_relative_area(graph, again.value()) >
+                                     smallest_relative_area(graph, *tiling);
+    if (fewer_sites || same_but_larger) *tiling = std::move(again).value();
+  }
+}
+
+// A tile away from the input boundary should have its site inside (its base edges meet there);
+// the tiles themselves do not depend on where their sites sit, so a site on its tile's boundary
+// moves to the tile's interior vertex nearest to it, when the tile has one.
+void move_sites_inside(const MeshGraph& graph, Tiling* tiling) {
+  const size_t nt = tiling->sites.size();
+  std::vector<uint8_t> touches_boundary(nt, 0);
+  const HalfedgeConnectivity& he = *graph.adjacency;
+  for (uint32_t h = 0; h < he.halfedge_count(); ++h) {
+    if (he.is_boundary_halfedge(h)) touches_boundary[tiling->face_tile[h / 3]] = 1;
+  }
+  auto inside = [&](uint32_t v, uint32_t t) {
+    for (uint32_t i = 0; i < graph.fan_size(v); ++i) {
+      if (tiling->face_tile[graph.fan_face(v, i)] != t) return false;
+    }
+    return graph.vertex_used[v] && !graph.boundary_vertex[v];
+  };
+  std::vector<uint32_t> best(nt, kNone);
+  std::vector<double> best_distance(nt, std::numeric_limits<double>::infinity());
+  for (uint32_t v = 0; v < graph.vertex_count(); ++v) {
+    if (!graph.vertex_used[v]) continue;
+    const uint32_t t = tiling->face_tile[graph.fan_face(v, 0)];
+    if (touches_boundary[t] || !inside(v, t)) continue;
+    const double d = distance(graph.mesh->positions[v], graph.mesh->positions[tiling->sites[t]]);
+    if (d < best_distance[t]) {
+      best_distance[t] = d;
+      best[t] = v;
+    }
+  }
+  for (uint32_t t = 0; t < nt; ++t) {
+    if (!touches_boundary[t] && best[t] != kNone && !inside(tiling->sites[t], t)) tiling->sites[t] = best[t];
+  }
+}
+
 }  // namespace
 
 Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
@@ -279,79 +449,12 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
     relax_sites(graph, tiles.tile, &set);
   }
 
-  std::vector<uint32_t> restarts(graph.component_count, 0);
-  std::vector<uint32_t> rounds_in_violation(graph.component_count, 0);
-  std::string last_problem = "no tiling attempted";
-  for (int round = 0; round < kMaxRepairRounds; ++round) {
-    Status grown = grow_tiles(graph, set.sites, &tiles);
-    if (!grown.is_ok()) return Status(StatusCode::kInternal, "tiling: " + grown.message());
-    for (int pass = 0; pass < kMaxCrowdingPasses; ++pass) {
-      if (resolve_crowded_vertices(graph, &tiles) == 0) break;
-    }
-    TilingAnalysis analysis = analyze_tiling(graph, set.sites, tiles.tile);
-    if (analysis.violations.empty()) {
-      Tiling result;
-      result.sites = set.sites;
-      result.face_tile = std::move(tiles.tile);
-      result.base_triangles = std::move(analysis.base_triangles);
-      result.corner_vertex = std::move(analysis.corner_vertex);
-      return result;
-    }
-    last_problem = analysis.violations.front().message;
-    // One new site per violation, at the candidate farthest from the sites; vertices near a
-    // site added this round are skipped so one problem does not get several sites.
-    VertexDistances distances(graph);
-    for (uint32_t s : set.sites) distances.add_source(s);
-    std::vector<uint8_t> blocked(mesh.vertex_count(), 0);
-    std::vector<uint8_t> stuck(graph.component_count, 0), troubled(graph.component_count, 0);
-    for (const Violation& violation : analysis.violations) {
-      const uint32_t component = graph.vertex_component[violation.candidates.empty()
-                                                             ? set.sites.front()
-                                                             : violation.candidates.front()];
-      troubled[component] = 1;
-      uint32_t best = kNone;
-      // The violation's own vertices first, then a wider area, then (crowded spots of coarse
-      // meshes) next to other sites.
-      for (int attempt = 0; attempt < 6 && best == kNone; ++attempt) {
-        const bool crowded = attempt >= 3;
-        for (uint32_t v : grow_by_rings(graph, violation.candidates, 2 * (attempt % 3))) {
-          if (blocked[v] || (violation.on_boundary && !graph.boundary_vertex[v])) continue;
-          if (best != kNone && distances[v] <= distances[best]) continue;
-          if (eligible(graph, set, v, graph.boundary_vertex[v] != 0, crowded)) best = v;
-        }
-      }
-      if (best == kNone) {
-        stuck[component] = 1;
-        continue;
-      }
-      set.add(best);
-      distances.add_source(best);
-      for (uint32_t w : grow_by_rings(graph, {best}, 2)) blocked[w] = 1;
-    }
-    // A component that cannot be repaired, or takes too long, starts again from other sites.
-    for (uint32_t c = 0; c < graph.component_count; ++c) {
-      rounds_in_violation[c] = troubled[c] ? rounds_in_violation[c] + 1 : 0;
-      if (!stuck[c] && rounds_in_violation[c] <= kMaxComponentRounds) continue;
-      if (++restarts[c] > kMaxComponentRestarts) {
-        return Status(StatusCode::kLimitExceeded,
-                      "cannot tile component " + std::to_string(c) + " (" +
-                          std::to_string(graph.component_faces[c]) + " faces) after " +
-                          std::to_string(kMaxComponentRestarts) +
-                          " fresh starts; last problem: " + last_problem);
-      }
-      SiteSet kept;
-      kept.site_of.assign(mesh.vertex_count(), kNone);
-      for (uint32_t s : set.sites) {
-        if (graph.vertex_component[s] != c) kept.add(s);
-      }
-      place_initial_sites(graph, target, options.seed + 7919 * restarts[c], c, &kept);
-      set = std::move(kept);
-      rounds_in_violation[c] = 0;
-    }
-  }
-  return Status(StatusCode::kLimitExceeded, "cannot tile the mesh within " +
-                                                std::to_string(kMaxRepairRounds) +
-                                                " repair rounds; last problem: " + last_problem);
+  Result<Tiling> tiling = repair_tiling(graph, target, options.seed, set);
+  if (!tiling.is_ok()) return tiling;
+  Tiling result = std::move(tiling).value();
+  prune_small_tiles(graph, target, options.seed, &result);
+  move_sites_inside(graph, &result);
+  return result;
 }
 
 }  // namespace semiwave

@@ -5,7 +5,14 @@
 // tile boundaries are chains of input edges and tile corners (Voronoi vertices) are input
 // vertices. Sites are placed by geodesic farthest-point sampling, relaxed toward the centres of
 // their tiles, then more sites are added (and degenerate corners resolved locally) until every
-// condition below holds and the dual is a valid triangulation with the input's topology.
+// condition below holds and the dual is a valid triangulation with the input's topology; a
+// component that cannot be repaired starts again from other sites. Sliver tiles the repair left
+// lose their site when the conditions still hold without it.
+//
+// Beyond the conditions, the builder guarantees: a tile with no input boundary edge has its site
+// at an interior vertex of the tile (all the vertex's faces in the tile) whenever the tile has
+// such a vertex (only slivers of a few faces on very coarse meshes have none); the result is a
+// deterministic function of the mesh and the options.
 //
 // Conditions on the final tiling (what check_eck_conditions verifies, in this order):
 //  (0) every face has a tile; tile t's site sites[t] is a vertex of at least one face of tile t;

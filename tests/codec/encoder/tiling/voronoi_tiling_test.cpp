@@ -47,6 +47,22 @@ void require_valid_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjac
   for (uint32_t t = 0; t < tiling.sites.size(); ++t) {
     CHECK(static_cast<bool>(on_boundary[t]) == adjacency.is_boundary_vertex(tiling.sites[t]));
   }
+  // A tile away from the boundary has its site inside whenever it has an interior vertex.
+  auto inside = [&](uint32_t v, uint32_t t) {
+    const std::vector<uint32_t> fan = adjacency.outgoing_halfedges(v);
+    return !fan.empty() && !adjacency.is_boundary_vertex(v) &&
+           std::all_of(fan.begin(), fan.end(), [&](uint32_t h) { return tiling.face_tile[h / 3] == t; });
+  };
+  std::vector<uint8_t> has_inner_vertex(tiling.sites.size(), 0);
+  for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    const uint32_t h = adjacency.outgoing(v);
+    if (h != HalfedgeConnectivity::kInvalid && inside(v, tiling.face_tile[h / 3])) {
+      has_inner_vertex[tiling.face_tile[h / 3]] = 1;
+    }
+  }
+  for (uint32_t t = 0; t < tiling.sites.size(); ++t) {
+    if (!on_boundary[t] && has_inner_vertex[t]) CHECK(inside(tiling.sites[t], t));
+  }
 }
 
 void summary(const test::TiledMesh& m) {
