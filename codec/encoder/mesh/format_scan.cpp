@@ -1,8 +1,9 @@
 // Structure scans of OFF, OBJ and STL files (PLY is in ply_scan.cpp).
+#include "codec/encoder/mesh/format_scan.h"
+
 #include <cmath>
 #include <string>
 
-#include "codec/encoder/mesh/format_scan.h"
 #include "codec/encoder/mesh/scan_util.h"
 
 namespace semiwave::mesh_internal {
@@ -37,8 +38,8 @@ Status check_index(int64_t index, size_t vertex_count, size_t face, size_t line,
                    const std::string& path) {
   if (index < 0 || static_cast<uint64_t>(index) >= vertex_count) {
     return malformed(path, "face " + std::to_string(face) + " (" + line_at(line) +
-                               ") refers to vertex " + std::to_string(index) + ", but the file has " +
-                               std::to_string(vertex_count) + " vertices");
+                               ") refers to vertex " + std::to_string(index) +
+                               ", but the file has " + std::to_string(vertex_count) + " vertices");
   }
   return Status::ok();
 }
@@ -124,8 +125,10 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
   int64_t nv = 0, nf = 0;
   if (tokens.size() < 2 || !parse_int(tokens[0], &nv) || !parse_int(tokens[1], &nf) || nv < 0 ||
       nf < 0) {
-    return malformed(path, line_at(cursor.line_number()) + ": expected the vertex, face and edge "
-                                                           "counts, found " + quoted(line));
+    return malformed(path, line_at(cursor.line_number()) +
+                               ": expected the vertex, face and edge "
+                               "counts, found " +
+                               quoted(line));
   }
   FileScan scan;
   scan.vertex_count_known = scan.polygon_count_known = true;
@@ -160,22 +163,19 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
                                  " does not start with a corner count: " + quoted(line));
     }
     if (n < 3) {
-      return malformed(path, "face " + std::to_string(f) + " (" +
-                                 line_at(cursor.line_number()) + ") has " + std::to_string(n) +
-                                 " corners (at least 3 needed)");
+      return malformed(path, "face " + std::to_string(f) + " (" + line_at(cursor.line_number()) +
+                                 ") has " + std::to_string(n) + " corners (at least 3 needed)");
     }
     if (tokens.size() < static_cast<size_t>(n) + 1) {
-      return malformed(path, "face " + std::to_string(f) + " (" +
-                                 line_at(cursor.line_number()) + ") lists " +
-                                 std::to_string(tokens.size() - 1) + " of its " +
+      return malformed(path, "face " + std::to_string(f) + " (" + line_at(cursor.line_number()) +
+                                 ") lists " + std::to_string(tokens.size() - 1) + " of its " +
                                  std::to_string(n) + " vertex indices");
     }
     for (size_t k = 1; k <= static_cast<size_t>(n); ++k) {
       int64_t index = 0;
       if (!parse_int(tokens[k], &index)) {
-        return malformed(path, "face " + std::to_string(f) + " (" +
-                                   line_at(cursor.line_number()) + "): " + quoted(tokens[k]) +
-                                   " is not a vertex index");
+        return malformed(path, "face " + std::to_string(f) + " (" + line_at(cursor.line_number()) +
+                                   "): " + quoted(tokens[k]) + " is not a vertex index");
       }
       SEMIWAVE_RETURN_IF_ERROR(
           check_index(index, scan.vertex_count, f, cursor.line_number(), path));
@@ -206,10 +206,9 @@ Result<FileScan> scan_obj(std::string_view bytes, const std::string& path) {
     } else if (tokens[0] == "f") {
       const size_t face = scan.polygon_count++;
       if (tokens.size() < 4) {
-        return malformed(path, "face " + std::to_string(face) + " (" +
-                                   line_at(cursor.line_number()) + ") has " +
-                                   std::to_string(tokens.size() - 1) +
-                                   " corners (at least 3 needed)");
+        return malformed(
+            path, "face " + std::to_string(face) + " (" + line_at(cursor.line_number()) + ") has " +
+                      std::to_string(tokens.size() - 1) + " corners (at least 3 needed)");
       }
       for (size_t k = 1; k < tokens.size(); ++k) {
         const std::string_view corner = tokens[k].substr(0, tokens[k].find('/'));
@@ -275,8 +274,8 @@ Result<FileScan> scan_stl(std::string_view bytes, const std::string& path) {
       ++corners;
     } else if (tokens[0] == "endfacet") {
       if (corners != 3 * (facets + 1)) {
-        return malformed(path, line_at(cursor.line_number()) + ": facet " +
-                                   std::to_string(facets) + " does not have 3 vertices");
+        return malformed(path, line_at(cursor.line_number()) + ": facet " + std::to_string(facets) +
+                                   " does not have 3 vertices");
       }
       ++facets;
     } else if (tokens[0] == "endsolid") {

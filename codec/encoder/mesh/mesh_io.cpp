@@ -73,8 +73,8 @@ Status check_soup(const PolygonSoup& soup, const FileScan& scan, const std::stri
   }
   for (size_t v = 0; v < soup.positions.size(); ++v) {
     if (!is_finite(soup.positions[v])) {
-      return Status(StatusCode::kMalformedInput, "'" + path + "': vertex " + std::to_string(v) +
-                                                     " has a non-finite coordinate");
+      return Status(StatusCode::kMalformedInput,
+                    "'" + path + "': vertex " + std::to_string(v) + " has a non-finite coordinate");
     }
   }
   for (size_t f = 0; f < soup.polygon_count(); ++f) {
@@ -134,9 +134,9 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
   if (r.format == "ply") scan_format = mesh_internal::scan_ply;
   if (r.format == "stl") scan_format = mesh_internal::scan_stl;
   if (scan_format == nullptr) {
-    return Status(StatusCode::kUnsupportedFormat,
-                  "'" + path + "': unknown mesh format '" + r.format +
-                      "' (expected .obj, .off, .ply or .stl)");
+    return Status(StatusCode::kUnsupportedFormat, "'" + path + "': unknown mesh format '" +
+                                                      r.format +
+                                                      "' (expected .obj, .off, .ply or .stl)");
   }
   Result<FileScan> scanned = scan_format(bytes.value(), path);
   if (!scanned.is_ok()) return scanned.status();

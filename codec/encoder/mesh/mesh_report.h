@@ -26,12 +26,12 @@ struct MeshReport {
 
   size_t vertices = 0;  // all positions, isolated ones included
   size_t faces = 0;
-  size_t edges = 0;     // undirected edges of the non-degenerate triangles
+  size_t edges = 0;  // undirected edges of the non-degenerate triangles
   size_t boundary_edges = 0;
   size_t boundary_loops = 0;
   size_t isolated_vertices = 0;  // used by no triangle; not part of any component
   uint32_t first_isolated_vertex = kNone;
-  size_t invalid_indices = 0;    // triangle corners >= vertices (such triangles are ignored)
+  size_t invalid_indices = 0;  // triangle corners >= vertices (such triangles are ignored)
   uint32_t first_invalid_face = kNone;
 
   std::vector<Component> components;  // ordered by their first face
@@ -70,7 +70,8 @@ MeshReport compute_mesh_report(const TriMesh& mesh);
 // Number of separate fans of triangles around every vertex (0 for an unused vertex, 1 for a
 // manifold one): corners are linked across edges shared by exactly two triangles.
 // Triangles repeating a vertex or with indices >= vertex_count are ignored.
-std::vector<uint32_t> count_vertex_fans(size_t vertex_count, const std::vector<Triangle>& triangles);
+std::vector<uint32_t> count_vertex_fans(size_t vertex_count,
+                                        const std::vector<Triangle>& triangles);
 
 // What the encoder accepts: at least one face, every index valid, no non-manifold edge or
 // vertex, consistent orientation, no isolated vertex, and NO degenerate triangle at all (the

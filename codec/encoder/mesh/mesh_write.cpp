@@ -97,9 +97,9 @@ Status write_mesh(const std::string& path, const TriMesh& mesh,
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
-    return Status(StatusCode::kUnsupportedFormat,
-                  "cannot write '" + path + "': unknown mesh format '" + ext +
-                      "' (expected .obj, .off, .ply or .stl)");
+    return Status(StatusCode::kUnsupportedFormat, "cannot write '" + path +
+                                                      "': unknown mesh format '" + ext +
+                                                      "' (expected .obj, .off, .ply or .stl)");
   }
   if (vertex_colors != nullptr && ext != ".ply") {
     return Status(StatusCode::kInvalidArgument,
@@ -116,10 +116,10 @@ Status write_mesh(const std::string& path, const TriMesh& mesh,
   for (size_t f = 0; f < mesh.face_count(); ++f) {
     for (uint32_t v : mesh.triangles[f]) {
       if (v >= mesh.vertex_count()) {
-        return Status(StatusCode::kInvalidArgument,
-                      "cannot write '" + path + "': triangle " + std::to_string(f) +
-                          " refers to vertex " + std::to_string(v) + " of " +
-                          std::to_string(mesh.vertex_count()));
+        return Status(StatusCode::kInvalidArgument, "cannot write '" + path + "': triangle " +
+                                                        std::to_string(f) + " refers to vertex " +
+                                                        std::to_string(v) + " of " +
+                                                        std::to_string(mesh.vertex_count()));
       }
     }
   }

@@ -17,14 +17,13 @@ bool parse_type(std::string_view name, PlyType* type) {
   static const struct {
     const char* name;
     PlyType type;
-  } kTypes[] = {{"char", PlyType::kInt8},     {"int8", PlyType::kInt8},
-                {"uchar", PlyType::kUint8},   {"uint8", PlyType::kUint8},
-                {"short", PlyType::kInt16},   {"int16", PlyType::kInt16},
-                {"ushort", PlyType::kUint16}, {"uint16", PlyType::kUint16},
-                {"int", PlyType::kInt32},     {"int32", PlyType::kInt32},
-                {"uint", PlyType::kUint32},   {"uint32", PlyType::kUint32},
-                {"float", PlyType::kFloat32}, {"float32", PlyType::kFloat32},
-                {"double", PlyType::kFloat64}, {"float64", PlyType::kFloat64}};
+  } kTypes[] = {
+      {"char", PlyType::kInt8},      {"int8", PlyType::kInt8},       {"uchar", PlyType::kUint8},
+      {"uint8", PlyType::kUint8},    {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
+      {"ushort", PlyType::kUint16},  {"uint16", PlyType::kUint16},   {"int", PlyType::kInt32},
+      {"int32", PlyType::kInt32},    {"uint", PlyType::kUint32},     {"uint32", PlyType::kUint32},
+      {"float", PlyType::kFloat32},  {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+      {"float64", PlyType::kFloat64}};
   for (const auto& t : kTypes) {
     if (name == t.name) {
       *type = t.type;
@@ -37,13 +36,17 @@ bool parse_type(std::string_view name, PlyType* type) {
 size_t type_size(PlyType type) {
   switch (type) {
     case PlyType::kInt8:
-    case PlyType::kUint8: return 1;
+    case PlyType::kUint8:
+      return 1;
     case PlyType::kInt16:
-    case PlyType::kUint16: return 2;
+    case PlyType::kUint16:
+      return 2;
     case PlyType::kInt32:
     case PlyType::kUint32:
-    case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
   }
   return 1;
 }
@@ -60,14 +63,22 @@ T load(const char* p, bool big_endian) {
 
 double load_value(PlyType type, const char* p, bool big_endian) {
   switch (type) {
-    case PlyType::kInt8: return load<int8_t>(p, big_endian);
-    case PlyType::kUint8: return load<uint8_t>(p, big_endian);
-    case PlyType::kInt16: return load<int16_t>(p, big_endian);
-    case PlyType::kUint16: return load<uint16_t>(p, big_endian);
-    case PlyType::kInt32: return load<int32_t>(p, big_endian);
-    case PlyType::kUint32: return load<uint32_t>(p, big_endian);
-    case PlyType::kFloat32: return load<float>(p, big_endian);
-    case PlyType::kFloat64: return load<double>(p, big_endian);
+    case PlyType::kInt8:
+      return load<int8_t>(p, big_endian);
+    case PlyType::kUint8:
+      return load<uint8_t>(p, big_endian);
+    case PlyType::kInt16:
+      return load<int16_t>(p, big_endian);
+    case PlyType::kUint16:
+      return load<uint16_t>(p, big_endian);
+    case PlyType::kInt32:
+      return load<int32_t>(p, big_endian);
+    case PlyType::kUint32:
+      return load<uint32_t>(p, big_endian);
+    case PlyType::kFloat32:
+      return load<float>(p, big_endian);
+    case PlyType::kFloat64:
+      return load<double>(p, big_endian);
   }
   return 0.0;
 }
@@ -148,9 +159,9 @@ Result<Header> parse_header(std::string_view bytes, const std::string& path) {
           property.name[0] >= 'x' && property.name[0] <= 'z') {
         property.coordinate = property.name[0] - 'x';
       }
-      property.is_face_indices = element.name == "face" && property.is_list &&
-                                 (property.name == "vertex_indices" ||
-                                  property.name == "vertex_index");
+      property.is_face_indices =
+          element.name == "face" && property.is_list &&
+          (property.name == "vertex_indices" || property.name == "vertex_index");
       element.properties.push_back(std::move(property));
     } else {
       return malformed(path, where + "unexpected " + quoted(line));
@@ -248,8 +259,8 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
         if (!property.is_list) {
           if (!reader.read(property.type, &value, &token)) {
             if (binary || reader.at_end()) return cut_off();
-            return malformed(path, reader.where() + ": " + record + ": " + quoted(token) +
-                                       " is not a number");
+            return malformed(
+                path, reader.where() + ": " + record + ": " + quoted(token) + " is not a number");
           }
           if (is_vertex && property.coordinate >= 0) {
             if (!std::isfinite(value)) {
@@ -272,10 +283,10 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
         for (uint64_t k = 0; k < n; ++k) {
           if (!reader.read(property.type, &value, &token)) return cut_off();
           if (property.is_face_indices && (value < 0 || value >= scan.vertex_count)) {
-            return malformed(path, "face " + std::to_string(r) + " (" + reader.where() +
-                                       ") refers to vertex " + std::to_string(static_cast<int64_t>(value)) +
-                                       ", but the file has " + std::to_string(scan.vertex_count) +
-                                       " vertices");
+            return malformed(
+                path, "face " + std::to_string(r) + " (" + reader.where() + ") refers to vertex " +
+                          std::to_string(static_cast<int64_t>(value)) + ", but the file has " +
+                          std::to_string(scan.vertex_count) + " vertices");
           }
         }
       }
