@@ -18,6 +18,7 @@ constexpr int kMaxRepairRounds = 200;
 constexpr uint32_t kMaxComponentRounds = 25;    // rounds with violations before a fresh start
 constexpr uint32_t kMaxComponentRestarts = 12;
 constexpr int kPruneAttempts = 12;
+constexpr int kPruneRepairRounds = 8;  // a pruned tiling must come back valid quickly
 constexpr double kSmallTile = 0.2;  // tiles below this fraction of the mean tile area are slivers
 constexpr int kMaxCrowdingPasses = 8;
 constexpr int kAutomaticMaxBaseFaces = 250;   // the seed paper's bunny has 252
@@ -121,7 +122,8 @@ void place_initial_sites(const MeshGraph& graph, int target, uint32_t seed, uint
                                      graph.mesh->positions[loop[(i + 1) % loop.size()]]);
     }
     for (uint32_t j = 0; j < per_loop[l]; ++j) {
-      const double wanted = arc.back() * j / per_loop[l];
+      const double offset = std::fmod(0.6180339887498949 * (seed - 1), 1.0);
+      const double wanted = arc.back() * (j + offset) / per_loop[l];
       // Nearest loop vertex to that arc length that can take a site.
       size_t best = loop.size();
       double best_gap = std::numeric_limits<double>::infinity();
@@ -144,13 +146,16 @@ void place_initial_sites(const MeshGraph& graph, int target, uint32_t seed, uint
   }
   std::vector<uint32_t> placed(graph.component_count, 0);
   for (uint32_t s : set->sites) ++placed[graph.vertex_component[s]];
+  const std::vector<uint32_t> boundary_placed = placed;
+  const bool fresh_start = only != kNone;
   for (uint32_t c = 0; c < graph.component_count; ++c) {
     if (only != kNone && c != only) continue;
     const std::vector<uint32_t>& vs = component_vertices[c];
     while (placed[c] < per_component[c]) {
       uint32_t best = kNone;
-      if (placed[c] == 0) {
-        // First site of a closed component: a seed-dependent vertex.
+      if (placed[c] == 0 || (fresh_start && placed[c] == boundary_placed[c])) {
+        // First site of a closed component (or of any component when it starts afresh): a
+        // seed-dependent vertex.
         for (size_t i = 0; i < vs.size() && best == kNone; ++i) {
           const uint32_t v = vs[(uint64_t{seed} * 2654435761u + i) % vs.size()];
           if (eligible(graph, *set, v, false)) best = v;
@@ -242,14 +247,16 @@ void relax_sites(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
   }
 }
 
-// Grows tiles and adds sites (or starts a component afresh) until every condition holds.
-Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, SiteSet set) {
+// Grows tiles and adds sites (or, when `fresh_starts`, starts a stuck component afresh) until
+// every condition holds, for at most `max_rounds` rounds.
+Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, SiteSet set,
+                             int max_rounds = kMaxRepairRounds, bool fresh_starts = true) {
   const size_t vertex_count = graph.vertex_count();
   FaceTiles tiles;
   std::vector<uint32_t> restarts(graph.component_count, 0);
   std::vector<uint32_t> rounds_in_violation(graph.component_count, 0);
   std::string last_problem = "no tiling attempted";
-  for (int round = 0; round < kMaxRepairRounds; ++round) {
+  for (int round = 0; round < max_rounds; ++round) {
     Status grown = grow_tiles(graph, set.sites, &tiles);
     if (!grown.is_ok()) return Status(StatusCode::kInternal, "tiling: " + grown.message());
     for (int pass = 0; pass < kMaxCrowdingPasses; ++pass) {
@@ -299,7 +306,7 @@ Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, 
     for (uint32_t c = 0; c < graph.component_count; ++c) {
       rounds_in_violation[c] = troubled[c] ? rounds_in_violation[c] + 1 : 0;
       if (!stuck[c] && rounds_in_violation[c] <= kMaxComponentRounds) continue;
-      if (++restarts[c] > kMaxComponentRestarts) {
+      if (!fresh_starts || ++restarts[c] > kMaxComponentRestarts) {
         return Status(StatusCode::kLimitExceeded,
                       "cannot tile component " + std::to_string(c) + " (" +
                           std::to_string(graph.component_faces[c]) + " faces) after " +
@@ -317,7 +324,7 @@ Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, 
     }
   }
   return Status(StatusCode::kLimitExceeded, "cannot tile the mesh within " +
-                                                std::to_string(kMaxRepairRounds) +
+                                                std::to_string(max_rounds) +
                                                 " repair rounds; last problem: " + last_problem);
 }
 
@@ -367,7 +374,8 @@ void prune_small_tiles(const MeshGraph& graph, int target, uint32_t seed, Tiling
     for (uint32_t t = 0; t < tiling->sites.size(); ++t) {
       if (t != victim) fewer.add(tiling->sites[t]);
     }
-    Result<Tiling> again = repair_tiling(graph, target, seed, std::move(fewer));
+    Result<Tiling> again =
+        repair_tiling(graph, target, seed, std::move(fewer), kPruneRepairRounds, false);
     if (!again.is_ok()) continue;
     const bool fewer_sites = again.value().sites.size() < tiling->sites.size();
     const bool same_but_larger = again.value().sites.size() == tiling->sites.size() &&
@@ -432,6 +440,30 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
                     "component " + std::to_string(c) + " has only " +
                         std::to_string(graph.component_faces[c]) + " faces (at least " +
                         std::to_string(kMinComponentFaces) + " are needed to tile it)");
+    }
+  }
+  // Two boundary loops joined by an interior edge: the tile holding that edge would touch both
+  // loops, which no dual triangulation allows (split such edges before tiling).
+  for (uint32_t e = 0; e < adjacency.edge_count(); ++e) {
+    if (adjacency.is_boundary_edge(e)) continue;
+    const uint32_t h = adjacency.edge_halfedge(e);
+    const uint32_t u = adjacency.from_vertex(h), w = adjacency.to_vertex(h);
+    if (graph.boundary_vertex[u] && graph.boundary_vertex[w] && graph.vertex_loop[u] != graph.vertex_loop[w]) {
+      return Status(StatusCode::kInvalidMesh,
+                    "boundary loops " + std::to_string(graph.vertex_loop[u]) + " and " +
+                        std::to_string(graph.vertex_loop[w]) + " are joined by the interior edge (" +
+                        std::to_string(u) + ", " + std::to_string(w) +
+                        "): tiling needs an interior vertex between two boundary loops (split that edge)");
+    }
+  }
+  std::vector<uint8_t> has_interior_vertex(graph.component_count, 0);
+  for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (graph.vertex_used[v] && !graph.boundary_vertex[v]) has_interior_vertex[graph.vertex_component[v]] = 1;
+  }
+  for (uint32_t c = 0; c < graph.component_count; ++c) {
+    if (!has_interior_vertex[c]) {
+      return Status(StatusCode::kInvalidMesh, "component " + std::to_string(c) +
+                                                  " has no interior vertex, so no base triangle");
     }
   }
   const int target = options.target_base_faces > 0

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -42,8 +43,10 @@ const TiledMesh& tiled_real_mesh(const std::string& name) {
   REQUIRE(adjacency.is_ok());
   tiled->adjacency = std::move(adjacency).value();
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   Result<Tiling> tiling = build_voronoi_tiling(tiled->mesh, tiled->adjacency, TilingOptions{});
   tiled->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  tiled->cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   INFO(name << ": " << tiling.status().to_string());
   REQUIRE(tiling.is_ok());
   tiled->tiling = std::move(tiling).value();

@@ -16,7 +16,8 @@ struct TiledMesh {
   TriMesh mesh;
   HalfedgeConnectivity adjacency;
   Tiling tiling;
-  double seconds = 0;  // build_voronoi_tiling wall time
+  double seconds = 0;      // build_voronoi_tiling wall time
+  double cpu_seconds = 0;  // and process CPU time (the machine may be shared)
 };
 
 // Reads a triangle OFF file; fails the test on anything else.

@@ -69,12 +69,12 @@ void summary(const test::TiledMesh& m) {
   Result<SurfaceTopology> base = surface_topology(m.tiling.sites.size(), m.tiling.base_triangles);
   const SurfaceTopology input = surface_topology(m.adjacency, m.mesh.triangles);
   std::printf("tiling %-22s vertices %6zu  sites %4zu  base faces %4zu  genus %lld/%lld  loops %u/%u  "
-              "components %u/%u  %.3f s\n",
+              "components %u/%u  %.3f s (cpu %.3f s)\n",
               m.name.c_str(), m.mesh.vertex_count(), m.tiling.sites.size(), m.tiling.base_triangles.size(),
               static_cast<long long>(input.genus),
               static_cast<long long>(base.is_ok() ? base.value().genus : -1), input.boundary_loops,
               base.is_ok() ? base.value().boundary_loops : 0, input.components,
-              base.is_ok() ? base.value().components : 0, m.seconds);
+              base.is_ok() ? base.value().components : 0, m.seconds, m.cpu_seconds);
 }
 
 TEST_CASE("Voronoi tiling of the real meshes satisfies Eck's conditions and keeps the topology",
@@ -166,11 +166,59 @@ TEST_CASE("Tiling is deterministic for given options", "[tiling][real]") {
   CHECK(again.value().base_triangles == mushroom.tiling.base_triangles);
 }
 
+// A planar grid with `holes` one-triangle holes, each at least `gap` edges away from the outer
+// boundary and from the other holes (gap 1: a hole next to the outer boundary).
+TriMesh grid_with_holes(int n, int holes, int gap) {
+  const TriMesh grid = test::planar_grid(n, n, 0.1, 3);
+  auto adjacency = HalfedgeConnectivity::build(grid.vertex_count(), grid.triangles);
+  REQUIRE(adjacency.is_ok());
+  // Ring distance of every vertex from the boundary and from the holes made so far.
+  std::vector<int> reach(grid.vertex_count(), 1 << 20);
+  auto spread = [&](std::vector<uint32_t> front) {
+    for (uint32_t v : front) reach[v] = 0;
+    for (int d = 1; d <= gap && !front.empty(); ++d) {
+      std::vector<uint32_t> next;
+      for (uint32_t v : front) {
+        for (uint32_t w : adjacency.value().one_ring(v)) {
+          if (reach[w] > d) {
+            reach[w] = d;
+            next.push_back(w);
+          }
+        }
+      }
+      front = std::move(next);
+    }
+  };
+  std::vector<uint32_t> boundary;
+  for (uint32_t v = 0; v < grid.vertex_count(); ++v) {
+    if (adjacency.value().is_boundary_vertex(v)) boundary.push_back(v);
+  }
+  spread(boundary);
+  std::vector<uint8_t> removed(grid.face_count(), 0);
+  int made = 0;
+  for (uint32_t k = 0; k < grid.face_count() && made < holes; ++k) {
+    const uint32_t f = (k * 7919u) % static_cast<uint32_t>(grid.face_count());
+    const Triangle& t = grid.triangles[f];
+    if (reach[t[0]] < gap || reach[t[1]] < gap || reach[t[2]] < gap) continue;
+    removed[f] = 1;
+    ++made;
+    spread({t[0], t[1], t[2]});
+  }
+  REQUIRE(made == holes);
+  TriMesh out;
+  out.positions = grid.positions;
+  for (uint32_t f = 0; f < grid.face_count(); ++f) {
+    if (!removed[f]) out.triangles.push_back(grid.triangles[f]);
+  }
+  return out;
+}
+
 TEST_CASE("Procedural meshes: sphere, torus, open grid", "[tiling]") {
-  const TriMesh meshes[] = {test::icosphere(3), test::torus(48, 16), test::planar_grid(30, 30, 0.2)};
-  const int64_t genus[] = {0, 1, 0};
-  const uint32_t loops[] = {0, 0, 1};
-  for (int i = 0; i < 3; ++i) {
+  const TriMesh meshes[] = {test::icosphere(3), test::torus(48, 16), test::planar_grid(30, 30, 0.2),
+                            grid_with_holes(50, 20, 2), test::planar_grid(60, 3)};
+  const int64_t genus[] = {0, 1, 0, 0, 0};
+  const uint32_t loops[] = {0, 0, 1, 21, 1};
+  for (int i = 0; i < 5; ++i) {
     const TriMesh& mesh = meshes[i];
     auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
     REQUIRE(adjacency.is_ok());
@@ -265,6 +313,21 @@ TEST_CASE("Meshes too small to tile and bad options are refused", "[tiling]") {
       CHECK(tiling.status().code() == StatusCode::kLimitExceeded);
       CHECK_FALSE(tiling.status().message().empty());
     }
+  }
+  SECTION("a strip one face wide: no interior vertex") {
+    const TriMesh mesh = test::planar_grid(30, 1);
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+    CHECK(tiling.status().code() == StatusCode::kInvalidMesh);
+    CHECK(tiling.status().message().find("no interior vertex") != std::string::npos);
+  }
+  SECTION("a hole one edge away from the outer boundary") {
+    const TriMesh mesh = grid_with_holes(20, 1, 1);
+    auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+    REQUIRE(adjacency.is_ok());
+    Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+    CHECK(tiling.status().code() == StatusCode::kInvalidMesh);
+    CHECK(tiling.status().message().find("joined by the interior edge") != std::string::npos);
   }
   SECTION("an empty mesh") {
     TriMesh mesh;
