@@ -68,10 +68,15 @@ struct TilingOptions {
 // 2-manifold, possibly with boundary: HalfedgeConnectivity::build refuses non-manifold input);
 // positions are finite. Unreferenced vertices are ignored. Several components are tiled
 // independently (one base component each).
-// Errors: kInvalidMesh for an empty mesh or a component too small to tile ("component N has only
-// K faces ..."; a closed component needs at least 4 tiles, a bounded one 3 per boundary loop);
-// kInvalidArgument for a negative target or relaxation count; kLimitExceeded if the conditions
-// still fail after the bounded number of repair rounds (never loops forever).
+// Errors: kInvalidMesh for an empty mesh, non-finite positions, a component too small to tile
+// ("component N has only K faces ..."), a bounded component without an interior vertex, or two
+// boundary loops joined by an interior edge (the tile holding that edge would touch both loops,
+// which no dual triangulation allows: split such edges first); kInvalidArgument for a negative
+// target or relaxation count or an adjacency of another mesh; kLimitExceeded when a component
+// still violates the conditions after a bounded number of repair rounds and fresh starts (very
+// coarse components, e.g. an icosahedron, or strips two faces wide): never an endless loop.
+// Cost: a few face-Dijkstra passes per repair round, O(F log F) each; about 0.1-0.2 s of CPU for
+// the 75k-face bunny.
 Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
                                     const TilingOptions& options);
 

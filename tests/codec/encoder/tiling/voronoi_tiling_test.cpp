@@ -157,6 +157,35 @@ TEST_CASE("Relaxation moves sites toward the centres of their tiles", "[tiling][
   CHECK(after < before);
 }
 
+TEST_CASE("Other seeds give other valid tilings", "[tiling][real]") {
+  const test::TiledMesh& knot = tiled_real_mesh("knot1.off");
+  for (uint32_t seed : {2u, 3u}) {
+    TilingOptions options;
+    options.seed = seed;
+    Result<Tiling> tiling = build_voronoi_tiling(knot.mesh, knot.adjacency, options);
+    REQUIRE(tiling.is_ok());
+    require_valid_tiling(knot.mesh, knot.adjacency, tiling.value());
+    CHECK(tiling.value().sites != knot.tiling.sites);
+  }
+}
+
+TEST_CASE("Unreferenced vertices are ignored", "[tiling]") {
+  TriMesh mesh = test::icosphere(3);
+  mesh.positions.push_back({5, 5, 5});
+  mesh.positions.insert(mesh.positions.begin(), {7, 7, 7});
+  for (Triangle& t : mesh.triangles) {
+    for (uint32_t& v : t) ++v;
+  }
+  auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+  REQUIRE(adjacency.is_ok());
+  Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
+  REQUIRE(tiling.is_ok());
+  require_valid_tiling(mesh, adjacency.value(), tiling.value());
+  const std::vector<uint32_t> vt = vertex_tiles(mesh, adjacency.value(), tiling.value());
+  CHECK(vt.front() == HalfedgeConnectivity::kInvalid);
+  CHECK(vt.back() == HalfedgeConnectivity::kInvalid);
+}
+
 TEST_CASE("Tiling is deterministic for given options", "[tiling][real]") {
   const test::TiledMesh& mushroom = tiled_real_mesh("mushroom.off");
   Result<Tiling> again = build_voronoi_tiling(mushroom.mesh, mushroom.adjacency, TilingOptions{});
