@@ -12,7 +12,10 @@
 // Contract:
 // - RMS is taken over the area-uniform random samples only (vertices would bias it towards
 //   densely tessellated regions); the maxima also include every vertex, so a lone stray vertex
-//   is never missed by the Hausdorff value.
+//   is never missed by the Hausdorff value. With samples = 0 the RMS is over the vertices.
+// - Cost (bunny00, 37.7k vertices, one core): ~0.26 s fixed (two AABB trees, vertex queries)
+//   plus ~2 us per sample. 50k samples keep PSNR within +-0.03 dB across seeds; see
+//   `semiwave bench --metric`.
 // - Per-sample distances below 1e-12 of the diagonal are floating-point rounding of the sample
 //   construction and count as zero.
 // - Identical surfaces give rms = hausdorff = 0 and psnr = +infinity (no cap: callers that plot

@@ -1,0 +1,153 @@
+// `semiwave rd MESH... [--out DIR] [--json]`: the rate-distortion suite (issue #8).
+// Runs the baselines (Draco alone, simplify + Draco, Draco LOD chain) and, when built in,
+// Semiwave on each mesh; writes DIR/rd.csv, one plot per mesh (DIR/<mesh>.svg via gnuplot),
+// and prints a summary: at 0.5, 1, 2, 4, 8 bpv each family's best PSNR at or under the rate.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/rd/rd_codec.h"
+#include "codec/encoder/rd/rd_suite.h"
+#include "tools/semiwave/rd_semiwave_codec.h"
+#include "tools/semiwave/command.h"
+
+namespace semiwave::cli {
+namespace {
+
+struct RdArgs {
+  std::vector<std::string> meshes;
+  std::string out = "rd-out";
+  bool json = false;
+  size_t samples = 0;  // 0 = the metric's default
+  std::string simplifier = "openmesh";
+  bool no_plot = false;
+  bool no_semiwave = false;
+  int levels = 4;
+  std::vector<double> steps;  // empty: SemiwaveRdOptions' default sweep
+};
+
+nlohmann::json number(double x) {
+  if (std::isfinite(x)) return x;
+  return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
+}
+
+std::string mesh_stem(const std::string& path) {
+  return std::filesystem::path(path).stem().string();
+}
+
+int run_rd_command(const RdArgs& args) {
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  if (ec) {
+    return report_error(Status(StatusCode::kIoError, "cannot create " + args.out + ": " + ec.message()));
+  }
+  std::vector<rd::Simplifier> simplifiers;
+  if (args.simplifier == "meshopt" || args.simplifier == "both") {
+    simplifiers.push_back(rd::Simplifier::kMeshoptimizer);
+  }
+  if (args.simplifier == "openmesh" || args.simplifier == "both") {
+    simplifiers.push_back(rd::Simplifier::kOpenMeshQuadric);
+  }
+  std::vector<std::unique_ptr<rd::RdCodec>> owned;
+  owned.push_back(rd::make_draco_codec());
+  for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_simplify_draco_codec(s));
+  for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_draco_lod_codec(s));
+  if (!args.no_semiwave) {
+    SemiwaveRdOptions semiwave;
+    semiwave.encode.stream.levels = args.levels;
+    if (!args.steps.empty()) semiwave.steps = args.steps;
+    owned.push_back(make_semiwave_codec(semiwave));
+  }
+  std::vector<const rd::RdCodec*> codecs;
+  for (const auto& c : owned) codecs.push_back(c.get());
+  const std::vector<std::string> families = {"draco", "simplify+draco", "draco-lod", "semiwave"};
+
+  DistanceOptions metric;
+  if (args.samples > 0) metric.samples = args.samples;
+  const std::string csv = args.out + "/rd.csv";
+  nlohmann::json report = nlohmann::json::array();
+  bool first = true;
+  for (const std::string& path : args.meshes) {
+    auto mesh = read_mesh(path);
+    if (!mesh.is_ok()) return report_error(mesh.status());
+    const std::string name = mesh_stem(path);
+    auto points = rd::run_rd(name, mesh.value(), codecs, metric);
+    if (!points.is_ok()) return report_error(points.status());
+    const Status written = rd::write_csv(csv, points.value(), !first);
+    if (!written.is_ok()) return report_error(written);
+    first = false;
+    std::string plot;
+    if (!args.no_plot) {
+      auto script = rd::write_plot(args.out + "/" + name, name, points.value());
+      if (!script.is_ok()) return report_error(script.status());
+      const std::string command =
+          "cd '" + args.out + "' && gnuplot '" + name + ".gp' 2>/dev/null";
+      if (std::system(command.c_str()) == 0) plot = args.out + "/" + name + ".svg";
+    }
+    const std::string table = rd::summary_table(name, points.value(), families, "semiwave");
+    if (args.json) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (const rd::RdPoint& p : points.value()) {
+        rows.push_back({{"codec", p.codec}, {"setting", p.setting}, {"level", p.level},
+                        {"bytes", p.bytes}, {"bpv", p.bpv}, {"rms", number(p.rms)},
+                        {"hausdorff", number(p.hausdorff)}, {"psnr", number(p.psnr)},
+                        {"decode_seconds", p.decode_seconds},
+                        {"decoded_vertices", p.decoded_vertices}});
+      }
+      nlohmann::json summary = nlohmann::json::array();
+      for (double r : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+        nlohmann::json at = {{"bpv", r}};
+        for (const std::string& f : families) {
+          at[f] = number(rd::best_psnr_at(rd::select_codec(points.value(), f), r));
+        }
+        summary.push_back(at);
+      }
+      report.push_back({{"mesh", name}, {"vertices", mesh.value().positions.size()},
+                        {"points", rows}, {"summary", summary}, {"plot", plot}});
+    } else {
+      std::cout << table << (plot.empty() ? "" : "plot: " + plot + "\n") << "\n";
+    }
+  }
+  if (args.json) {
+    std::cout << report.dump(2) << "\n";
+  } else {
+    std::cout << "csv: " << csv << "\n";
+  }
+  return 0;
+}
+
+void setup_rd(CLI::App& app) {
+  auto args = std::make_shared<RdArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "rd", "Rate-distortion suite: Semiwave against Draco, simplify+Draco and Draco LOD chains");
+  cmd->add_option("meshes", args->meshes, "Input meshes (OBJ, OFF, PLY, STL)")->required();
+  cmd->add_option("--out", args->out, "Output folder for rd.csv and the plots")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print every point and the summary as JSON");
+  cmd->add_option("--samples", args->samples,
+                  "Metric samples per surface (default: the metric's default)");
+  cmd->add_option("--simplifier", args->simplifier,
+                  "Simplifier for the simplify+Draco and LOD baselines")
+      ->check(CLI::IsMember({"meshopt", "openmesh", "both"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-plot", args->no_plot, "Do not write or render plots");
+  cmd->add_flag("--no-semiwave", args->no_semiwave, "Baselines only");
+  cmd->add_option("--levels", args->levels, "Semiwave refinement levels J")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  cmd->add_option("--steps", args->steps,
+                  "Semiwave quantization steps (relative to the bbox diagonal), one stream each");
+  cmd->callback([args] { exit_code() = run_rd_command(*args); });
+}
+
+}  // namespace
+
+SEMIWAVE_REGISTER_COMMAND("rd", setup_rd);
+
+}  // namespace semiwave::cli

@@ -1,0 +1,132 @@
+#include "tools/semiwave/rd_semiwave_codec.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include "codec/common/semi_regular.h"
+#include "codec/decoder/semiwave_decoder.hpp"
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/surface_locator.h"
+#include "codec/encoder/remesh/base_correspondence.h"
+#include "codec/encoder/remesh/remesh.h"
+#include "codec/encoder/stream/stream_writer.h"
+
+namespace semiwave::cli {
+namespace {
+
+std::string step_name(double step) {
+  char buffer[48];
+  const double inverse = 1.0 / step;
+  if (std::abs(inverse - std::round(inverse)) < 1e-9 * inverse) {
+    std::snprintf(buffer, sizeof buffer, "step 1/%.0f", inverse);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "step %.6g", step);
+  }
+  return buffer;
+}
+
+class SemiwaveCodec : public rd::RdCodec {
+ public:
+  explicit SemiwaveCodec(SemiwaveRdOptions options) : options_(std::move(options)) {}
+  std::string name() const override { return "semiwave"; }
+
+  Status run(const TriMesh& input, const rd::StateSink& sink) const override {
+    // The stages before the quantizer do not depend on the step: run them once, the same way
+    // encode_mesh (encode_pipeline.cpp) does, then one closed loop + stream per step.
+    const EncodeMeshOptions& o = options_.encode;
+    BaseDomainOptions domain_options;
+    domain_options.target_base_faces = o.base_faces;
+    domain_options.weights = o.weights;
+    Result<BaseDomain> domain = build_base_domain(input, domain_options);
+    if (!domain.is_ok()) return domain.status();
+    const BaseDomain& d = domain.value();
+    Result<stream::CodedBaseMesh> coded = stream::encode_base_mesh(d.base, o.base_coder);
+    if (!coded.is_ok()) return coded.status();
+    const double tolerance = 4.0 * bounding_box(d.base.positions).diagonal() /
+                             std::ldexp(1.0, o.base_coder.quantization_bits);
+    Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
+    if (!face_map.is_ok()) return face_map.status();
+    const TriMesh& base = coded.value().decoded;
+    auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
+                                                 base.triangles, o.stream.levels);
+    if (!hierarchy.is_ok()) return hierarchy.status();
+    const SurfaceLocator locator(d);
+    RemeshOptions remesh_options;
+    remesh_options.geometric_levels = o.geometric_levels;
+    Result<Remesh> remeshed =
+        remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
+    if (!remeshed.is_ok()) return remeshed.status();
+
+    for (double step : options_.steps) {
+      stream::StreamInput stream_input;
+      stream_input.base = coded.value();
+      stream_input.target = remeshed.value().positions;
+      stream_input.bbox = bounding_box(input.positions);
+      stream_input.options = o.stream;
+      stream_input.options.quantization.step = step;
+      Result<stream::EncodedStream> encoded = stream::encode_stream(stream_input);
+      if (!encoded.is_ok()) return encoded.status();
+      const Status reported = report_truncations(encoded.value(), step_name(step), sink);
+      if (!reported.is_ok()) return reported;
+    }
+    return Status::ok();
+  }
+
+ private:
+  // Feeds the stream to the decoder library one level at a time, as a viewer receives it, and
+  // reports the mesh it can show after each level's last byte.
+  static Status report_truncations(const stream::EncodedStream& encoded,
+                                   const std::string& setting, const rd::StateSink& sink) {
+    const stream::StreamStatistics& stats = encoded.stats;
+    Decoder decoder;
+    size_t fed = 0;
+    size_t end = stats.preamble_and_header_bytes;
+    double decode_seconds = 0;
+    for (size_t level = 0; level < stats.level_bytes.size(); ++level) {
+      end += stats.level_bytes[level];
+      if (end > encoded.bytes.size()) {
+        return Status(StatusCode::kInternal, "stream statistics exceed the stream's size");
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      swv_status s = decoder.feed(encoded.bytes.data() + fed, end - fed);
+      rd::DecodedState state;
+      std::vector<double> xyz;
+      std::vector<uint32_t> indices;
+      if (s == SWV_OK) s = decoder.mesh(static_cast<int>(level), &xyz, &indices);
+      decode_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (s != SWV_OK) {
+        return Status(StatusCode::kInternal, "decoder on a " + std::to_string(end) +
+                                                 "-byte prefix, level " + std::to_string(level) +
+                                                 ": " + decoder.error_message());
+      }
+      fed = end;
+      state.setting = setting;
+      state.level = static_cast<int>(level);
+      state.bytes = end;
+      state.decode_seconds = decode_seconds;
+      state.mesh.positions.resize(xyz.size() / 3);
+      for (size_t v = 0; v < state.mesh.positions.size(); ++v) {
+        state.mesh.positions[v] = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+      }
+      state.mesh.triangles.resize(indices.size() / 3);
+      for (size_t f = 0; f < state.mesh.triangles.size(); ++f) {
+        state.mesh.triangles[f] = {indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]};
+      }
+      sink(std::move(state));
+    }
+    return Status::ok();
+  }
+
+  SemiwaveRdOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<rd::RdCodec> make_semiwave_codec(const SemiwaveRdOptions& options) {
+  return std::make_unique<SemiwaveCodec>(options);
+}
+
+}  // namespace semiwave::cli
