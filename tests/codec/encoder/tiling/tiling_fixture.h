@@ -1,6 +1,5 @@
-// Shared by the tiling tests: the real meshes read exactly as stored (a small OFF reader: the
-// mesh I/O module welds bit-identical vertices, which makes cow.off non-manifold), and one
-// default tiling per mesh, computed once per test run.
+// Shared by the tiling tests: one default tiling per real mesh (read with read_mesh), computed
+// once per test run.
 #pragma once
 
 #include <string>
@@ -19,9 +18,6 @@ struct TiledMesh {
   double seconds = 0;      // build_voronoi_tiling wall time
   double cpu_seconds = 0;  // and process CPU time (the machine may be shared)
 };
-
-// Reads a triangle OFF file; fails the test on anything else.
-TriMesh read_off_exactly(const std::string& path);
 
 // real_mesh(name) tiled with default options (cached: the same object on every call).
 const TiledMesh& tiled_real_mesh(const std::string& name);
