@@ -32,7 +32,7 @@ nlohmann::json info_json(const std::string& path, int expected_exit = 0) {
 }
 
 std::string write_temp(const std::string& name, const std::string& contents) {
-  const std::string path = temp_dir() + "/" + name;
+  std::string path = temp_dir() + "/" + name;
   write_file(path, contents);
   return path;
 }

@@ -77,8 +77,8 @@ PolygonSplit triangulate_polygon(const std::vector<Vec3>& positions,
       clipped = true;
     }
     if (!clipped) {
-      std::vector<uint32_t> rest;
-      for (size_t j : ring) rest.push_back(corners[j]);
+      std::vector<uint32_t> rest(ring.size());
+      for (size_t j = 0; j < ring.size(); ++j) rest[j] = corners[ring[j]];
       fan(rest, out);
       return PolygonSplit::kFanFallback;
     }
