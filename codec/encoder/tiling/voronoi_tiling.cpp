@@ -18,6 +18,7 @@ constexpr int kMaxRepairRounds = 200;
 constexpr uint32_t kMaxComponentRounds = 25;    // rounds with violations before a fresh start
 constexpr uint32_t kMaxComponentRestarts = 12;
 constexpr int kPruneAttempts = 12;
+constexpr double kSizeTolerance = 1.25;  // base faces over target that trigger a second placement
 constexpr int kPruneRepairRounds = 8;  // a pruned tiling must come back valid quickly
 constexpr double kSmallTile = 0.2;  // tiles below this fraction of the mean tile area are slivers
 constexpr int kMaxCrowdingPasses = 8;
@@ -418,6 +419,25 @@ void move_sites_inside(const MeshGraph& graph, Tiling* tiling) {
   }
 }
 
+// Sites placed for `placement_target` base faces, relaxed, repaired, pruned, moved inside.
+Result<Tiling> tile_with_sites_for(const MeshGraph& graph, int placement_target,
+                                   const TilingOptions& options) {
+  SiteSet set;
+  set.site_of.assign(graph.vertex_count(), kNone);
+  place_initial_sites(graph, placement_target, options.seed, kNone, &set);
+  FaceTiles tiles;
+  for (int round = 0; round < options.relaxation_rounds; ++round) {
+    if (!grow_tiles(graph, set.sites, &tiles).is_ok()) break;
+    relax_sites(graph, tiles.tile, &set);
+  }
+  Result<Tiling> tiling = repair_tiling(graph, placement_target, options.seed, set);
+  if (!tiling.is_ok()) return tiling;
+  Tiling result = std::move(tiling).value();
+  prune_small_tiles(graph, placement_target, options.seed, &result);
+  move_sites_inside(graph, &result);
+  return result;
+}
+
 }  // namespace
 
 Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
@@ -471,22 +491,19 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
                          : std::clamp(static_cast<int>(mesh.face_count()) / kAutomaticFacesPerBaseFace,
                                       1, kAutomaticMaxBaseFaces);
 
-  SiteSet set;
-  set.site_of.assign(mesh.vertex_count(), kNone);
-  place_initial_sites(graph, target, options.seed, kNone, &set);
-
-  FaceTiles tiles;
-  for (int round = 0; round < options.relaxation_rounds; ++round) {
-    if (!grow_tiles(graph, set.sites, &tiles).is_ok()) break;
-    relax_sites(graph, tiles.tile, &set);
+  Result<Tiling> tiling = tile_with_sites_for(graph, target, options);
+  // Thin features and handles force sites beyond the placed ones; when that overshoots the
+  // target, place fewer and keep whichever result is nearer the target.
+  if (tiling.is_ok() && tiling.value().base_triangles.size() > kSizeTolerance * target) {
+    const double faces = static_cast<double>(tiling.value().base_triangles.size());
+    const int fewer = std::max(1, static_cast<int>(std::lround(target * target / faces)));
+    Result<Tiling> again = tile_with_sites_for(graph, fewer, options);
+    if (again.is_ok() && std::abs(static_cast<double>(again.value().base_triangles.size()) - target) <
+                             std::abs(faces - target)) {
+      tiling = std::move(again);
+    }
   }
-
-  Result<Tiling> tiling = repair_tiling(graph, target, options.seed, set);
-  if (!tiling.is_ok()) return tiling;
-  Tiling result = std::move(tiling).value();
-  prune_small_tiles(graph, target, options.seed, &result);
-  move_sites_inside(graph, &result);
-  return result;
+  return tiling;
 }
 
 }  // namespace semiwave
