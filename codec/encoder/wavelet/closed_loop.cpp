@@ -50,9 +50,6 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     if (!decomposition.is_ok()) return decomposition.status();
     targets = std::move(decomposition.value().coarse);
   }
-  auto level_target = [&](int j, uint32_t v) -> const Vec3& {
-    return update == WaveletUpdate::kNone ? target[v] : targets[j][v];
-  };
 
   ClosedLoopResult result;
   result.levels.resize(levels + 1);
@@ -67,8 +64,13 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     const std::vector<Vec3>& coarse = result.reconstruction[j - 1];
     const uint32_t base = s.coarse_count, count = s.new_count();
     world.resize(count);
-    for (uint32_t o = 0; o < count; ++o) world[o] = level_target(j, base + o) - predict(s, coarse, o);
-    if (update == WaveletUpdate::kEdgeEighth) {
+    if (update == WaveletUpdate::kNone) {
+      for (uint32_t o = 0; o < count; ++o) world[o] = target[base + o] - predict(s, coarse, o);
+    } else {
+      // Start from the open-loop details of level j, then solve
+      // x_o = d_o + P(c_hat - U(d))_o by fixed-point sweeps (P U is a contraction: ~3/4).
+      const std::vector<Vec3>& x = targets[j];
+      for (uint32_t o = 0; o < count; ++o) world[o] = x[base + o] - predict(s, x, o);
       even.resize(base);
       for (int sweep = 0; sweep < 3; ++sweep) {
         for (uint32_t e = 0; e < base; ++e) {
@@ -78,7 +80,7 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
           even[e] = coarse[e] - 0.125 * u;
         }
         for (uint32_t o = 0; o < count; ++o)
-          world[o] = level_target(j, base + o) - predict(s, even, o);
+          world[o] = targets[j][base + o] - predict(s, even, o);
       }
     }
     compute_frames(s, coarse, &frames);

@@ -1,0 +1,373 @@
+// semiwave bench-wavelet [MESH...] [--levels J] [--steps a,b,c] [--tangent-ratio r]
+//                        [--deadzone t] [--base-faces N] [--json]
+// Per transform (linear, Loop, butterfly; without and with the 1/8 edge update): open-loop
+// coefficient energy per level and its normal share; closed-loop coding at three steps
+// (fractions of the bbox diagonal): zeroth-order entropy of the quantized symbols (bits per
+// finest vertex), vertex RMS error and surface distance to the unquantized remesh; analysis
+// and synthesis throughput (finest-level vertices per second, whole pyramid, stencils
+// prebuilt). Without MESH: procedural surfaces (sphere, torus, height field with boundary).
+// With MESH: base domain + remesh (parametric sampling) at J, as the encoder does.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "codec/common/quantization.h"
+#include "codec/common/semi_regular.h"
+#include "codec/common/wavelet.h"
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/surface_locator.h"
+#include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/metric/surface_distance.h"
+#include "codec/encoder/remesh/remesh.h"
+#include "codec/encoder/wavelet/analysis.h"
+#include "codec/encoder/wavelet/closed_loop.h"
+#include "codec/encoder/wavelet/quantize.h"
+#include "tools/semiwave/command.h"
+
+namespace semiwave::cli {
+namespace {
+
+struct BenchArgs {
+  std::vector<std::string> meshes;
+  int levels = 5;
+  std::vector<double> steps = {1.0 / 256, 1.0 / 1024, 1.0 / 4096};
+  double tangent_ratio = 1.0;
+  double deadzone = 0.0;
+  int base_faces = 0;
+  size_t samples = 50000;
+  bool json = false;
+};
+
+struct Subject {
+  std::string name;
+  std::vector<Triangle> base_triangles;
+  uint32_t base_vertices = 0;
+  std::vector<Vec3> finest;  // filled once the hierarchy exists
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// --- procedural subjects -------------------------------------------------------------------
+
+TriMesh icosahedron() {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  TriMesh m;
+  m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  return m;
+}
+
+TriMesh torus_base(int major, int minor) {
+  TriMesh m;
+  const double kPi = 3.14159265358979323846;
+  for (int i = 0; i < major; ++i) {
+    for (int j = 0; j < minor; ++j) {
+      const double u = 2 * kPi * i / major, v = 2 * kPi * j / minor;
+      m.positions.push_back({(1 + 0.35 * std::cos(v)) * std::cos(u),
+                             (1 + 0.35 * std::cos(v)) * std::sin(u), 0.35 * std::sin(v)});
+    }
+  }
+  auto id = [&](int i, int j) { return static_cast<uint32_t>((i % major) * minor + j % minor); };
+  for (int i = 0; i < major; ++i) {
+    for (int j = 0; j < minor; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
+  return m;
+}
+
+TriMesh grid_base(int n) {
+  TriMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.positions.push_back({double(i) / n, double(j) / n, 0.0});
+  auto id = [&](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
+  return m;
+}
+
+Vec3 flat_point(const TriMesh& base, const DomainPoint& p) {
+  const Triangle& t = base.triangles[p.face];
+  return (1.0 - p.u - p.v) * base.positions[t[0]] + p.u * base.positions[t[1]] +
+         p.v * base.positions[t[2]];
+}
+
+std::vector<Vec3> procedural_positions(int kind, const TriMesh& base,
+                                       const SemiRegularHierarchy& h) {
+  std::vector<Vec3> out;
+  out.reserve(h.domain_points().size());
+  for (const DomainPoint& d : h.domain_points()) {
+    const Vec3 p = flat_point(base, d);
+    if (kind == 0) {
+      out.push_back(normalized(p));
+    } else if (kind == 1) {
+      const Vec3 ring = normalized(Vec3{p.x, p.y, 0.0});
+      out.push_back(ring + 0.35 * normalized(p - ring));
+    } else {
+      out.push_back({p.x, p.y, 0.15 * std::sin(3 * p.x) * std::cos(2 * p.y)});
+    }
+  }
+  return out;
+}
+
+// --- measurements --------------------------------------------------------------------------
+
+double entropy_bits(const std::vector<int32_t>& symbols) {
+  std::unordered_map<int32_t, size_t> counts;
+  for (int32_t s : symbols) ++counts[s];
+  double bits = 0;
+  const double n = static_cast<double>(symbols.size());
+  for (const auto& [s, c] : counts) bits -= static_cast<double>(c) * std::log2(c / n);
+  return bits;
+}
+
+TriMesh level_mesh(const SemiRegularHierarchy& h, int level, const std::vector<Vec3>& p) {
+  TriMesh m;
+  m.positions.assign(p.begin(), p.begin() + h.vertex_count(level));
+  m.triangles = h.triangles(level);
+  return m;
+}
+
+nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy& h,
+                               const std::vector<Vec3>& finest, const SurfaceDistanceReference* ref,
+                               WaveletTransform transform, WaveletUpdate update) {
+  const int levels = h.levels();
+  const double diag = bounding_box(finest).diagonal();
+  nlohmann::json out = {{"transform", wavelet_transform_name(transform)},
+                        {"update", update == WaveletUpdate::kNone ? "none" : "edge-1/8"}};
+
+  // Throughput with stencils prebuilt (the decoder builds each once per level).
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<LevelStencil> stencils(levels + 1);
+  for (int j = 1; j <= levels; ++j) stencils[j] = build_level_stencil(transform, h, j).value();
+  const double stencil_seconds = seconds_since(t0);
+  std::vector<std::vector<Vec3>> coarse(levels + 1), details(levels + 1);
+  double analysis_seconds = 1e30, synthesis_seconds = 1e30;
+  std::vector<Vec3> current, next;
+  for (int rep = 0; rep < 3; ++rep) {
+    t0 = std::chrono::steady_clock::now();
+    coarse[levels] = finest;
+    for (int j = levels; j >= 1; --j) {
+      (void)wavelet::analyze_level(stencils[j], update, coarse[j], &coarse[j - 1], &details[j]);
+    }
+    analysis_seconds = std::min(analysis_seconds, seconds_since(t0));
+    t0 = std::chrono::steady_clock::now();
+    current = coarse[0];
+    for (int j = 1; j <= levels; ++j) {
+      (void)synthesize_level(stencils[j], update, current, details[j], &next);
+      current.swap(next);
+    }
+    synthesis_seconds = std::min(synthesis_seconds, seconds_since(t0));
+  }
+  double pr_error = 0;
+  for (size_t i = 0; i < finest.size(); ++i)
+    pr_error = std::max(pr_error, distance(current[i], finest[i]));
+  const double vertices = static_cast<double>(finest.size());
+  out["stencil_seconds"] = stencil_seconds;
+  out["analysis_vertices_per_second"] = vertices / analysis_seconds;
+  out["synthesis_vertices_per_second"] = vertices / synthesis_seconds;
+  out["perfect_reconstruction_error"] = pr_error / diag;
+
+  // Open-loop energy per level (relative to diag^2) and normal share.
+  nlohmann::json energy = nlohmann::json::array();
+  double total_n = 0, total = 0;
+  for (int j = 1; j <= levels; ++j) {
+    double en = 0, et = 0;
+    for (const Vec3& d : details[j]) {
+      en += d.x * d.x;
+      et += d.y * d.y + d.z * d.z;
+    }
+    total_n += en;
+    total += en + et;
+    energy.push_back({{"level", j},
+                      {"energy", (en + et) / (diag * diag)},
+                      {"normal_share", en + et > 0 ? en / (en + et) : 0.0}});
+  }
+  out["energy"] = energy;
+  out["normal_share"] = total > 0 ? total_n / total : 0.0;
+
+  // Closed-loop coding at each step.
+  std::vector<Vec3> base(coarse[0]);
+  if (update == WaveletUpdate::kNone) base.assign(finest.begin(), finest.begin() + h.vertex_count(0));
+  nlohmann::json coded = nlohmann::json::array();
+  for (double step : args.steps) {
+    wavelet::QuantizationOptions q;
+    q.step = step;
+    q.tangent_ratio = args.tangent_ratio;
+    q.deadzone = args.deadzone;
+    const auto steps = wavelet::derive_steps(q, diag, levels);
+    auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, args.deadzone);
+    if (!r.is_ok()) {
+      coded.push_back({{"step", step}, {"error", r.status().to_string()}});
+      continue;
+    }
+    double bits = 0, normal_bits = 0;
+    size_t zeros = 0, symbols = 0;
+    for (int j = 1; j <= levels; ++j) {
+      const QuantizedLevel& l = r.value().levels[j];
+      const double bn = entropy_bits(l.normal);
+      normal_bits += bn;
+      bits += bn + entropy_bits(l.tangent) + entropy_bits(l.bitangent);
+      for (const auto* comp : {&l.normal, &l.tangent, &l.bitangent}) {
+        zeros += static_cast<size_t>(std::count(comp->begin(), comp->end(), 0));
+        symbols += comp->size();
+      }
+    }
+    const std::vector<Vec3>& rec = r.value().reconstruction[levels];
+    double se = 0;
+    for (size_t i = 0; i < finest.size(); ++i) se += squared_norm(rec[i] - finest[i]);
+    const double vertex_rms = std::sqrt(se / vertices) / diag;
+    nlohmann::json entry = {{"step", step},
+                            {"bits_per_vertex", bits / vertices},
+                            {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
+                            {"zero_fraction", static_cast<double>(zeros) / symbols},
+                            {"vertex_rms", vertex_rms},
+                            {"vertex_psnr", 20 * std::log10(1.0 / vertex_rms)}};
+    if (ref) {
+      const SurfaceDistance d = ref->measure(level_mesh(h, levels, rec));
+      entry["surface_rms"] = d.rms;
+      entry["surface_psnr"] = d.psnr;
+      // kappa of quantize.h's PSNR model: rms = kappa * step * diag / sqrt(12).
+      entry["kappa"] = d.rms / (step / std::sqrt(12.0));
+    }
+    coded.push_back(entry);
+  }
+  out["closed_loop"] = coded;
+  return out;
+}
+
+void print_table(const nlohmann::json& subject) {
+  std::printf("\n== %s: %s vertices, %s base faces, J = %d\n",
+              subject["name"].get<std::string>().c_str(),
+              std::to_string(subject["vertices"].get<size_t>()).c_str(),
+              std::to_string(subject["base_faces"].get<size_t>()).c_str(),
+              subject["levels"].get<int>());
+  std::printf("%-10s %-8s %7s  %-40s %9s %9s\n", "transform", "update", "n-share",
+              "energy per level (1..J, / diag^2)", "anal Mv/s", "synt Mv/s");
+  for (const auto& t : subject["transforms"]) {
+    std::string e;
+    char buf[32];
+    for (const auto& l : t["energy"]) {
+      std::snprintf(buf, sizeof buf, "%.1e ", l["energy"].get<double>());
+      e += buf;
+    }
+    std::printf("%-10s %-8s %7.3f  %-40s %9.2f %9.2f\n", t["transform"].get<std::string>().c_str(),
+                t["update"].get<std::string>().c_str(), t["normal_share"].get<double>(), e.c_str(),
+                t["analysis_vertices_per_second"].get<double>() / 1e6,
+                t["synthesis_vertices_per_second"].get<double>() / 1e6);
+  }
+  std::printf("%-10s %-8s %9s %9s %8s %10s %11s\n", "transform", "update", "step", "bits/vtx",
+              "zeros", "vtx PSNR", "surf PSNR");
+  for (const auto& t : subject["transforms"]) {
+    for (const auto& c : t["closed_loop"]) {
+      if (c.contains("error")) continue;
+      std::printf("%-10s %-8s %9.2e %9.3f %8.3f %10.2f %11s\n",
+                  t["transform"].get<std::string>().c_str(), t["update"].get<std::string>().c_str(),
+                  c["step"].get<double>(), c["bits_per_vertex"].get<double>(),
+                  c["zero_fraction"].get<double>(), c["vertex_psnr"].get<double>(),
+                  c.contains("surface_psnr")
+                      ? std::to_string(c["surface_psnr"].get<double>()).substr(0, 6).c_str()
+                      : "-");
+    }
+  }
+}
+
+int run_bench(const BenchArgs& args) {
+  if (args.levels < 1 || args.levels > 8) {
+    return report_error(Status(StatusCode::kInvalidArgument, "--levels must be in 1..8"));
+  }
+  nlohmann::json subjects = nlohmann::json::array();
+  auto bench_subject = [&](const std::string& name, const SemiRegularHierarchy& h,
+                           const std::vector<Vec3>& finest, const SurfaceDistanceReference* ref) {
+    nlohmann::json s = {{"name", name},
+                        {"levels", h.levels()},
+                        {"vertices", finest.size()},
+                        {"base_faces", h.base_face_count()}};
+    nlohmann::json transforms = nlohmann::json::array();
+    for (WaveletTransform t :
+         {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
+      for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth})
+        transforms.push_back(bench_transform(args, h, finest, ref, t, u));
+    }
+    s["transforms"] = transforms;
+    if (!args.json) print_table(s);
+    subjects.push_back(s);
+  };
+
+  if (args.meshes.empty()) {
+    const TriMesh bases[3] = {icosahedron(), torus_base(8, 5), grid_base(4)};
+    const char* names[3] = {"sphere (icosahedron base)", "torus", "height field (boundary)"};
+    for (int kind = 0; kind < 3; ++kind) {
+      auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(bases[kind].positions.size()),
+                                           bases[kind].triangles, args.levels);
+      if (!h.is_ok()) return report_error(h.status());
+      bench_subject(names[kind], h.value(), procedural_positions(kind, bases[kind], h.value()),
+                    nullptr);
+    }
+  }
+  for (const std::string& path : args.meshes) {
+    Result<TriMesh> input = read_mesh(path);
+    if (!input.is_ok()) return report_error(input.status());
+    BaseDomainOptions options;
+    options.target_base_faces = args.base_faces;
+    Result<BaseDomain> domain = build_base_domain(input.value(), options);
+    if (!domain.is_ok()) return report_error(domain.status());
+    const BaseDomain& d = domain.value();
+    const SurfaceLocator locator(d);
+    auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
+                                         d.base.triangles, args.levels);
+    if (!h.is_ok()) return report_error(h.status());
+    Result<Remesh> r =
+        remesh(d, locator, h.value(), identity_face_map(d.base.triangles.size()), RemeshOptions{});
+    if (!r.is_ok()) return report_error(r.status());
+    // Quantization error is measured against the unquantized remesh (the transform's input).
+    DistanceOptions distance_options;
+    distance_options.samples = args.samples;
+    const SurfaceDistanceReference ref(level_mesh(h.value(), args.levels, r.value().positions),
+                                       distance_options);
+    bench_subject(path, h.value(), r.value().positions, &ref);
+  }
+  if (args.json) std::cout << nlohmann::json{{"subjects", subjects}}.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void setup_bench_wavelet(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "bench-wavelet",
+      "Wavelet transforms: coefficient energy, normal share, entropy at three steps, throughput");
+  sub->add_option("meshes", args->meshes, "Input meshes (none: procedural surfaces)");
+  sub->add_option("--levels,-J", args->levels, "Subdivision levels (default 5)");
+  sub->add_option("--steps", args->steps, "Three quantization steps (fractions of the diagonal)")
+      ->delimiter(',');
+  sub->add_option("--tangent-ratio", args->tangent_ratio, "Tangential / normal step (default 1)");
+  sub->add_option("--deadzone", args->deadzone, "Deadzone theta in [0, 0.5) (default 0)");
+  sub->add_option("--base-faces", args->base_faces, "Target base faces (0: automatic)");
+  sub->add_option("--samples", args->samples, "Surface-distance samples (default 50000)");
+  sub->add_flag("--json", args->json, "JSON output");
+  sub->callback([args] { exit_code() = run_bench(*args); });
+}
+
+SEMIWAVE_REGISTER_COMMAND("bench-wavelet", setup_bench_wavelet);
+
+}  // namespace semiwave::cli
