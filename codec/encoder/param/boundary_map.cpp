@@ -114,4 +114,13 @@ std::vector<Vec2> regular_polygon(size_t corners, double start_angle) {
 
 std::vector<Vec2> unit_square() { return {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}; }
 
+FixedBoundary map_boundary_to_shape(const std::vector<Vec3>& positions,
+                                    const std::vector<uint32_t>& loop, BoundaryShape shape) {
+  if (shape == BoundaryShape::kCircle) return map_boundary_to_circle(positions, loop);
+  const size_t corners = shape == BoundaryShape::kTriangle ? 3 : 4;
+  if (loop.size() < corners) return {};
+  return map_boundary_to_polygon(positions, loop, corners_by_arclength(positions, loop, corners),
+                                 corners == 3 ? regular_polygon(3) : unit_square());
+}
+
 }  // namespace semiwave::param

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "codec/common/vec3.h"
+#include "codec/encoder/param/parameterize.h"
 
 namespace semiwave::param {
 
@@ -20,5 +21,12 @@ std::vector<Vec2> regular_polygon(size_t corners, double start_angle = 0.0);
 
 // The axis-aligned unit square [0,1]^2, ccw from (0,0).
 std::vector<Vec2> unit_square();
+
+// The three boundaries of `semiwave param --boundary`: the unit circle; the regular triangle
+// (regular_polygon(3)) or the unit square with corners at boundary vertices spaced evenly by
+// arclength (corners_by_arclength). Empty when the loop is too short for the shape.
+enum class BoundaryShape { kCircle, kTriangle, kSquare };
+FixedBoundary map_boundary_to_shape(const std::vector<Vec3>& positions,
+                                    const std::vector<uint32_t>& loop, BoundaryShape shape);
 
 }  // namespace semiwave::param
