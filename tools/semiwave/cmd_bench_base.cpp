@@ -1,0 +1,121 @@
+// `semiwave bench-base [MESH...] [--repetitions N]`: seconds per base-domain stage (tiling,
+// initial curves, straightening, patch parameterization) on each mesh, shape-preserving and
+// harmonic weights side by side in one run (median of N runs each), with the ratio of totals.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/mesh/mesh_io.h"
+#include "tools/semiwave/command.h"
+
+namespace semiwave::cli {
+namespace {
+
+struct BenchBaseArgs {
+  std::vector<std::string> meshes;
+  int repetitions = 1;
+};
+
+std::vector<std::string> default_meshes() {
+  const char* dir = std::getenv("SEMIWAVE_DATA_DIR");
+  const char* home = std::getenv("HOME");
+  const std::string base = dir && *dir ? std::string(dir)
+                                       : std::string(home ? home : ".") + "/.cache/semiwave/meshes";
+  std::vector<std::string> result;
+  for (const char* m : {"bunny00", "fandisk", "elephant", "knot1", "mushroom",
+                        "ChineseDragon-10kv", "bones", "camel", "cow"}) {
+    result.push_back(base + "/" + m + ".off");
+  }
+  return result;
+}
+
+struct Row {
+  BaseDomain::Seconds seconds;
+  double total = 0;
+  size_t base_faces = 0, cut_vertices = 0, fallbacks = 0;
+};
+
+Result<Row> run_once(const TriMesh& mesh, param::Weights weights, int repetitions) {
+  std::vector<Row> rows;
+  for (int r = 0; r < repetitions; ++r) {
+    BaseDomainOptions options;
+    options.weights = weights;
+    auto domain = build_base_domain(mesh, options);
+    if (!domain.is_ok()) return domain.status();
+    const BaseDomain& d = domain.value();
+    Row row;
+    row.seconds = d.seconds;
+    row.total = d.seconds.tiling + d.seconds.curves + d.seconds.straightening +
+                d.seconds.parameterization;
+    row.base_faces = d.base.face_count();
+    row.cut_vertices = d.stats.cut_vertices;
+    row.fallbacks = d.stats.param_fallbacks;
+    rows.push_back(row);
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.total < b.total; });
+  return rows[rows.size() / 2];
+}
+
+int run_bench_base(BenchBaseArgs args) {
+  if (args.meshes.empty()) args.meshes = default_meshes();
+  std::printf("%-20s %7s %6s %-16s %7s %7s %7s %7s %7s %8s %5s\n", "mesh", "faces", "base",
+              "weights", "tiling", "curves", "straig", "param", "total", "cut_vert", "fallb");
+  double sum[2] = {0, 0};
+  for (const std::string& path : args.meshes) {
+    auto mesh = read_mesh(path);
+    if (!mesh.is_ok()) return report_error(mesh.status());
+    const std::string name = std::filesystem::path(path).stem().string();
+    double totals[2] = {0, 0};
+    int i = 0;
+    for (param::Weights w : {param::Weights::kShapePreserving, param::Weights::kHarmonic}) {
+      auto row = run_once(mesh.value(), w, std::max(1, args.repetitions));
+      if (!row.is_ok()) {
+        std::printf("%-20s %s: %s\n", name.c_str(), param::weights_name(w),
+                    row.status().to_string().c_str());
+        ++i;
+        continue;
+      }
+      const Row& r = row.value();
+      std::printf("%-20s %7zu %6zu %-16s %7.3f %7.3f %7.3f %7.3f %7.3f %8zu %5zu\n", name.c_str(),
+                  mesh.value().face_count(), r.base_faces, param::weights_name(w), r.seconds.tiling,
+                  r.seconds.curves, r.seconds.straightening, r.seconds.parameterization, r.total,
+                  r.cut_vertices, r.fallbacks);
+      totals[i] = r.total;
+      sum[i] += r.total;
+      ++i;
+    }
+    if (totals[0] > 0 && totals[1] > 0) {
+      std::printf("%-20s harmonic / shape-preserving total time: %.2f\n", name.c_str(),
+                  totals[1] / totals[0]);
+    }
+    std::fflush(stdout);
+  }
+  if (sum[0] > 0 && sum[1] > 0) {
+    std::printf("all meshes: shape-preserving %.3f s, harmonic %.3f s, ratio %.2f\n", sum[0],
+                sum[1], sum[1] / sum[0]);
+  }
+  return 0;
+}
+
+void setup_bench_base(CLI::App& app) {
+  auto args = std::make_shared<BenchBaseArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-base", "Time the base-domain stages per mesh, shape-preserving vs harmonic");
+  cmd->add_option("meshes", args->meshes, "Meshes (default: the dev meshes in SEMIWAVE_DATA_DIR)");
+  cmd->add_option("--repetitions", args->repetitions, "Runs per configuration (median reported)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->callback([args] { exit_code() = run_bench_base(*args); });
+}
+
+}  // namespace
+
+SEMIWAVE_REGISTER_COMMAND("bench-base", setup_bench_base);
+
+}  // namespace semiwave::cli
