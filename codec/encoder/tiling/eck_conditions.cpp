@@ -21,7 +21,8 @@ std::string num(uint64_t x) { return std::to_string(x); }
 // Tiles of v's faces in ccw order.
 std::vector<uint32_t> fan_tiles(const HalfedgeConnectivity& he, const Tiling& tiling, uint32_t v) {
   std::vector<uint32_t> out;
-  for (uint32_t h : he.outgoing_halfedges(v)) out.push_back(tiling.face_tile[HalfedgeConnectivity::face(h)]);
+  for (uint32_t h : he.outgoing_halfedges(v))
+    out.push_back(tiling.face_tile[HalfedgeConnectivity::face(h)]);
   return out;
 }
 
@@ -45,7 +46,8 @@ struct EdgeComponent {
   std::vector<uint32_t> degree_one;
   bool branched = false;
 };
-std::vector<EdgeComponent> edge_components(const std::vector<std::pair<uint32_t, uint32_t>>& edges) {
+std::vector<EdgeComponent> edge_components(
+    const std::vector<std::pair<uint32_t, uint32_t>>& edges) {
   std::map<uint32_t, std::vector<uint32_t>> links;
   for (const auto& [a, b] : edges) {
     links[a].push_back(b);
@@ -76,11 +78,14 @@ std::vector<EdgeComponent> edge_components(const std::vector<std::pair<uint32_t,
 
 }  // namespace
 
-Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he, const Tiling& tiling) {
+Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
+                            const Tiling& tiling) {
   const size_t nf = mesh.face_count();
   const size_t nt = tiling.sites.size();
   // (0) labels and sites.
-  if (tiling.face_tile.size() != nf) return fail("face_tile has " + num(tiling.face_tile.size()) + " entries for " + num(nf) + " faces");
+  if (tiling.face_tile.size() != nf)
+    return fail("face_tile has " + num(tiling.face_tile.size()) + " entries for " + num(nf) +
+                " faces");
   if (nt == 0) return fail("no tiles");
   std::set<uint32_t> distinct_sites(tiling.sites.begin(), tiling.sites.end());
   if (distinct_sites.size() != nt) return fail("two tiles share a site");
@@ -90,13 +95,16 @@ Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
     tile_faces[tiling.face_tile[f]].push_back(f);
   }
   for (uint32_t t = 0; t < nt; ++t) {
-    if (tiling.sites[t] >= mesh.vertex_count()) return fail("site of tile " + num(t) + " is not a vertex");
+    if (tiling.sites[t] >= mesh.vertex_count())
+      return fail("site of tile " + num(t) + " is not a vertex");
     bool touches_site = false;
     for (uint32_t f : tile_faces[t]) {
       const Triangle& tri = mesh.triangles[f];
-      touches_site = touches_site || std::find(tri.begin(), tri.end(), tiling.sites[t]) != tri.end();
+      touches_site =
+          touches_site || std::find(tri.begin(), tri.end(), tiling.sites[t]) != tri.end();
     }
-    if (!touches_site) return fail("tile " + num(t) + " has no face at its site " + num(tiling.sites[t]));
+    if (!touches_site)
+      return fail("tile " + num(t) + " has no face at its site " + num(tiling.sites[t]));
   }
 
   // (1) discs: connected, one interval per vertex, Euler characteristic 1.
@@ -125,7 +133,8 @@ Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
     }
     const auto euler = static_cast<int64_t>(vertices.size()) - static_cast<int64_t>(edges.size()) +
                        static_cast<int64_t>(tile_faces[t].size());
-    if (euler != 1) return fail("tile " + num(t) + " has Euler characteristic " + std::to_string(euler));
+    if (euler != 1)
+      return fail("tile " + num(t) + " has Euler characteristic " + std::to_string(euler));
   }
   std::vector<uint32_t> corner_tiles_key;  // filled below for (6)
   std::map<uint32_t, std::vector<uint32_t>> three_tile_vertices;
@@ -136,12 +145,15 @@ Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
     std::vector<uint32_t> order;  // tiles by first appearance, ccw
     for (uint32_t t : fan) {
       if (std::find(order.begin(), order.end(), t) != order.end()) continue;
-      if (intervals(fan, t, closed) != 1) return fail("tile " + num(t) + " touches itself at vertex " + num(v));
+      if (intervals(fan, t, closed) != 1)
+        return fail("tile " + num(t) + " touches itself at vertex " + num(v));
       order.push_back(t);
     }
     // (3) crowding.
-    if (closed && order.size() > 3) return fail(num(order.size()) + " tiles meet at vertex " + num(v));
-    if (!closed && order.size() > 2) return fail(num(order.size()) + " tiles meet at boundary vertex " + num(v));
+    if (closed && order.size() > 3)
+      return fail(num(order.size()) + " tiles meet at vertex " + num(v));
+    if (!closed && order.size() > 2)
+      return fail(num(order.size()) + " tiles meet at boundary vertex " + num(v));
     if (closed && order.size() == 3) {
       // Rotate so the sequence starts at an interval start: first-appearance order is then ccw.
       size_t s = 0;
@@ -178,20 +190,25 @@ Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
     const std::vector<EdgeComponent> chains = edge_components(edges);
     if (chains.size() > 1) return fail(name + " share " + num(chains.size()) + " chains");
     const EdgeComponent& c = chains.front();
-    if (c.branched || c.degree_one.size() != 2) return fail(name + " share a closed or branched chain");
+    if (c.branched || c.degree_one.size() != 2)
+      return fail(name + " share a closed or branched chain");
     if (he.is_boundary_vertex(c.degree_one[0]) && he.is_boundary_vertex(c.degree_one[1])) {
       return fail(name + " share a chain with both ends on the input boundary");
     }
   }
   for (uint32_t t = 0; t < nt; ++t) {
     if (on_boundary[t].empty()) {
-      if (neighbours[t].size() < 3) return fail("tile " + num(t) + " has " + num(neighbours[t].size()) + " neighbouring tiles");
+      if (neighbours[t].size() < 3)
+        return fail("tile " + num(t) + " has " + num(neighbours[t].size()) + " neighbouring tiles");
       continue;
     }
     const std::vector<EdgeComponent> chains = edge_components(on_boundary[t]);
-    if (chains.size() != 1) return fail("tile " + num(t) + " touches the input boundary in " + num(chains.size()) + " chains");
+    if (chains.size() != 1)
+      return fail("tile " + num(t) + " touches the input boundary in " + num(chains.size()) +
+                  " chains");
     if (!chains.front().vertices.count(tiling.sites[t])) {
-      return fail("tile " + num(t) + " touches the input boundary but its site is not on that chain");
+      return fail("tile " + num(t) +
+                  " touches the input boundary but its site is not on that chain");
     }
   }
   const std::vector<std::vector<uint32_t>> loops = he.boundary_loops();
@@ -199,10 +216,12 @@ Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
     std::set<uint32_t> tiles;
     for (uint32_t v : loops[l]) {
       for (uint32_t h : he.outgoing_halfedges(v)) {
-        if (he.is_boundary_halfedge(h)) tiles.insert(tiling.face_tile[HalfedgeConnectivity::face(h)]);
+        if (he.is_boundary_halfedge(h))
+          tiles.insert(tiling.face_tile[HalfedgeConnectivity::face(h)]);
       }
     }
-    if (tiles.size() < 3) return fail("boundary loop " + num(l) + " meets " + num(tiles.size()) + " tiles");
+    if (tiles.size() < 3)
+      return fail("boundary loop " + num(l) + " meets " + num(tiles.size()) + " tiles");
   }
 
   // (6) the dual.
@@ -215,12 +234,16 @@ Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& he,
   }
   for (size_t i = 0; i < tiling.base_triangles.size(); ++i) {
     auto it = three_tile_vertices.find(tiling.corner_vertex[i]);
-    if (it == three_tile_vertices.end()) return fail("base triangle " + num(i) + " has no three-tile corner");
+    if (it == three_tile_vertices.end())
+      return fail("base triangle " + num(i) + " has no three-tile corner");
     const Triangle& b = tiling.base_triangles[i];
     const std::vector<uint32_t>& c = it->second;
     bool same = false;
-    for (int r = 0; r < 3; ++r) same = same || (b[0] == c[r] && b[1] == c[(r + 1) % 3] && b[2] == c[(r + 2) % 3]);
-    if (!same) return fail("base triangle " + num(i) + " does not list its tiles ccw around vertex " + num(it->first));
+    for (int r = 0; r < 3; ++r)
+      same = same || (b[0] == c[r] && b[1] == c[(r + 1) % 3] && b[2] == c[(r + 2) % 3]);
+    if (!same)
+      return fail("base triangle " + num(i) + " does not list its tiles ccw around vertex " +
+                  num(it->first));
   }
   return Status::ok();
 }

@@ -23,7 +23,8 @@ SurfaceTopology surface_topology(const HalfedgeConnectivity& adjacency,
     }
   }
   for (uint32_t e = 0; e < adjacency.edge_count(); ++e) {
-    topo.component_euler[face_component[HalfedgeConnectivity::face(adjacency.edge_halfedge(e))]] -= 1;
+    topo.component_euler[face_component[HalfedgeConnectivity::face(adjacency.edge_halfedge(e))]] -=
+        1;
   }
   const std::vector<std::vector<uint32_t>> loops = adjacency.boundary_loops();
   topo.boundary_loops = static_cast<uint32_t>(loops.size());
@@ -35,7 +36,8 @@ SurfaceTopology surface_topology(const HalfedgeConnectivity& adjacency,
   return topo;
 }
 
-Result<SurfaceTopology> surface_topology(size_t vertex_count, const std::vector<Triangle>& triangles) {
+Result<SurfaceTopology> surface_topology(size_t vertex_count,
+                                         const std::vector<Triangle>& triangles) {
   Result<HalfedgeConnectivity> adjacency = HalfedgeConnectivity::build(vertex_count, triangles);
   if (!adjacency.is_ok()) return adjacency.status();
   return surface_topology(adjacency.value(), triangles);

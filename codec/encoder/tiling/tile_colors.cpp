@@ -35,12 +35,24 @@ std::vector<std::array<uint8_t, 3>> tile_colors(const Tiling& tiling) {
                  r = value * (1 - saturation * (1 - frac));
     double rgb[3];
     switch (sector) {
-      case 0: rgb[0] = value, rgb[1] = r, rgb[2] = p; break;
-      case 1: rgb[0] = q, rgb[1] = value, rgb[2] = p; break;
-      case 2: rgb[0] = p, rgb[1] = value, rgb[2] = r; break;
-      case 3: rgb[0] = p, rgb[1] = q, rgb[2] = value; break;
-      case 4: rgb[0] = r, rgb[1] = p, rgb[2] = value; break;
-      default: rgb[0] = value, rgb[1] = p, rgb[2] = q; break;
+      case 0:
+        rgb[0] = value, rgb[1] = r, rgb[2] = p;
+        break;
+      case 1:
+        rgb[0] = q, rgb[1] = value, rgb[2] = p;
+        break;
+      case 2:
+        rgb[0] = p, rgb[1] = value, rgb[2] = r;
+        break;
+      case 3:
+        rgb[0] = p, rgb[1] = q, rgb[2] = value;
+        break;
+      case 4:
+        rgb[0] = r, rgb[1] = p, rgb[2] = value;
+        break;
+      default:
+        rgb[0] = value, rgb[1] = p, rgb[2] = q;
+        break;
     }
     for (int k = 0; k < 3; ++k) colors[t][k] = static_cast<uint8_t>(std::lround(255 * rgb[k]));
   }

@@ -40,7 +40,8 @@ std::vector<uint32_t> seed_faces(const MeshGraph& graph, const std::vector<uint3
   const uint32_t tile = site_of[s];
   const uint32_t n = graph.fan_size(s);
   std::vector<uint8_t> mine(n);
-  for (uint32_t i = 0; i < n; ++i) mine[i] = claiming_site(graph, site_of, graph.fan_face(s, i)) == tile;
+  for (uint32_t i = 0; i < n; ++i)
+    mine[i] = claiming_site(graph, site_of, graph.fan_face(s, i)) == tile;
   const bool closed = !graph.boundary_vertex[s];
   std::vector<uint32_t> best;
   if (!closed && n > 0 && mine[0]) {
@@ -71,7 +72,8 @@ std::vector<uint32_t> seed_faces(const MeshGraph& graph, const std::vector<uint3
     }
     i += length;
   }
-  for (uint32_t i = 0; i < best_length; ++i) best.push_back(graph.fan_face(s, (best_begin + i) % n));
+  for (uint32_t i = 0; i < best_length; ++i)
+    best.push_back(graph.fan_face(s, (best_begin + i) % n));
   return best;
 }
 
@@ -114,7 +116,8 @@ MeshGraph build_mesh_graph(const TriMesh& mesh, const HalfedgeConnectivity& he) 
   g.strip_face.assign(nf, 0);
   for (uint32_t f = 0; f < nf; ++f) {
     const Triangle& t = mesh.triangles[f];
-    g.centroid[f] = (1.0 / 3.0) * (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]);
+    g.centroid[f] =
+        (1.0 / 3.0) * (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]);
     g.face_area[f] = triangle_area(mesh, t);
     g.strip_face[f] = g.boundary_vertex[t[0]] || g.boundary_vertex[t[1]] || g.boundary_vertex[t[2]];
   }
@@ -125,7 +128,8 @@ MeshGraph build_mesh_graph(const TriMesh& mesh, const HalfedgeConnectivity& he) 
       const uint32_t twin = he.twin(3 * f + k);
       g.face_neighbor[f][k] = twin == kNone ? kNone : HalfedgeConnectivity::face(twin);
       g.face_neighbor_distance[f][k] =
-          twin == kNone ? 0.0 : distance(g.centroid[f], g.centroid[HalfedgeConnectivity::face(twin)]);
+          twin == kNone ? 0.0
+                        : distance(g.centroid[f], g.centroid[HalfedgeConnectivity::face(twin)]);
     }
   }
 
@@ -207,9 +211,9 @@ Status grow_tiles(const MeshGraph& graph, const std::vector<uint32_t>& sites, Fa
   for (uint32_t t = 0; t < sites.size(); ++t) {
     const std::vector<uint32_t> seeds = seed_faces(graph, site_of, sites[t]);
     if (seeds.empty()) {
-      return Status(StatusCode::kInvalidArgument,
-                    "site " + std::to_string(t) + " (vertex " + std::to_string(sites[t]) +
-                        ") has no face of its own");
+      return Status(StatusCode::kInvalidArgument, "site " + std::to_string(t) + " (vertex " +
+                                                      std::to_string(sites[t]) +
+                                                      ") has no face of its own");
     }
     for (uint32_t f : seeds) {
       tiles->tile[f] = t;

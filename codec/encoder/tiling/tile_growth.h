@@ -71,9 +71,9 @@ class VertexDistances {
 
 // Face tiles grown from sites (tile t grows from sites[t]).
 struct FaceTiles {
-  std::vector<uint32_t> tile;      // per face
-  std::vector<double> distance;    // per face: Dijkstra distance to its site's seed faces
-  std::vector<uint8_t> seed;       // per face: a seed face (locked to its site's tile)
+  std::vector<uint32_t> tile;    // per face
+  std::vector<double> distance;  // per face: Dijkstra distance to its site's seed faces
+  std::vector<uint8_t> seed;     // per face: a seed face (locked to its site's tile)
 };
 
 // Seeds: the faces around each site that no other site claims (a boundary site always claims

@@ -15,7 +15,8 @@ struct Run {
 };
 
 // Maximal runs of equal tiles around v's fan (a closed fan's first and last runs merged).
-std::vector<Run> fan_runs(const MeshGraph& graph, const std::vector<uint32_t>& face_tile, uint32_t v) {
+std::vector<Run> fan_runs(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
+                          uint32_t v) {
   std::vector<Run> runs;
   const uint32_t n = graph.fan_size(v);
   for (uint32_t i = 0; i < n; ++i) {
@@ -63,7 +64,7 @@ struct Chain {
   std::vector<uint32_t> vertices;
   std::vector<uint32_t> ends;  // vertices of degree 1
   double length = 0;
-  bool branched = false;       // a vertex of degree > 2
+  bool branched = false;  // a vertex of degree > 2
 };
 
 std::vector<Chain> split_chains(const MeshGraph& graph, const std::vector<uint32_t>& edges) {
@@ -141,7 +142,8 @@ int resolve_crowded_vertices(const MeshGraph& graph, FaceTiles* tiles) {
       if (seeds >= seeds_left[runs[r].tile]) continue;
       std::vector<uint32_t> touched;
       for (uint32_t f : faces) {
-        touched.insert(touched.end(), graph.mesh->triangles[f].begin(), graph.mesh->triangles[f].end());
+        touched.insert(touched.end(), graph.mesh->triangles[f].begin(),
+                       graph.mesh->triangles[f].end());
       }
       std::sort(touched.begin(), touched.end());
       touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
@@ -189,7 +191,8 @@ TilingAnalysis analyze_tiling(const MeshGraph& graph, const std::vector<uint32_t
   auto tile_vertices = [&](uint32_t t) {
     std::vector<uint32_t> vs;
     for (uint32_t f = 0; f < nf; ++f) {
-      if (face_tile[f] == t) vs.insert(vs.end(), mesh.triangles[f].begin(), mesh.triangles[f].end());
+      if (face_tile[f] == t)
+        vs.insert(vs.end(), mesh.triangles[f].begin(), mesh.triangles[f].end());
     }
     std::sort(vs.begin(), vs.end());
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
@@ -320,16 +323,17 @@ TilingAnalysis analyze_tiling(const MeshGraph& graph, const std::vector<uint32_t
     auto holds_site = [&](const Chain& c) {
       return std::find(c.vertices.begin(), c.vertices.end(), site) != c.vertices.end();
     };
-    if (!graph.boundary_vertex[site] ||
-        std::none_of(chains.begin(), chains.end(), holds_site)) {
+    if (!graph.boundary_vertex[site] || std::none_of(chains.begin(), chains.end(), holds_site)) {
       std::vector<uint32_t> candidates;
-      for (const Chain& c : chains) candidates.insert(candidates.end(), c.vertices.begin(), c.vertices.end());
+      for (const Chain& c : chains)
+        candidates.insert(candidates.end(), c.vertices.begin(), c.vertices.end());
       violate(T + std::to_string(t) + " touches an input boundary but its site is not on it",
               candidates, true);
     } else if (chains.size() > 1) {
       std::vector<uint32_t> candidates;
       for (const Chain& c : chains) {
-        if (!holds_site(c)) candidates.insert(candidates.end(), c.vertices.begin(), c.vertices.end());
+        if (!holds_site(c))
+          candidates.insert(candidates.end(), c.vertices.begin(), c.vertices.end());
       }
       violate(T + std::to_string(t) + " touches the input boundary in " +
                   std::to_string(chains.size()) + " chains",
@@ -339,13 +343,16 @@ TilingAnalysis analyze_tiling(const MeshGraph& graph, const std::vector<uint32_t
   for (uint32_t l = 0; l < graph.loops.size(); ++l) {
     std::vector<uint32_t> tiles_on_loop;
     for (uint32_t v : graph.loops[l]) {
-      tiles_on_loop.push_back(face_tile[graph.fan_face(v, 0)]);  // the face of v's outgoing boundary edge
+      tiles_on_loop.push_back(
+          face_tile[graph.fan_face(v, 0)]);  // the face of v's outgoing boundary edge
     }
     std::sort(tiles_on_loop.begin(), tiles_on_loop.end());
-    const auto count = std::unique(tiles_on_loop.begin(), tiles_on_loop.end()) - tiles_on_loop.begin();
+    const auto count =
+        std::unique(tiles_on_loop.begin(), tiles_on_loop.end()) - tiles_on_loop.begin();
     if (count < 3) {
-      violate("boundary loop " + std::to_string(l) + " meets only " + std::to_string(count) + " tiles",
-              graph.loops[l], true);
+      violate(
+          "boundary loop " + std::to_string(l) + " meets only " + std::to_string(count) + " tiles",
+          graph.loops[l], true);
     }
   }
   if (!out.violations.empty()) return out;

@@ -18,7 +18,7 @@ struct Violation {
 };
 
 struct TilingAnalysis {
-  std::vector<Violation> violations;   // empty: every condition holds and the dual is valid
+  std::vector<Violation> violations;  // empty: every condition holds and the dual is valid
   std::vector<Triangle> base_triangles;
   std::vector<uint32_t> corner_vertex;
 };

@@ -14,16 +14,19 @@ namespace {
 using namespace tiling_internal;
 
 constexpr uint32_t kMinComponentFaces = 8;  // below this a component cannot hold 4 disc tiles
+// Automatic size: about 80 input faces per tile, at most the seed paper's ~250 base faces.
+constexpr int kAutomaticMaxBaseFaces = 250;
+constexpr int kAutomaticFacesPerBaseFace = 40;
+// Repair: bounded everywhere, so a mesh that cannot be tiled ends in an error, not a hang.
 constexpr int kMaxRepairRounds = 200;
-constexpr uint32_t kMaxComponentRounds = 25;    // rounds with violations before a fresh start
-constexpr uint32_t kMaxComponentRestarts = 12;
-constexpr int kPruneAttempts = 12;
-constexpr double kSizeTolerance = 1.25;  // base faces over target that trigger a second placement
-constexpr int kPruneRepairRounds = 8;  // a pruned tiling must come back valid quickly
-constexpr double kSmallTile = 0.2;  // tiles below this fraction of the mean tile area are slivers
 constexpr int kMaxCrowdingPasses = 8;
-constexpr int kAutomaticMaxBaseFaces = 250;   // the seed paper's bunny has 252
-constexpr int kAutomaticFacesPerBaseFace = 40;  // ~80 input faces per tile
+constexpr uint32_t kMaxComponentRounds = 25;  // rounds with violations before a fresh start
+constexpr uint32_t kMaxComponentRestarts = 12;
+// Pruning of slivers (tiles below kSmallTile of their component's mean tile area).
+constexpr double kSmallTile = 0.2;
+constexpr int kPruneAttempts = 12;
+constexpr int kPruneRepairRounds = 8;    // a pruned tiling must come back valid quickly
+constexpr double kSizeTolerance = 1.25;  // base faces over target that trigger a second placement
 
 struct SiteSet {
   std::vector<uint32_t> sites;
@@ -36,9 +39,8 @@ struct SiteSet {
 };
 
 // Interior sites keep off the boundary strip (tiles of interior sites must not touch a
-// boundary); boundary sites sit on it.
-// Interior sites are not placed next to another site either (that makes slivers of tiles)
-// unless `crowded` (small components of coarse meshes may need it).
+// boundary) and, unless `crowded` (small components of coarse meshes may need it), away from
+// other sites (next to one they make slivers); boundary sites sit on the boundary.
 bool eligible(const MeshGraph& graph, SiteSet& set, uint32_t v, bool boundary_site,
               bool crowded = false) {
   if (boundary_site != (graph.boundary_vertex[v] != 0)) return false;
@@ -52,7 +54,8 @@ bool eligible(const MeshGraph& graph, SiteSet& set, uint32_t v, bool boundary_si
 }
 
 // `vertices` and every vertex within `rings` edges of them.
-std::vector<uint32_t> grow_by_rings(const MeshGraph& graph, std::vector<uint32_t> vertices, int rings) {
+std::vector<uint32_t> grow_by_rings(const MeshGraph& graph, std::vector<uint32_t> vertices,
+                                    int rings) {
   std::vector<uint8_t> in(graph.vertex_count(), 0);
   for (uint32_t v : vertices) in[v] = 1;
   size_t begin = 0;
@@ -96,13 +99,15 @@ std::vector<uint32_t> sites_per_component(const MeshGraph& graph, int target,
                            graph.mesh->positions[loop[(i + 1) % loop.size()]]);
       }
       const auto k = static_cast<uint32_t>(std::lround(length / spacing));
-      (*boundary_sites_per_loop)[l] = std::max<uint32_t>(3, std::min<uint32_t>(k, static_cast<uint32_t>(loop.size() / 2)));
+      (*boundary_sites_per_loop)[l] =
+          std::max<uint32_t>(3, std::min<uint32_t>(k, static_cast<uint32_t>(loop.size() / 2)));
       boundary_sites += (*boundary_sites_per_loop)[l];
     }
     const double wanted = faces / 2 + graph.component_euler[c] + boundary_sites / 2.0;
     const uint32_t minimum = std::max<uint32_t>(4, boundary_sites + 1);
     const uint32_t maximum = std::max(minimum, graph.component_faces[c] / 20);
-    counts[c] = std::clamp(static_cast<uint32_t>(std::max(0.0, std::round(wanted))), minimum, maximum);
+    counts[c] =
+        std::clamp(static_cast<uint32_t>(std::max(0.0, std::round(wanted))), minimum, maximum);
   }
   return counts;
 }
@@ -195,7 +200,8 @@ void relax_sites(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
     const uint32_t t = face_tile[graph.fan_face(v, 0)];
     if (graph.boundary_vertex[set->sites[t]] || area[t] <= 0) continue;
     bool inside = true;
-    for (uint32_t i = 1; i < graph.fan_size(v) && inside; ++i) inside = face_tile[graph.fan_face(v, i)] == t;
+    for (uint32_t i = 1; i < graph.fan_size(v) && inside; ++i)
+      inside = face_tile[graph.fan_face(v, i)] == t;
     if (!inside) continue;
     const double d = squared_norm(graph.mesh->positions[v] - (1.0 / area[t]) * weighted[t]);
     if (d < best[t]) {
@@ -221,7 +227,8 @@ void relax_sites(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
         const uint32_t v = loop[(start + i + k) % n];
         holds_site = holds_site || v == set->sites[t];
         if (k > 0) {
-          length += distance(graph.mesh->positions[loop[(start + i + k - 1) % n]], graph.mesh->positions[v]);
+          length += distance(graph.mesh->positions[loop[(start + i + k - 1) % n]],
+                             graph.mesh->positions[v]);
           arc.push_back(length);
         }
       }
@@ -280,9 +287,9 @@ Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, 
     std::vector<uint8_t> blocked(vertex_count, 0);
     std::vector<uint8_t> stuck(graph.component_count, 0), troubled(graph.component_count, 0);
     for (const Violation& violation : analysis.violations) {
-      const uint32_t component = graph.vertex_component[violation.candidates.empty()
-                                                             ? set.sites.front()
-                                                             : violation.candidates.front()];
+      const uint32_t component =
+          graph.vertex_component[violation.candidates.empty() ? set.sites.front()
+                                                              : violation.candidates.front()];
       troubled[component] = 1;
       uint32_t best = kNone;
       // The violation's own vertices first, then a wider area, then (crowded spots of coarse
@@ -379,9 +386,9 @@ void prune_small_tiles(const MeshGraph& graph, int target, uint32_t seed, Tiling
         repair_tiling(graph, target, seed, std::move(fewer), kPruneRepairRounds, false);
     if (!again.is_ok()) continue;
     const bool fewer_sites = again.value().sites.size() < tiling->sites.size();
-    const bool same_but_larger = again.value().sites.size() == tiling->sites.size() &&
-                                 smallest_relative_area(graph, again.value()) >
-                                     smallest_relative_area(graph, *tiling);
+    const bool same_but_larger =
+        again.value().sites.size() == tiling->sites.size() &&
+        smallest_relative_area(graph, again.value()) > smallest_relative_area(graph, *tiling);
     if (fewer_sites || same_but_larger) *tiling = std::move(again).value();
   }
 }
@@ -415,7 +422,8 @@ void move_sites_inside(const MeshGraph& graph, Tiling* tiling) {
     }
   }
   for (uint32_t t = 0; t < nt; ++t) {
-    if (!touches_boundary[t] && best[t] != kNone && !inside(tiling->sites[t], t)) tiling->sites[t] = best[t];
+    if (!touches_boundary[t] && best[t] != kNone && !inside(tiling->sites[t], t))
+      tiling->sites[t] = best[t];
   }
 }
 
@@ -447,7 +455,8 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
                   "target_base_faces and relaxation_rounds must not be negative");
   }
   if (mesh.face_count() == 0) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
-  if (adjacency.face_count() != mesh.face_count() || adjacency.vertex_count() != mesh.vertex_count()) {
+  if (adjacency.face_count() != mesh.face_count() ||
+      adjacency.vertex_count() != mesh.vertex_count()) {
     return Status(StatusCode::kInvalidArgument, "the adjacency was not built from this mesh");
   }
   for (const Vec3& p : mesh.positions) {
@@ -468,17 +477,20 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
     if (adjacency.is_boundary_edge(e)) continue;
     const uint32_t h = adjacency.edge_halfedge(e);
     const uint32_t u = adjacency.from_vertex(h), w = adjacency.to_vertex(h);
-    if (graph.boundary_vertex[u] && graph.boundary_vertex[w] && graph.vertex_loop[u] != graph.vertex_loop[w]) {
-      return Status(StatusCode::kInvalidMesh,
-                    "boundary loops " + std::to_string(graph.vertex_loop[u]) + " and " +
-                        std::to_string(graph.vertex_loop[w]) + " are joined by the interior edge (" +
-                        std::to_string(u) + ", " + std::to_string(w) +
-                        "): tiling needs an interior vertex between two boundary loops (split that edge)");
+    if (graph.boundary_vertex[u] && graph.boundary_vertex[w] &&
+        graph.vertex_loop[u] != graph.vertex_loop[w]) {
+      return Status(
+          StatusCode::kInvalidMesh,
+          "boundary loops " + std::to_string(graph.vertex_loop[u]) + " and " +
+              std::to_string(graph.vertex_loop[w]) + " are joined by the interior edge (" +
+              std::to_string(u) + ", " + std::to_string(w) +
+              "): tiling needs an interior vertex between two boundary loops (split that edge)");
     }
   }
   std::vector<uint8_t> has_interior_vertex(graph.component_count, 0);
   for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    if (graph.vertex_used[v] && !graph.boundary_vertex[v]) has_interior_vertex[graph.vertex_component[v]] = 1;
+    if (graph.vertex_used[v] && !graph.boundary_vertex[v])
+      has_interior_vertex[graph.vertex_component[v]] = 1;
   }
   for (uint32_t c = 0; c < graph.component_count; ++c) {
     if (!has_interior_vertex[c]) {
@@ -486,10 +498,11 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
                                                   " has no interior vertex, so no base triangle");
     }
   }
-  const int target = options.target_base_faces > 0
-                         ? options.target_base_faces
-                         : std::clamp(static_cast<int>(mesh.face_count()) / kAutomaticFacesPerBaseFace,
-                                      1, kAutomaticMaxBaseFaces);
+  const int target =
+      options.target_base_faces > 0
+          ? options.target_base_faces
+          : std::clamp(static_cast<int>(mesh.face_count()) / kAutomaticFacesPerBaseFace, 1,
+                       kAutomaticMaxBaseFaces);
 
   Result<Tiling> tiling = tile_with_sites_for(graph, target, options);
   // Thin features and handles force sites beyond the placed ones; when that overshoots the
@@ -498,8 +511,8 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
     const double faces = static_cast<double>(tiling.value().base_triangles.size());
     const int fewer = std::max(1, static_cast<int>(std::lround(target * target / faces)));
     Result<Tiling> again = tile_with_sites_for(graph, fewer, options);
-    if (again.is_ok() && std::abs(static_cast<double>(again.value().base_triangles.size()) - target) <
-                             std::abs(faces - target)) {
+    if (again.is_ok() && std::abs(static_cast<double>(again.value().base_triangles.size()) -
+                                  target) < std::abs(faces - target)) {
       tiling = std::move(again);
     }
   }

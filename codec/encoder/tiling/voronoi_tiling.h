@@ -48,10 +48,14 @@
 namespace semiwave {
 
 struct Tiling {
-  std::vector<uint32_t> sites;          // per tile: the input vertex that is its site (a base vertex)
-  std::vector<uint32_t> face_tile;      // per input face: its tile
-  std::vector<Triangle> base_triangles; // per Voronoi vertex (3 tiles meet): the 3 tiles, ccw like the input
-  std::vector<uint32_t> corner_vertex;  // per base triangle: the input vertex where its 3 tiles meet
+  // Per tile: the input vertex that is its site (a base vertex).
+  std::vector<uint32_t> sites;
+  // Per input face: its tile.
+  std::vector<uint32_t> face_tile;
+  // Per Voronoi vertex (3 tiles meet): the 3 tiles, ccw like the input.
+  std::vector<Triangle> base_triangles;
+  // Per base triangle: the input vertex where its 3 tiles meet.
+  std::vector<uint32_t> corner_vertex;
 };
 
 struct TilingOptions {

@@ -51,7 +51,8 @@ void require_valid_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjac
   auto inside = [&](uint32_t v, uint32_t t) {
     const std::vector<uint32_t> fan = adjacency.outgoing_halfedges(v);
     return !fan.empty() && !adjacency.is_boundary_vertex(v) &&
-           std::all_of(fan.begin(), fan.end(), [&](uint32_t h) { return tiling.face_tile[h / 3] == t; });
+           std::all_of(fan.begin(), fan.end(),
+                       [&](uint32_t h) { return tiling.face_tile[h / 3] == t; });
   };
   std::vector<uint8_t> has_inner_vertex(tiling.sites.size(), 0);
   for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -68,19 +69,21 @@ void require_valid_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjac
 void summary(const test::TiledMesh& m) {
   Result<SurfaceTopology> base = surface_topology(m.tiling.sites.size(), m.tiling.base_triangles);
   const SurfaceTopology input = surface_topology(m.adjacency, m.mesh.triangles);
-  std::printf("tiling %-22s vertices %6zu  sites %4zu  base faces %4zu  genus %lld/%lld  loops %u/%u  "
-              "components %u/%u  %.3f s (cpu %.3f s)\n",
-              m.name.c_str(), m.mesh.vertex_count(), m.tiling.sites.size(), m.tiling.base_triangles.size(),
-              static_cast<long long>(input.genus),
-              static_cast<long long>(base.is_ok() ? base.value().genus : -1), input.boundary_loops,
-              base.is_ok() ? base.value().boundary_loops : 0, input.components,
-              base.is_ok() ? base.value().components : 0, m.seconds, m.cpu_seconds);
+  std::printf(
+      "tiling %-22s vertices %6zu  sites %4zu  base faces %4zu  genus %lld/%lld  loops %u/%u  "
+      "components %u/%u  %.3f s (cpu %.3f s)\n",
+      m.name.c_str(), m.mesh.vertex_count(), m.tiling.sites.size(), m.tiling.base_triangles.size(),
+      static_cast<long long>(input.genus),
+      static_cast<long long>(base.is_ok() ? base.value().genus : -1), input.boundary_loops,
+      base.is_ok() ? base.value().boundary_loops : 0, input.components,
+      base.is_ok() ? base.value().components : 0, m.seconds, m.cpu_seconds);
 }
 
 TEST_CASE("Voronoi tiling of the real meshes satisfies Eck's conditions and keeps the topology",
           "[tiling][real]") {
-  const char* names[] = {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off", "mushroom.off",
-                         "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off"};
+  const char* names[] = {"bunny00.off", "fandisk.off",  "elephant.off",
+                         "knot1.off",   "mushroom.off", "ChineseDragon-10kv.off",
+                         "bones.off",   "camel.off",    "cow.off"};
   for (const char* name : names) {
     SECTION(name) {
       const test::TiledMesh& m = tiled_real_mesh(name);
@@ -96,14 +99,21 @@ TEST_CASE("Voronoi tiling of the real meshes satisfies Eck's conditions and keep
 
 TEST_CASE("Known topologies come out right", "[tiling][real]") {
   CHECK(surface_topology(tiled_real_mesh("elephant.off").tiling.sites.size(),
-                         tiled_real_mesh("elephant.off").tiling.base_triangles).value().genus == 3);
+                         tiled_real_mesh("elephant.off").tiling.base_triangles)
+            .value()
+            .genus == 3);
   CHECK(surface_topology(tiled_real_mesh("knot1.off").tiling.sites.size(),
-                         tiled_real_mesh("knot1.off").tiling.base_triangles).value().genus == 1);
+                         tiled_real_mesh("knot1.off").tiling.base_triangles)
+            .value()
+            .genus == 1);
   CHECK(surface_topology(tiled_real_mesh("bones.off").tiling.sites.size(),
-                         tiled_real_mesh("bones.off").tiling.base_triangles).value().components == 26);
+                         tiled_real_mesh("bones.off").tiling.base_triangles)
+            .value()
+            .components == 26);
   CHECK(surface_topology(tiled_real_mesh("ChineseDragon-10kv.off").tiling.sites.size(),
                          tiled_real_mesh("ChineseDragon-10kv.off").tiling.base_triangles)
-            .value().boundary_loops == 2);
+            .value()
+            .boundary_loops == 2);
   // The automatic size for a bunny-sized scan is the seed paper's ~250 base triangles.
   const size_t bunny_faces = tiled_real_mesh("bunny00.off").tiling.base_triangles.size();
   CHECK(bunny_faces >= 170);
@@ -136,13 +146,15 @@ TEST_CASE("Relaxation moves sites toward the centres of their tiles", "[tiling][
     for (uint32_t f = 0; f < cow.mesh.face_count(); ++f) {
       const Triangle& t = cow.mesh.triangles[f];
       const double a = triangle_area(cow.mesh, t);
-      const Vec3 c = (1.0 / 3) * (cow.mesh.positions[t[0]] + cow.mesh.positions[t[1]] + cow.mesh.positions[t[2]]);
+      const Vec3 c = (1.0 / 3) * (cow.mesh.positions[t[0]] + cow.mesh.positions[t[1]] +
+                                  cow.mesh.positions[t[2]]);
       weighted[tiling.face_tile[f]] += a * c;
       area[tiling.face_tile[f]] += a;
     }
     double sum = 0;
     for (size_t t = 0; t < nt; ++t) {
-      sum += distance(cow.mesh.positions[tiling.sites[t]], (1.0 / area[t]) * weighted[t]) / std::sqrt(area[t]);
+      sum += distance(cow.mesh.positions[tiling.sites[t]], (1.0 / area[t]) * weighted[t]) /
+             std::sqrt(area[t]);
     }
     return sum / static_cast<double>(nt);
   };
@@ -153,7 +165,8 @@ TEST_CASE("Relaxation moves sites toward the centres of their tiles", "[tiling][
   require_valid_tiling(cow.mesh, cow.adjacency, unrelaxed.value());
   const double before = off_centre(unrelaxed.value());
   const double after = off_centre(cow.tiling);
-  INFO("site-to-centroid distance / sqrt(tile area): unrelaxed " << before << ", relaxed " << after);
+  INFO("site-to-centroid distance / sqrt(tile area): unrelaxed " << before << ", relaxed "
+                                                                 << after);
   CHECK(after < before);
 }
 
@@ -255,7 +268,8 @@ TEST_CASE("Procedural meshes: sphere, torus, open grid", "[tiling]") {
     INFO("mesh " << i << ": " << tiling.status().to_string());
     REQUIRE(tiling.is_ok());
     require_valid_tiling(mesh, adjacency.value(), tiling.value());
-    const SurfaceTopology base = surface_topology(tiling.value().sites.size(), tiling.value().base_triangles).value();
+    const SurfaceTopology base =
+        surface_topology(tiling.value().sites.size(), tiling.value().base_triangles).value();
     CHECK(base.genus == genus[i]);
     CHECK(base.boundary_loops == loops[i]);
   }
@@ -272,7 +286,8 @@ TEST_CASE("The checker rejects broken tilings", "[tiling][real]") {
       bool inner = true;
       for (uint32_t k = 0; k < 3; ++k) {
         const uint32_t twin = m.adjacency.twin(3 * f + k);
-        inner = inner && twin != HalfedgeConnectivity::kInvalid && broken.face_tile[twin / 3] == broken.face_tile[f];
+        inner = inner && twin != HalfedgeConnectivity::kInvalid &&
+                broken.face_tile[twin / 3] == broken.face_tile[f];
       }
       if (inner) {
         broken.face_tile[f] = (broken.face_tile[f] + broken.sites.size() / 2) % broken.sites.size();
@@ -297,8 +312,9 @@ TEST_CASE("The checker rejects broken tilings", "[tiling][real]") {
     broken.sites[0] = broken.sites[1];
     CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
     broken = m.tiling;
-    const uint32_t far = m.mesh.triangles[std::find(broken.face_tile.begin(), broken.face_tile.end(), 1u) -
-                                         broken.face_tile.begin()][0];
+    const uint32_t far =
+        m.mesh.triangles[std::find(broken.face_tile.begin(), broken.face_tile.end(), 1u) -
+                         broken.face_tile.begin()][0];
     if (far != broken.sites[1]) {
       broken.sites[0] = far;
       CHECK_FALSE(check_eck_conditions(m.mesh, m.adjacency, broken).is_ok());
@@ -323,7 +339,8 @@ TEST_CASE("Meshes too small to tile and bad options are refused", "[tiling]") {
     CHECK(tiling.status().message().find("component 0 has only 1 faces") != std::string::npos);
   }
   SECTION("a tetrahedron") {
-    TriMesh mesh{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}};
+    TriMesh mesh{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                 {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}};
     auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
     REQUIRE(adjacency.is_ok());
     Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
@@ -331,8 +348,9 @@ TEST_CASE("Meshes too small to tile and bad options are refused", "[tiling]") {
     CHECK(tiling.status().code() == StatusCode::kInvalidMesh);
   }
   SECTION("an octahedron: too coarse, refused with a clear error rather than a hang") {
-    TriMesh mesh{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
-                 {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
+    TriMesh mesh{
+        {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+        {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
     auto adjacency = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
     REQUIRE(adjacency.is_ok());
     Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
