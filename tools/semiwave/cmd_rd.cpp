@@ -60,7 +60,7 @@ int run_rd_command(const RdArgs& args) {
   for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_draco_lod_codec(s));
   if (!args.no_semiwave) {
     SemiwaveRdOptions semiwave;
-    semiwave.encode.stream.levels = args.levels;
+    semiwave.stream.levels = args.levels;
     if (!args.steps.empty()) semiwave.steps = args.steps;
     owned.push_back(make_semiwave_codec(semiwave));
   }

@@ -36,7 +36,7 @@ class SemiwaveCodec : public rd::RdCodec {
   Status run(const TriMesh& input, const rd::StateSink& sink) const override {
     // The stages before the quantizer do not depend on the step: run them once, the same way
     // encode_mesh (encode_pipeline.cpp) does, then one closed loop + stream per step.
-    const EncodeMeshOptions& o = options_.encode;
+    const SemiwaveRdOptions& o = options_;
     BaseDomainOptions domain_options;
     domain_options.target_base_faces = o.base_faces;
     domain_options.weights = o.weights;

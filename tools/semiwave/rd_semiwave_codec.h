@@ -8,12 +8,19 @@
 #include <vector>
 
 #include "codec/encoder/rd/rd_codec.h"
-#include "tools/semiwave/encode_pipeline.h"
+#include "codec/encoder/param/parameterize.h"
+#include "codec/encoder/stream/base_mesh_coder.h"
+#include "codec/encoder/stream/stream_writer.h"
 
 namespace semiwave::cli {
 
+// The encoder's knobs (as `semiwave encode` has them); the quantization step is the sweep's.
 struct SemiwaveRdOptions {
-  EncodeMeshOptions encode;  // base domain, levels, transform; its step is replaced by the sweep
+  int base_faces = 0;  // 0: automatic
+  param::Weights weights = param::Weights::kShapePreserving;
+  int geometric_levels = 0;      // remesh: levels sampled geometrically before parametric ones
+  stream::StreamOptions stream;  // levels, transform, update; quantization.step is replaced
+  stream::BaseMeshCoderOptions base_coder;
   // Normal-component steps relative to the bbox diagonal, one stream each.
   std::vector<double> steps = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
 };

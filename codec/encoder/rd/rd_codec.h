@@ -41,9 +41,10 @@ std::unique_ptr<RdCodec> make_draco_codec(std::vector<int> bits = {6, 7, 8, 9, 1
                                                                    14, 15, 16});
 
 // Simplify + Draco: the input decimated to each fraction of its vertices (denominators, e.g.
-// 64 means 1/64), each coded by Draco at each of `bits`; every pair is one single-rate state.
+// 64 means 1/64; 1 is the input itself, so the family's envelope is the whole single-rate
+// frontier), each coded by Draco at each of `bits`; every pair is one single-rate state.
 std::unique_ptr<RdCodec> make_simplify_draco_codec(
-    Simplifier simplifier, std::vector<int> denominators = {64, 32, 16, 8, 4, 2},
+    Simplifier simplifier, std::vector<int> denominators = {64, 32, 16, 8, 4, 2, 1},
     std::vector<int> bits = {8, 9, 10, 11, 12, 13, 14});
 
 // Draco LOD chain: one Draco file per level of detail, from 1/`coarsest` of the input's

@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -136,25 +137,39 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
     data << "\n\n";
     curves.push_back({title, style});
   };
-  int colour = 1;
+  // Semiwave's streams in distinct colours; each baseline family in one colour, its
+  // progressive chains dashed and titled once so the key stays readable.
+  const char* semiwave_colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                    "#17becf", "#8c564b", "#e377c2"};
+  const char* family_colours[] = {"#7f7f7f", "#bcbd22", "#8c564b", "#e377c2", "#17becf"};
+  size_t semiwave_index = 0, family_index = 0;
   for (auto& [codec, settings] : by_codec) {
     const bool is_subject = starts_with(codec, "semiwave");
+    const std::string family_colour =
+        std::string("'") + family_colours[family_index % std::size(family_colours)] + "'";
+    if (!is_subject) ++family_index;
     if (progressive[codec]) {
+      bool titled = false;
       for (auto& [setting, ps] : settings) {
         std::sort(ps.begin(), ps.end(),
                   [](const RdPoint& a, const RdPoint& b) { return a.level < b.level; });
-        block(ps, codec + " " + setting,
-              "with linespoints lw " + std::string(is_subject ? "2.5" : "1.2") + " lc " +
-                  std::to_string(colour) + (is_subject ? " pt 7 ps 0.6" : " pt 6 ps 0.5 dt 2"));
+        if (is_subject) {
+          const std::string colour =
+              std::string("'") + semiwave_colours[semiwave_index++ % std::size(semiwave_colours)] + "'";
+          block(ps, codec + " " + setting, "with linespoints lw 2.5 pt 7 ps 0.7 lc rgb " + colour);
+        } else {
+          block(ps, codec + " (" + std::to_string(settings.size()) + " chains)",
+                std::string("with linespoints lw 1 pt 6 ps 0.4 dt 2 lc rgb ") + family_colour +
+                    (titled ? " notitle" : ""));
+          titled = true;
+        }
       }
     } else {
       std::vector<RdPoint> all;
       for (auto& [setting, ps] : settings) all.insert(all.end(), ps.begin(), ps.end());
-      block(all, codec + " points", "with points pt 1 ps 0.5 lc " + std::to_string(colour) + " notitle");
-      block(upper_envelope(all), codec + " envelope",
-            "with lines lw 1.5 lc " + std::to_string(colour));
+      block(all, codec + " points", "with points pt 1 ps 0.5 lc rgb " + family_colour + " notitle");
+      block(upper_envelope(all), codec + " envelope", "with lines lw 2 lc rgb " + family_colour);
     }
-    ++colour;
   }
   data.close();
   const std::string script_path = stem + ".gp";
@@ -164,11 +179,11 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
   std::string svg_name = stem.substr(stem.find_last_of('/') + 1) + ".svg";
   gp << "# Rate-distortion plot of " << mesh_name << " (written by semiwave rd)\n"
      << "# Run from this directory: gnuplot " << script_path.substr(script_path.find_last_of('/') + 1)
-     << "\nset terminal svg size 960,640 dynamic font 'Helvetica,13' background '#ffffff'\n"
+     << "\nset terminal svg size 1100,640 dynamic font 'Helvetica,13' background '#ffffff'\n"
      << "set output " << quoted(svg_name) << "\n"
      << "set title " << quoted(mesh_name + ": PSNR against rate (Metro RMS, bbox diagonal)") << "\n"
      << "set logscale x 2\nset xlabel 'bits per input vertex'\nset ylabel 'PSNR (dB)'\n"
-     << "set grid\nset key bottom right font ',10'\nset xrange [0.0625:32]\n"
+     << "set grid\nset key outside right top font ',10'\nset xrange [*:*]\n"
      << "plot";
   for (size_t i = 0; i < curves.size(); ++i) {
     gp << (i ? ", \\\n    " : " ") << quoted(data_name) << " index " << i << " using 1:2 "
