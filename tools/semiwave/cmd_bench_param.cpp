@@ -120,17 +120,17 @@ int run_bench_param(const BenchParamOptions& options) {
     if (!csv) return report_error(Status(StatusCode::kIoError, "cannot write " + csv_path));
   }
 
-  std::printf("%-8s %-40s %6s %10s %9s %8s %10s\n", "vertices", "case", "iters", "seconds",
-              "solve_s", "flipped", "angle_mean");
+  std::printf("%-8s %-34s %6s %9s %9s %7s %10s %9s\n", "vertices", "case", "iters", "cpu_s",
+              "wall_s", "flipped", "angle_mean", "stretch");
   for (const param::BenchRow& r : rows) {
     if (!r.error.empty()) {
       std::printf("%-8zu %-40s FAILED: %s\n", r.patch_vertices,
                   param::bench_case_label(r.bench_case).c_str(), r.error.c_str());
       continue;
     }
-    std::printf("%-8zu %-40s %6d %10.5f %9.5f %8zu %10.5f\n", r.patch_vertices,
+    std::printf("%-8zu %-34s %6d %9.5f %9.5f %7zu %10.5f %9.4f\n", r.patch_vertices,
                 param::bench_case_label(r.bench_case).c_str(), r.iterations, r.seconds,
-                r.solve_seconds, r.flipped, r.angle_distortion_mean);
+                r.wall_seconds, r.flipped, r.angle_distortion_mean, r.stretch_l2);
   }
   struct Ratio {
     const char* what;
@@ -149,8 +149,11 @@ int run_bench_param(const BenchParamOptions& options) {
       {"shape-preserving: Bi-CGSTAB(Jacobi) / Bi-CGSTAB(ILUT)", "shape-preserving/bicgstab-jacobi",
        "shape-preserving/bicgstab-ilut"},
       {"harmonic: CG(Jacobi) / CG(IC)", "harmonic/cg-jacobi", "harmonic/cg-ic"},
+      {"shape-preserving: LU / Bi-CGSTAB(ILUT)", "shape-preserving/direct-lu",
+       "shape-preserving/bicgstab-ilut"},
   };
-  std::cout << "\ntime ratios (median over patches of per-patch medians; > 1: the second is faster)\n";
+  std::cout << "\nCPU time ratios (median over patches of per-patch medians; > 1: the second is "
+               "faster; per patch in brackets, smallest patch first)\n";
   for (const Ratio& r : ratios) {
     std::vector<double> per_patch;
     const double median = median_ratio(rows, r.numerator, r.denominator, &per_patch);
@@ -169,7 +172,7 @@ int run_bench_param(const BenchParamOptions& options) {
       std::cerr << "semiwave: warning: gnuplot failed (" << command << "); CSV only\n";
     } else {
       std::cout << "plots: " << options.out << "/param_time.svg, " << options.out
-                << "/param_distortion.svg\n";
+                << "/param_distortion.svg, " << options.out << "/param_stretch.svg\n";
     }
   }
   std::cout << "csv: " << csv_path << "\n";

@@ -23,7 +23,7 @@ struct ParamCommandOptions {
   param::Weights weights = param::Weights::kShapePreserving;
   param::BoundaryShape boundary = param::BoundaryShape::kCircle;
   param::Solver solver = param::Solver::kBiCgStab;
-  param::Preconditioner preconditioner = param::Preconditioner::kIncomplete;
+  param::Preconditioner preconditioner = param::Preconditioner::kAutomatic;
   double tolerance = 1e-10;
   bool json = false;
 };
@@ -73,8 +73,13 @@ int run_param(const ParamCommandOptions& options) {
     j["boundary_vertices"] = loop.size();
     j["method"] = param::weights_name(options.weights);
     j["solver"] = param::solver_name(options.solver);
-    j["preconditioner"] =
-        options.preconditioner == param::Preconditioner::kDiagonal ? "jacobi" : "incomplete";
+    const bool jacobi = options.preconditioner == param::Preconditioner::kDiagonal ||
+                        (options.preconditioner == param::Preconditioner::kAutomatic &&
+                         options.solver == param::Solver::kConjugateGradient);
+    j["preconditioner"] = options.solver == param::Solver::kDirect ? "none"
+                          : jacobi ? "jacobi"
+                          : options.solver == param::Solver::kConjugateGradient ? "ic"
+                                                                                 : "ilut";
     j["iterations"] = r.iterations;
     j["residual"] = r.residual;
     j["seconds"] = r.seconds;
@@ -123,10 +128,11 @@ void setup_param(CLI::App& app) {
   cmd->add_option("--solver", options->solver, "linear solver (default bicgstab)")
       ->transform(CLI::CheckedTransformer(solvers, CLI::ignore_case));
   const std::map<std::string, param::Preconditioner> preconditioners = {
+      {"auto", param::Preconditioner::kAutomatic},
       {"incomplete", param::Preconditioner::kIncomplete},
       {"jacobi", param::Preconditioner::kDiagonal}};
   cmd->add_option("--preconditioner", options->preconditioner,
-                  "iterative solvers: incomplete (ILUT / IC, default) or jacobi")
+                  "iterative solvers: auto (default: ILUT for Bi-CGSTAB, Jacobi for CG), incomplete (ILUT / IC) or jacobi")
       ->transform(CLI::CheckedTransformer(preconditioners, CLI::ignore_case));
   cmd->add_option("--tolerance", options->tolerance, "relative residual (default 1e-10)");
   cmd->add_flag("--json", options->json, "print one JSON object with the solve and distortion");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 
 #include "codec/common/halfedge.h"
 #include "codec/encoder/param/distortion.h"
@@ -16,13 +17,23 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// CPU time of this thread: on a shared machine, wall time mostly measures the other processes.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 bool is_symmetric(Weights w) { return w == Weights::kHarmonic || w == Weights::kUniform; }
 
 }  // namespace
 
 std::string preconditioner_label(const BenchCase& c) {
   if (c.solver == Solver::kDirect) return is_symmetric(c.weights) ? "ldlt" : "lu";
-  if (c.preconditioner == Preconditioner::kDiagonal) return "jacobi";
+  const bool jacobi = c.preconditioner == Preconditioner::kDiagonal ||
+                      (c.preconditioner == Preconditioner::kAutomatic &&
+                       c.solver == Solver::kConjugateGradient);
+  if (jacobi) return "jacobi";
   return c.solver == Solver::kConjugateGradient ? "ic" : "ilut";
 }
 
@@ -81,7 +92,8 @@ std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches
       continue;
     }
     const FixedBoundary fixed = map_boundary_to_circle(patch.mesh.positions, loops[0]);
-    std::vector<std::vector<double>> seconds(cases.size()), solve_seconds(cases.size());
+    std::vector<std::vector<double>> seconds(cases.size()), wall(cases.size()),
+        solve_seconds(cases.size());
     // Interleaved: repetition r runs every case once, so load changes hit all cases alike.
     for (int r = 0; r < std::max(repetitions, 1); ++r) {
       for (size_t i = 0; i < cases.size(); ++i) {
@@ -91,12 +103,15 @@ std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches
         options.weights = cases[i].weights;
         options.solver = cases[i].solver;
         options.preconditioner = cases[i].preconditioner;
+        const double cpu_start = thread_cpu_seconds();
         auto result = parameterize(patch.mesh.positions, patch.mesh.triangles, fixed, options);
+        const double cpu = thread_cpu_seconds() - cpu_start;
         if (!result.is_ok()) {
           row.error = result.status().to_string();
           continue;
         }
-        seconds[i].push_back(result.value().seconds);
+        seconds[i].push_back(cpu);
+        wall[i].push_back(result.value().seconds);
         solve_seconds[i].push_back(result.value().solve_seconds);
         if (r == 0) {
           row.iterations = result.value().iterations;
@@ -115,6 +130,7 @@ std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches
       row.seconds = median(seconds[i]);
       row.seconds_min = *std::min_element(seconds[i].begin(), seconds[i].end());
       row.solve_seconds = median(solve_seconds[i]);
+      row.wall_seconds = median(wall[i]);
     }
   }
   return rows;
@@ -123,16 +139,29 @@ std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches
 std::string bench_rows_csv(const std::vector<BenchRow>& rows) {
   std::string csv =
       "patch,patch_vertices,method,solver,preconditioner,iterations,seconds,seconds_min,"
-      "solve_seconds,residual,flipped,stretch_l2,angle_distortion_mean,error\n";
-  char line[512];
+      "solve_seconds,wall_seconds,residual,flipped,stretch_l2,angle_distortion_mean,error\n";
+  // Grouped by case (in order of first appearance), so each case's rows are contiguous.
+  std::vector<std::string> order;
   for (const BenchRow& r : rows) {
+    const std::string label = bench_case_label(r.bench_case);
+    if (std::find(order.begin(), order.end(), label) == order.end()) order.push_back(label);
+  }
+  std::vector<const BenchRow*> sorted;
+  for (const std::string& label : order) {
+    for (const BenchRow& r : rows) {
+      if (bench_case_label(r.bench_case) == label) sorted.push_back(&r);
+    }
+  }
+  char line[512];
+  for (const BenchRow* row : sorted) {
+    const BenchRow& r = *row;
     std::string error = r.error;
     std::replace(error.begin(), error.end(), ',', ';');
     std::replace(error.begin(), error.end(), '\n', ' ');
-    std::snprintf(line, sizeof line, "%s,%zu,%s,%s,%s,%d,%.6g,%.6g,%.6g,%.3g,%zu,%.6g,%.6g,",
+    std::snprintf(line, sizeof line, "%s,%zu,%s,%s,%s,%d,%.6g,%.6g,%.6g,%.6g,%.3g,%zu,%.6g,%.6g,",
                   r.patch.c_str(), r.patch_vertices, weights_name(r.bench_case.weights),
                   solver_name(r.bench_case.solver), preconditioner_label(r.bench_case).c_str(),
-                  r.iterations, r.seconds, r.seconds_min, r.solve_seconds, r.residual, r.flipped,
+                  r.iterations, r.seconds, r.seconds_min, r.solve_seconds, r.wall_seconds, r.residual, r.flipped,
                   r.stretch_l2, r.angle_distortion_mean);
     csv += line;
     csv += error + "\n";

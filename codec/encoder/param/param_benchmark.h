@@ -42,9 +42,12 @@ struct BenchRow {
   size_t patch_vertices = 0;
   BenchCase bench_case;
   int iterations = 0;
-  double seconds = 0;        // median over the repetitions of ParamResult::seconds (whole call)
+  // Median over the repetitions of the thread CPU time of the whole parameterize() call (the
+  // machine is shared: CPU time is what the algorithm costs; Eigen runs single-threaded here).
+  double seconds = 0;
   double seconds_min = 0;
-  double solve_seconds = 0;  // median of ParamResult::solve_seconds
+  double solve_seconds = 0;  // median of ParamResult::solve_seconds (wall clock, solve only)
+  double wall_seconds = 0;   // median of ParamResult::seconds (wall clock, whole call)
   double residual = 0;
   size_t flipped = 0;
   double stretch_l2 = 0;
@@ -57,7 +60,8 @@ std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches
                                           const std::vector<BenchCase>& cases, int repetitions);
 
 // CSV with a header line: patch, patch_vertices, method, solver, preconditioner, iterations,
-// seconds, seconds_min, solve_seconds, residual, flipped, stretch_l2, angle_distortion_mean, error.
+// seconds, seconds_min, solve_seconds, wall_seconds, residual, flipped, stretch_l2,
+// angle_distortion_mean, error; rows grouped by case, then in patch order.
 std::string bench_rows_csv(const std::vector<BenchRow>& rows);
 
 }  // namespace semiwave::param

@@ -24,8 +24,10 @@ namespace semiwave::param {
 enum class Weights { kShapePreserving, kMeanValue, kHarmonic, kUniform };
 enum class Solver { kBiCgStab, kConjugateGradient, kDirect };
 // Preconditioner of the iterative solvers: incomplete LU with threshold (Bi-CGSTAB) or incomplete
-// Cholesky (CG), or Jacobi (diagonal). The default was picked by measurement (bench-param).
-enum class Preconditioner { kIncomplete, kDiagonal };
+// Cholesky (CG), or Jacobi (diagonal). kAutomatic, picked by measurement (semiwave bench-param on
+// bunny00 discs, CPU time): ILUT for Bi-CGSTAB (1.4-2x faster than Jacobi from 5,000 vertices
+// on, 0.8x below 2,000), Jacobi for CG (Eigen's incomplete Cholesky is 1.3x slower at every size).
+enum class Preconditioner { kAutomatic, kIncomplete, kDiagonal };
 
 struct FixedBoundary {             // every boundary vertex of the patch with its planar position
   std::vector<uint32_t> vertices;  // (a convex polygon gives the bijectivity guarantee)
@@ -38,7 +40,7 @@ struct ParamOptions {
   double tolerance = 1e-10;  // relative residual |Ax - b| / |b| of the iterative solvers
   int max_iterations = 10000;
   const std::vector<Vec2>* warm_start = nullptr;  // uv of every vertex, initial guess (iterative)
-  Preconditioner preconditioner = Preconditioner::kIncomplete;
+  Preconditioner preconditioner = Preconditioner::kAutomatic;
 };
 
 struct ParamResult {

@@ -53,6 +53,10 @@ Status solve_sparse(const SparseMatrix& a, const Eigen::MatrixX2d& b, bool symme
                     int max_iterations, Eigen::MatrixX2d* x, SolveStats* stats) {
   const auto start = std::chrono::steady_clock::now();
   int iterations = 0;
+  if (preconditioner == Preconditioner::kAutomatic) {  // see parameterize.h for the measurement
+    preconditioner = solver == Solver::kBiCgStab ? Preconditioner::kIncomplete
+                                                 : Preconditioner::kDiagonal;
+  }
   if (solver == Solver::kBiCgStab) {
     if (preconditioner == Preconditioner::kIncomplete) {
       SEMIWAVE_RETURN_IF_ERROR(

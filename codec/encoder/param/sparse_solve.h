@@ -18,8 +18,8 @@ struct SolveStats {
 };
 
 // Solves A X = B. `x` holds the initial guess on entry (iterative solvers) and the solution on
-// exit. kBiCgStab: Bi-CGSTAB with ILUT (kIncomplete) or Jacobi; kConjugateGradient: CG with
-// incomplete Cholesky or Jacobi, requires `symmetric`; kDirect: SimplicialLDLT when `symmetric`,
+// exit. kBiCgStab: Bi-CGSTAB with ILUT (kIncomplete, also kAutomatic) or Jacobi;
+// kConjugateGradient: CG with incomplete Cholesky or Jacobi (also kAutomatic), requires `symmetric`; kDirect: SimplicialLDLT when `symmetric`,
 // SparseLU otherwise (falls back to SparseLU if LDLT meets a zero pivot).
 // Errors: kInvalidArgument for CG on an unsymmetric system, kLimitExceeded when an iterative
 // solver does not reach `tolerance` in `max_iterations`, kInternal on a numerical breakdown or a
