@@ -151,6 +151,7 @@ const char* wavelet_transform_name(WaveletTransform transform) {
     case WaveletTransform::kLinear: return "linear";
     case WaveletTransform::kLoop: return "loop";
     case WaveletTransform::kButterfly: return "butterfly";
+    case WaveletTransform::kButterflyNormal: return "butterfly-normal";
   }
   return "unknown";
 }
@@ -204,8 +205,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
                   "wavelet stencil: level " + std::to_string(level) + " outside 1.." +
                       std::to_string(hierarchy.levels()));
   }
-  if (transform != WaveletTransform::kLinear && transform != WaveletTransform::kLoop &&
-      transform != WaveletTransform::kButterfly) {
+  if (static_cast<int>(transform) > static_cast<int>(WaveletTransform::kButterflyNormal)) {
     return Status(StatusCode::kInvalidArgument, "wavelet stencil: unknown transform " +
                                                     std::to_string(static_cast<int>(transform)));
   }
@@ -225,7 +225,10 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
 
   s.predict_offsets.reserve(count + 1);
   s.predict_offsets.push_back(0);
-  const size_t per_vertex = transform == WaveletTransform::kButterfly ? 10 : 4;
+  const size_t per_vertex = transform == WaveletTransform::kButterfly ||
+                                    transform == WaveletTransform::kButterflyNormal
+                                ? 10
+                                : 4;
   s.predict_vertices.reserve(size_t{count} * per_vertex);
   s.predict_weights.reserve(size_t{count} * per_vertex);
   s.frame_vertices.resize(count);
@@ -258,6 +261,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
         }
         break;
       case WaveletTransform::kButterfly:
+      case WaveletTransform::kButterflyNormal:
         add_butterfly(c, h, &out);
         break;
     }
@@ -278,6 +282,17 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
     s.update_details[fill[parents[o][1]]++] = o;
   }
   return s;
+}
+
+Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, const Vec3* even,
+                        uint32_t o) {
+  Vec3 p;
+  for (uint32_t i = stencil.predict_offsets[o]; i < stencil.predict_offsets[o + 1]; ++i)
+    p += stencil.predict_weights[i] * even[stencil.predict_vertices[i]];
+  if (stencil.transform != WaveletTransform::kButterflyNormal) return p;
+  const auto& fv = stencil.frame_vertices[o];
+  const Vec3 mid = 0.5 * (even[fv[0]] + even[fv[1]]);
+  return mid + dot(p - mid, frame.normal) * frame.normal;
 }
 
 void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse,
@@ -306,6 +321,10 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
     return Status(StatusCode::kInvalidArgument, "wavelet synthesis: unknown update rule " +
                                                     std::to_string(static_cast<int>(update)));
   }
+  if (update != WaveletUpdate::kNone && stencil.transform == WaveletTransform::kButterflyNormal) {
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet synthesis: the butterfly-normal transform takes no update step");
+  }
   std::vector<LocalFrame> frames;
   compute_frames(stencil, coarse, &frames);
   fine->resize(stencil.fine_count);
@@ -322,12 +341,8 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
       x[e] -= 0.125 * u;
     }
   }
-  for (uint32_t o = 0; o < stencil.new_count(); ++o) {
-    Vec3 p;
-    for (uint32_t i = stencil.predict_offsets[o]; i < stencil.predict_offsets[o + 1]; ++i)
-      p += stencil.predict_weights[i] * x[stencil.predict_vertices[i]];
-    x[base + o] += p;
-  }
+  for (uint32_t o = 0; o < stencil.new_count(); ++o)
+    x[base + o] += predict_new_vertex(stencil, frames[o], x, o);
   return Status::ok();
 }
 

@@ -9,7 +9,8 @@
 //   3. update:  x_e = c_e - U(d)_e             (only with WaveletUpdate::kEdgeEighth:
 //                                                U(d)_e = 1/8 * sum of d_o over the new
 //                                                vertices o on coarse edges incident to e);
-//   4. predict: x_o = d_o + P(x_e)_o           (Loop / butterfly / linear stencil).
+//   4. predict: x_o = d_o + P(x_e)_o           (Loop / butterfly / linear stencil;
+//                                                butterfly-normal also uses F_o).
 // Analysis (encoder, codec/encoder/wavelet) runs the same steps backwards, so
 // synthesis(analysis(x)) == x up to rounding whatever the stencils, and synthesis is exact
 // for any coefficients. Frames use the coarse input only, so the decoder can derive them.
@@ -26,10 +27,21 @@
 
 namespace semiwave {
 
-enum class WaveletTransform : uint8_t { kLinear = 0, kLoop = 1, kButterfly = 2 };  // on disk
+// kButterflyNormal (extension): the midpoint plus the normal component (in the frame of the
+// new vertex) of the butterfly prediction's offset from it: butterfly's better normal
+// prediction, linear's tangential one (remeshes sample a piecewise-linear parameterization,
+// so the midpoint is the better tangential guess). No update with it (see synthesize_level).
+enum class WaveletTransform : uint8_t {
+  kLinear = 0,
+  kLoop = 1,
+  kButterfly = 2,
+  kButterflyNormal = 3,
+};  // on disk
+
 enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1 };                 // on disk
 
-const char* wavelet_transform_name(WaveletTransform transform);  // "linear", "loop", "butterfly"
+// "linear", "loop", "butterfly", "butterfly-normal".
+const char* wavelet_transform_name(WaveletTransform transform);
 
 // Orthonormal frame of one detail vector: local (x, y, z) = (normal, tangent, bitangent).
 struct LocalFrame {
@@ -82,6 +94,11 @@ struct LevelStencil {
 // Fails (kInvalidArgument) for a bad level; kInternal if the hierarchy is inconsistent.
 Result<LevelStencil> build_level_stencil(WaveletTransform transform,
                                          const SemiRegularHierarchy& hierarchy, int level);
+
+// The prediction P(x_e)_o of new vertex o from the even positions `even` (V_{j-1} of them)
+// and, for kButterflyNormal, its frame. Shared by synthesis, analysis and the closed loop.
+Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, const Vec3* even,
+                        uint32_t o);
 
 // Frames of every new vertex of the stencil's level from the coarse positions.
 // Precondition: coarse.size() == stencil.coarse_count. Linear time; resizes *frames only.

@@ -1,6 +1,6 @@
-// semiwave bench-wavelet [MESH...] [--levels J] [--steps a,b,c] [--tangent-ratio r]
-//                        [--deadzone t] [--base-faces N] [--json]
-// Per transform (linear, Loop, butterfly; without and with the 1/8 edge update): open-loop
+// semiwave bench-wavelet [MESH...] [--levels J] [--steps a,b,c] [--tangent-ratio r,...]
+//                        [--deadzone t,...] [--base-faces N] [--no-update] [--json]
+// Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge update): open-loop
 // coefficient energy per level and its normal share; closed-loop coding at three steps
 // (fractions of the bbox diagonal): zeroth-order entropy of the quantized symbols (bits per
 // finest vertex), vertex RMS error and surface distance to the unquantized remesh; analysis
@@ -38,11 +38,12 @@ struct BenchArgs {
   std::vector<std::string> meshes;
   int levels = 5;
   std::vector<double> steps = {1.0 / 256, 1.0 / 1024, 1.0 / 4096};
-  double tangent_ratio = 1.0;
-  double deadzone = 0.0;
+  std::vector<double> tangent_ratios = {1.0};
+  std::vector<double> deadzones = {0.0};
   int base_faces = 0;
   size_t samples = 50000;
   bool json = false;
+  bool no_update = false;
 };
 
 struct Subject {
@@ -208,13 +209,15 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   std::vector<Vec3> base(coarse[0]);
   if (update == WaveletUpdate::kNone) base.assign(finest.begin(), finest.begin() + h.vertex_count(0));
   nlohmann::json coded = nlohmann::json::array();
+  for (double ratio : args.tangent_ratios)
+  for (double deadzone : args.deadzones)
   for (double step : args.steps) {
     wavelet::QuantizationOptions q;
     q.step = step;
-    q.tangent_ratio = args.tangent_ratio;
-    q.deadzone = args.deadzone;
+    q.tangent_ratio = ratio;
+    q.deadzone = deadzone;
     const auto steps = wavelet::derive_steps(q, diag, levels);
-    auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, args.deadzone);
+    auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, deadzone);
     if (!r.is_ok()) {
       coded.push_back({{"step", step}, {"error", r.status().to_string()}});
       continue;
@@ -236,6 +239,8 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
     for (size_t i = 0; i < finest.size(); ++i) se += squared_norm(rec[i] - finest[i]);
     const double vertex_rms = std::sqrt(se / vertices) / diag;
     nlohmann::json entry = {{"step", step},
+                            {"tangent_ratio", ratio},
+                            {"deadzone", deadzone},
                             {"bits_per_vertex", bits / vertices},
                             {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
                             {"zero_fraction", static_cast<double>(zeros) / symbols},
@@ -260,7 +265,7 @@ void print_table(const nlohmann::json& subject) {
               std::to_string(subject["vertices"].get<size_t>()).c_str(),
               std::to_string(subject["base_faces"].get<size_t>()).c_str(),
               subject["levels"].get<int>());
-  std::printf("%-10s %-8s %7s  %-40s %9s %9s\n", "transform", "update", "n-share",
+  std::printf("%-16s %-8s %7s  %-40s %9s %9s\n", "transform", "update", "n-share",
               "energy per level (1..J, / diag^2)", "anal Mv/s", "synt Mv/s");
   for (const auto& t : subject["transforms"]) {
     std::string e;
@@ -269,19 +274,20 @@ void print_table(const nlohmann::json& subject) {
       std::snprintf(buf, sizeof buf, "%.1e ", l["energy"].get<double>());
       e += buf;
     }
-    std::printf("%-10s %-8s %7.3f  %-40s %9.2f %9.2f\n", t["transform"].get<std::string>().c_str(),
+    std::printf("%-16s %-8s %7.3f  %-40s %9.2f %9.2f\n", t["transform"].get<std::string>().c_str(),
                 t["update"].get<std::string>().c_str(), t["normal_share"].get<double>(), e.c_str(),
                 t["analysis_vertices_per_second"].get<double>() / 1e6,
                 t["synthesis_vertices_per_second"].get<double>() / 1e6);
   }
-  std::printf("%-10s %-8s %9s %9s %8s %10s %11s\n", "transform", "update", "step", "bits/vtx",
-              "zeros", "vtx PSNR", "surf PSNR");
+  std::printf("%-16s %-8s %9s %5s %5s %9s %8s %10s %11s\n", "transform", "update", "step",
+              "t/n", "dz", "bits/vtx", "zeros", "vtx PSNR", "surf PSNR");
   for (const auto& t : subject["transforms"]) {
     for (const auto& c : t["closed_loop"]) {
       if (c.contains("error")) continue;
-      std::printf("%-10s %-8s %9.2e %9.3f %8.3f %10.2f %11s\n",
+      std::printf("%-16s %-8s %9.2e %5.2f %5.2f %9.3f %8.3f %10.2f %11s\n",
                   t["transform"].get<std::string>().c_str(), t["update"].get<std::string>().c_str(),
-                  c["step"].get<double>(), c["bits_per_vertex"].get<double>(),
+                  c["step"].get<double>(), c["tangent_ratio"].get<double>(),
+                  c["deadzone"].get<double>(), c["bits_per_vertex"].get<double>(),
                   c["zero_fraction"].get<double>(), c["vertex_psnr"].get<double>(),
                   c.contains("surface_psnr")
                       ? std::to_string(c["surface_psnr"].get<double>()).substr(0, 6).c_str()
@@ -302,10 +308,13 @@ int run_bench(const BenchArgs& args) {
                         {"vertices", finest.size()},
                         {"base_faces", h.base_face_count()}};
     nlohmann::json transforms = nlohmann::json::array();
-    for (WaveletTransform t :
-         {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
-      for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth})
+    for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
+                               WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
+      for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
+        if (args.no_update && u != WaveletUpdate::kNone) continue;
+        if (u != WaveletUpdate::kNone && t == WaveletTransform::kButterflyNormal) continue;
         transforms.push_back(bench_transform(args, h, finest, ref, t, u));
+      }
     }
     s["transforms"] = transforms;
     if (!args.json) print_table(s);
@@ -360,11 +369,15 @@ void setup_bench_wavelet(CLI::App& app) {
   sub->add_option("--levels,-J", args->levels, "Subdivision levels (default 5)");
   sub->add_option("--steps", args->steps, "Three quantization steps (fractions of the diagonal)")
       ->delimiter(',');
-  sub->add_option("--tangent-ratio", args->tangent_ratio, "Tangential / normal step (default 1)");
-  sub->add_option("--deadzone", args->deadzone, "Deadzone theta in [0, 0.5) (default 0)");
+  sub->add_option("--tangent-ratio", args->tangent_ratios,
+                  "Tangential / normal step ratios to try (default 1)")
+      ->delimiter(',');
+  sub->add_option("--deadzone", args->deadzones, "Deadzones theta in [0, 0.5) to try (default 0)")
+      ->delimiter(',');
   sub->add_option("--base-faces", args->base_faces, "Target base faces (0: automatic)");
   sub->add_option("--samples", args->samples, "Surface-distance samples (default 50000)");
   sub->add_flag("--json", args->json, "JSON output");
+  sub->add_flag("--no-update", args->no_update, "Skip the transforms with the update step");
   sub->callback([args] { exit_code() = run_bench(*args); });
 }
 

@@ -13,25 +13,31 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
                       std::to_string(fine.size()) + " positions, expected " +
                       std::to_string(stencil.fine_count));
   }
-  const uint32_t base = stencil.coarse_count, count = stencil.new_count();
-  std::vector<Vec3> world(count);
-  for (uint32_t o = 0; o < count; ++o) {
-    Vec3 p;
-    for (uint32_t i = stencil.predict_offsets[o]; i < stencil.predict_offsets[o + 1]; ++i)
-      p += stencil.predict_weights[i] * fine[stencil.predict_vertices[i]];
-    world[o] = fine[base + o] - p;
+  if (update != WaveletUpdate::kNone && stencil.transform == WaveletTransform::kButterflyNormal) {
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet analysis: the butterfly-normal transform takes no update step");
   }
+  const uint32_t base = stencil.coarse_count, count = stencil.new_count();
   coarse->assign(fine.begin(), fine.begin() + base);
-  if (update == WaveletUpdate::kEdgeEighth) {
+  std::vector<LocalFrame> frames;
+  std::vector<Vec3> world(count);
+  if (update == WaveletUpdate::kNone) {
+    // The coarse level is the even prefix: frames first (butterfly-normal predicts with them).
+    compute_frames(stencil, *coarse, &frames);
+    for (uint32_t o = 0; o < count; ++o)
+      world[o] = fine[base + o] - predict_new_vertex(stencil, frames[o], fine.data(), o);
+  } else {
+    const LocalFrame unused;
+    for (uint32_t o = 0; o < count; ++o)
+      world[o] = fine[base + o] - predict_new_vertex(stencil, unused, fine.data(), o);
     for (uint32_t e = 0; e < base; ++e) {
       Vec3 u;
       for (uint32_t i = stencil.update_offsets[e]; i < stencil.update_offsets[e + 1]; ++i)
         u += world[stencil.update_details[i]];
       (*coarse)[e] += 0.125 * u;
     }
+    compute_frames(stencil, *coarse, &frames);
   }
-  std::vector<LocalFrame> frames;
-  compute_frames(stencil, *coarse, &frames);
   local_details->resize(count);
   for (uint32_t o = 0; o < count; ++o) (*local_details)[o] = to_local(frames[o], world[o]);
   return Status::ok();

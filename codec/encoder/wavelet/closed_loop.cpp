@@ -8,11 +8,9 @@
 namespace semiwave::wavelet {
 namespace {
 
+// Update-free predictions (butterfly-normal, which needs frames, takes no update).
 Vec3 predict(const LevelStencil& s, const std::vector<Vec3>& even, uint32_t o) {
-  Vec3 p;
-  for (uint32_t i = s.predict_offsets[o]; i < s.predict_offsets[o + 1]; ++i)
-    p += s.predict_weights[i] * even[s.predict_vertices[i]];
-  return p;
+  return predict_new_vertex(s, LocalFrame{}, even.data(), o);
 }
 
 }  // namespace
@@ -35,6 +33,10 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
   if (steps.size() < static_cast<size_t>(levels) + 1) {
     return Status(StatusCode::kInvalidArgument, "closed loop: need steps for levels 1.." +
                                                     std::to_string(levels));
+  }
+  if (update != WaveletUpdate::kNone && transform == WaveletTransform::kButterflyNormal) {
+    return Status(StatusCode::kInvalidArgument,
+                  "closed loop: the butterfly-normal transform takes no update step");
   }
   if (!(deadzone >= 0.0 && deadzone < 0.5)) {
     return Status(StatusCode::kInvalidArgument,
@@ -64,8 +66,10 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     const std::vector<Vec3>& coarse = result.reconstruction[j - 1];
     const uint32_t base = s.coarse_count, count = s.new_count();
     world.resize(count);
+    compute_frames(s, coarse, &frames);
     if (update == WaveletUpdate::kNone) {
-      for (uint32_t o = 0; o < count; ++o) world[o] = target[base + o] - predict(s, coarse, o);
+      for (uint32_t o = 0; o < count; ++o)
+        world[o] = target[base + o] - predict_new_vertex(s, frames[o], coarse.data(), o);
     } else {
       // Start from the open-loop details of level j, then solve
       // x_o = d_o + P(c_hat - U(d))_o by fixed-point sweeps (P U is a contraction: ~3/4).
@@ -83,7 +87,6 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
           world[o] = targets[j][base + o] - predict(s, even, o);
       }
     }
-    compute_frames(s, coarse, &frames);
     local.resize(count);
     for (uint32_t o = 0; o < count; ++o) local[o] = to_local(frames[o], world[o]);
     result.levels[j] = quantize_level(local, steps[j], deadzone);

@@ -17,7 +17,13 @@ using semiwave::test::Surface;
 namespace {
 
 const WaveletTransform kTransforms[] = {WaveletTransform::kLinear, WaveletTransform::kLoop,
-                                        WaveletTransform::kButterfly};
+                                        WaveletTransform::kButterfly,
+                                        WaveletTransform::kButterflyNormal};
+
+// butterfly-normal takes no update step.
+bool valid(WaveletTransform t, WaveletUpdate u) {
+  return u == WaveletUpdate::kNone || t != WaveletTransform::kButterflyNormal;
+}
 const WaveletUpdate kUpdates[] = {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth};
 
 double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -43,6 +49,11 @@ TEST_CASE("perfect reconstruction: synthesis(analysis(M)) == M", "[wavelet]") {
     for (WaveletTransform t : kTransforms) {
       for (WaveletUpdate u : kUpdates) {
         INFO(s.name << " " << wavelet_transform_name(t) << " update " << static_cast<int>(u));
+        if (!valid(t, u)) {
+          CHECK(wavelet::analyze(t, u, s.hierarchy, s.finest).status().code() ==
+                StatusCode::kInvalidArgument);
+          continue;
+        }
         auto d = wavelet::analyze(t, u, s.hierarchy, s.finest);
         REQUIRE(d.is_ok());
         auto back = wavelet::synthesize(t, u, s.hierarchy, d.value().coarse[0], d.value().details);
@@ -62,6 +73,7 @@ TEST_CASE("synthesis is exactly invertible for arbitrary coefficients", "[wavele
   test::ProceduralSurface s = test::make_surface(Surface::kHeightField, 3);
   for (WaveletTransform t : kTransforms) {
     for (WaveletUpdate u : kUpdates) {
+      if (!valid(t, u)) continue;
       auto stencil = build_level_stencil(t, s.hierarchy, 3);
       REQUIRE(stencil.is_ok());
       std::vector<Vec3> coarse(s.finest.begin(), s.finest.begin() + s.hierarchy.vertex_count(2));
@@ -119,6 +131,7 @@ TEST_CASE("closed loop: the decoder's path reproduces the reconstruction bit for
   const auto steps = wavelet::derive_steps({}, diag, 3);
   for (WaveletTransform t : kTransforms) {
     for (WaveletUpdate u : kUpdates) {
+      if (!valid(t, u)) continue;
       // With update, the base the decoder gets is the open-loop coarse level (rounded, as a
       // base coder would).
       std::vector<Vec3> base(s.finest.begin(), s.finest.begin() + s.hierarchy.vertex_count(0));
@@ -192,7 +205,8 @@ TEST_CASE("smooth surfaces give vanishing fine details, noise does not", "[wavel
   test::ProceduralSurface smooth = test::make_surface(Surface::kSphere, 5);
   test::ProceduralSurface noisy = smooth;
   test::perturb(&noisy.finest, 0.01, 9);
-  for (WaveletTransform t : {WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
+  for (WaveletTransform t : {WaveletTransform::kLoop, WaveletTransform::kButterfly,
+                             WaveletTransform::kButterflyNormal}) {
     INFO(wavelet_transform_name(t));
     auto ds = wavelet::analyze(t, WaveletUpdate::kNone, smooth.hierarchy, smooth.finest);
     auto dn = wavelet::analyze(t, WaveletUpdate::kNone, noisy.hierarchy, noisy.finest);
