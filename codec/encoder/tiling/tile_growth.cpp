@@ -11,6 +11,7 @@ namespace semiwave::tiling_internal {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kSharpCosine = 0.5;  // creases: dihedral normals more than 60 degrees apart
 using QueueEntry = std::pair<double, uint32_t>;
 using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>>;
 
@@ -132,6 +133,22 @@ MeshGraph build_mesh_graph(const TriMesh& mesh, const HalfedgeConnectivity& he) 
                         : distance(g.centroid[f], g.centroid[HalfedgeConnectivity::face(twin)]);
     }
   }
+
+  // Feature corners: at least three incident edges whose faces' normals differ by > 60 degrees.
+  std::vector<Vec3> normal(nf);
+  for (uint32_t f = 0; f < nf; ++f)
+    normal[f] = normalized(triangle_normal_unnormalized(mesh, mesh.triangles[f]));
+  std::vector<uint32_t> sharp(nv, 0);
+  for (uint32_t h = 0; h < he.halfedge_count(); ++h) {
+    const uint32_t twin = he.twin(h);
+    if (twin == kNone || twin < h) continue;
+    if (dot(normal[h / 3], normal[twin / 3]) < kSharpCosine) {
+      ++sharp[he.from_vertex(h)];
+      ++sharp[he.to_vertex(h)];
+    }
+  }
+  g.feature_corner.assign(nv, 0);
+  for (uint32_t v = 0; v < nv; ++v) g.feature_corner[v] = sharp[v] >= 3 && !g.boundary_vertex[v];
 
   g.loops = he.boundary_loops();
   g.vertex_loop.assign(nv, kNone);

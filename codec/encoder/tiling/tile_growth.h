@@ -35,6 +35,7 @@ struct MeshGraph {
   std::vector<uint8_t> vertex_used;      // in at least one face
   std::vector<uint8_t> boundary_vertex;  // on an input boundary
   std::vector<uint8_t> near_boundary;    // on or next to an input boundary
+  std::vector<uint8_t> feature_corner;   // interior vertex where 3+ sharp creases meet (CAD)
   std::vector<uint8_t> strip_face;       // has a boundary vertex
   std::vector<uint32_t> vertex_loop;     // boundary loop of a boundary vertex, else kNone
   std::vector<std::vector<uint32_t>> loops;

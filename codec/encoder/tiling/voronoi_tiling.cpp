@@ -146,6 +146,20 @@ void place_initial_sites(const MeshGraph& graph, int target, uint32_t seed, uint
 
   VertexDistances distances(graph);
   distances.add_sources(set->sites);
+  // Feature corners first (a base vertex there keeps a CAD corner sharp at every level), as
+  // long as they are apart by half the site spacing and take at most half of the budget.
+  std::vector<uint32_t> corners_placed(graph.component_count, 0);
+  for (uint32_t v = 0; v < graph.vertex_count(); ++v) {
+    if (!graph.feature_corner[v]) continue;
+    const uint32_t c = graph.vertex_component[v];
+    if ((only != kNone && c != only) || 2 * (corners_placed[c] + 1) > per_component[c]) continue;
+    const double area_per_site = graph.component_area[c] / per_component[c];
+    const double spacing = std::sqrt(2.0 * area_per_site / std::sqrt(3.0));
+    if (distances[v] < 0.5 * spacing || !eligible(graph, *set, v, false)) continue;
+    set->add(v);
+    distances.add_source(v);
+    ++corners_placed[c];
+  }
   std::vector<std::vector<uint32_t>> component_vertices(graph.component_count);
   for (uint32_t v = 0; v < graph.vertex_count(); ++v) {
     if (graph.vertex_used[v]) component_vertices[graph.vertex_component[v]].push_back(v);
@@ -244,7 +258,7 @@ void relax_sites(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
   }
   for (uint32_t t = 0; t < nt; ++t) {
     const uint32_t old = set->sites[t];
-    if (target[t] == old) continue;
+    if (target[t] == old || graph.feature_corner[old]) continue;
     set->site_of[old] = kNone;
     if (eligible(graph, *set, target[t], graph.boundary_vertex[old] != 0)) {
       set->sites[t] = target[t];

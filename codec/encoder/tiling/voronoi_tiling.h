@@ -9,6 +9,11 @@
 // component that cannot be repaired starts again from other sites. Sliver tiles the repair left
 // lose their site when the conditions still hold without it.
 //
+// Sharp features: interior vertices where three or more creases meet (normals of the two faces
+// of an edge more than 60 degrees apart; CAD corners such as fandisk's) become sites first, when
+// they are half a site spacing apart, and relaxation leaves them there, so the base mesh keeps
+// those corners exactly. Tile boundaries do not follow creases.
+//
 // Beyond the conditions, the builder guarantees: a tile with no input boundary edge has its site
 // at an interior vertex of the tile (all the vertex's faces in the tile) whenever the tile has
 // such a vertex (only slivers of a few faces on very coarse meshes have none); the result is a

@@ -136,6 +136,32 @@ TEST_CASE("target_base_faces controls the base size on the bunny", "[tiling][rea
   }
 }
 
+TEST_CASE("Sites sit on the CAD corners of fandisk", "[tiling][real]") {
+  const test::TiledMesh& m = tiled_real_mesh("fandisk.off");
+  // Corners: interior vertices with three or more creases (normals > 60 degrees apart).
+  std::vector<int> creases(m.mesh.vertex_count(), 0);
+  for (uint32_t h = 0; h < m.adjacency.halfedge_count(); ++h) {
+    const uint32_t twin = m.adjacency.twin(h);
+    if (twin == HalfedgeConnectivity::kInvalid || twin < h) continue;
+    const Vec3 a = normalized(triangle_normal_unnormalized(m.mesh, m.mesh.triangles[h / 3]));
+    const Vec3 b = normalized(triangle_normal_unnormalized(m.mesh, m.mesh.triangles[twin / 3]));
+    if (dot(a, b) < 0.5) {
+      ++creases[m.adjacency.from_vertex(h)];
+      ++creases[m.adjacency.to_vertex(h)];
+    }
+  }
+  const std::set<uint32_t> sites(m.tiling.sites.begin(), m.tiling.sites.end());
+  int corners = 0, corner_sites = 0;
+  for (uint32_t v = 0; v < m.mesh.vertex_count(); ++v) {
+    if (creases[v] < 3) continue;
+    ++corners;
+    corner_sites += static_cast<int>(sites.count(v));
+  }
+  INFO(corner_sites << " of " << corners << " corners are sites");
+  REQUIRE(corners >= 10);
+  CHECK(4 * corner_sites >= 3 * corners);
+}
+
 TEST_CASE("Relaxation moves sites toward the centres of their tiles", "[tiling][real]") {
   const test::TiledMesh& cow = tiled_real_mesh("cow.off");
   // Mean distance from each site to its tile's area-weighted centroid, relative to tile size.
