@@ -347,3 +347,62 @@ TEST_CASE("PLY keeps vertex colours; other formats refuse them", "[mesh_io]") {
 
 }  // namespace
 }  // namespace semiwave
+
+namespace semiwave {
+namespace {
+
+TEST_CASE("mutated files never crash and never yield out-of-range data", "[mesh_io][robust]") {
+  const TriMesh mesh = test::icosphere(1);
+  uint64_t x = 88172645463325252ull;  // xorshift: the same mutations every run
+  const auto next = [&x]() {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return x;
+  };
+  for (const std::string ext : {"obj", "off", "ply", "stl"}) {
+    INFO(ext);
+    const std::string source = temp_dir() + "/source." + ext;
+    REQUIRE(write_mesh(source, mesh).is_ok());
+    const std::string original = test::read_file(source);
+    size_t accepted = 0;
+    for (int i = 0; i < 150; ++i) {
+      std::string bytes = original;
+      for (uint64_t k = 0, n = 1 + next() % 6; k < n && !bytes.empty(); ++k) {
+        const size_t pos = next() % bytes.size();
+        switch (next() % 4) {
+          case 0:
+            bytes[pos] = static_cast<char>(next());
+            break;
+          case 1:
+            bytes.erase(pos, 1 + next() % 16);
+            break;
+          case 2:
+            bytes.insert(pos, 1, " 0123456789-.naif\n"[next() % 18]);
+            break;
+          default:
+            bytes.resize(pos);
+            break;
+        }
+      }
+      const std::string path = temp_dir() + "/mutated." + ext;
+      write_file(path, bytes);
+      const Result<TriMesh> read = read_mesh(path);
+      if (!read.is_ok()) {
+        CHECK_FALSE(read.status().message().empty());
+        continue;
+      }
+      ++accepted;
+      const TriMesh& m = read.value();
+      REQUIRE_FALSE(m.triangles.empty());
+      for (const Vec3& p : m.positions) REQUIRE(is_finite(p));
+      for (const Triangle& t : m.triangles) {
+        for (uint32_t v : t) REQUIRE(v < m.vertex_count());
+      }
+    }
+    CHECK(accepted < 150);  // the mutations do break files
+  }
+}
+
+}  // namespace
+}  // namespace semiwave
