@@ -25,7 +25,7 @@ plot csv using 2:(pick("shape-preserving","bicgstab","ilut",7)) with linespoints
      csv using 2:(pick("harmonic","bicgstab","ilut",7)) with linespoints lw 1 pt 3 dt 4 title "harmonic + Bi-CGSTAB (ILUT)"
 
 set output outdir."/param_distortion.svg"
-set title "Local shape: mean angle distortion (circle boundary)"
+set title "Local shape: mean angle distortion"
 set ylabel "mean |angle 3D - angle 2D| (radians)"
 unset logscale y
 plot csv using 2:(pick("shape-preserving","direct","lu",14)) with linespoints lw 2 pt 7 title "shape-preserving", \
@@ -34,7 +34,7 @@ plot csv using 2:(pick("shape-preserving","direct","lu",14)) with linespoints lw
      csv using 2:(pick("uniform","cg","jacobi",14)) with linespoints lw 1 pt 11 title "uniform (Tutte)"
 
 set output outdir."/param_stretch.svg"
-set title "L2 stretch (Sander et al. 2001; 1 = isometry up to scale; circle boundary)"
+set title "L2 stretch (Sander et al. 2001; 1 = isometry up to scale)"
 set ylabel "L2 stretch"
 plot csv using 2:(pick("shape-preserving","direct","lu",13)) with linespoints lw 2 pt 7 title "shape-preserving", \
      csv using 2:(pick("harmonic","direct","ldlt",13)) with linespoints lw 2 pt 5 title "harmonic", \

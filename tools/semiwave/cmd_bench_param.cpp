@@ -28,6 +28,7 @@ struct BenchParamOptions {
   std::vector<std::string> patches;
   int repetitions = 3;
   long center = -1;
+  param::BoundaryShape boundary = param::BoundaryShape::kCircle;
 };
 
 std::string default_mesh() {
@@ -110,7 +111,7 @@ int run_bench_param(const BenchParamOptions& options) {
 
   const std::vector<param::BenchCase> cases = param::default_bench_cases();
   const std::vector<param::BenchRow> rows =
-      param::run_param_benchmark(patches, cases, options.repetitions);
+      param::run_param_benchmark(patches, cases, options.repetitions, options.boundary);
 
   ::mkdir(options.out.c_str(), 0755);
   const std::string csv_path = options.out + "/param_bench.csv";
@@ -193,6 +194,12 @@ void setup_bench_param(CLI::App& app) {
   cmd->add_option("--repetitions", options->repetitions, "runs per case and patch (median)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--center", options->center, "disc centre vertex (default: nearest bbox centre)");
+  const std::map<std::string, param::BoundaryShape> shapes = {
+      {"circle", param::BoundaryShape::kCircle},
+      {"triangle", param::BoundaryShape::kTriangle},
+      {"square", param::BoundaryShape::kSquare}};
+  cmd->add_option("--boundary", options->boundary, "boundary polygon (default circle)")
+      ->transform(CLI::CheckedTransformer(shapes, CLI::ignore_case));
   cmd->callback([options]() { exit_code() = run_bench_param(*options); });
 }
 

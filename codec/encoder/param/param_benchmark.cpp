@@ -73,7 +73,8 @@ Result<std::vector<BenchPatch>> geodesic_disc_series(const TriMesh& mesh, uint32
 }
 
 std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches,
-                                          const std::vector<BenchCase>& cases, int repetitions) {
+                                          const std::vector<BenchCase>& cases, int repetitions,
+                                          BoundaryShape shape) {
   std::vector<BenchRow> rows;
   for (const BenchPatch& patch : patches) {
     const size_t first = rows.size();
@@ -87,11 +88,13 @@ std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches
     auto adjacency = HalfedgeConnectivity::build(patch.mesh.vertex_count(), patch.mesh.triangles);
     const auto loops = adjacency.is_ok() ? adjacency.value().boundary_loops()
                                          : std::vector<std::vector<uint32_t>>{};
-    if (loops.size() != 1) {
+    const FixedBoundary fixed = loops.size() == 1
+                                    ? map_boundary_to_shape(patch.mesh.positions, loops[0], shape)
+                                    : FixedBoundary{};
+    if (fixed.vertices.empty()) {
       for (size_t i = first; i < rows.size(); ++i) rows[i].error = "patch is not a disc";
       continue;
     }
-    const FixedBoundary fixed = map_boundary_to_circle(patch.mesh.positions, loops[0]);
     std::vector<std::vector<double>> seconds(cases.size()), wall(cases.size()),
         solve_seconds(cases.size());
     // Interleaved: repetition r runs every case once, so load changes hit all cases alike.

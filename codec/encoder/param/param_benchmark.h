@@ -8,6 +8,7 @@
 
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
+#include "codec/encoder/param/boundary_map.h"
 #include "codec/encoder/param/parameterize.h"
 
 namespace semiwave::param {
@@ -55,9 +56,10 @@ struct BenchRow {
   std::string error;                 // non-empty when the case failed on this patch
 };
 
-// Every case on every patch (circle boundary, chord length), `repetitions` >= 1 times each.
+// Every case on every patch (boundary on `shape`, chord length), `repetitions` >= 1 times each.
 std::vector<BenchRow> run_param_benchmark(const std::vector<BenchPatch>& patches,
-                                          const std::vector<BenchCase>& cases, int repetitions);
+                                          const std::vector<BenchCase>& cases, int repetitions,
+                                          BoundaryShape shape = BoundaryShape::kCircle);
 
 // CSV with a header line: patch, patch_vertices, method, solver, preconditioner, iterations,
 // seconds, seconds_min, solve_seconds, wall_seconds, residual, flipped, stretch_l2,

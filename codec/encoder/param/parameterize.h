@@ -4,6 +4,10 @@
 // fixed (usually on a convex polygon). With positive weights and a convex boundary the map is a
 // bijection, so a flipped triangle from kShapePreserving, kMeanValue or kUniform is a bug.
 // kHarmonic (cotangent weights, Eck et al. 1995) may have negative weights and may flip.
+// Caveat of the guarantee (Floater 2003): an interior edge joining two boundary vertices that land
+// on the same straight side of the polygon makes its triangle(s) collinear (zero area, counted as
+// flipped by measure_distortion). A circle never has this; for polygons, put a corner at such a
+// vertex or cut the edge away (cut_geodesic_disc does: geodesic_disc.h).
 //
 // Systems: kShapePreserving and kMeanValue give unsymmetric rows (I - Lambda_II) u_I =
 // Lambda_IB u_B; kHarmonic and kUniform are assembled as the symmetric Laplacian
