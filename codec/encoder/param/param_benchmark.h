@@ -16,7 +16,7 @@ namespace semiwave::param {
 struct BenchCase {
   Weights weights = Weights::kShapePreserving;
   Solver solver = Solver::kBiCgStab;
-  Preconditioner preconditioner = Preconditioner::kIncomplete;
+  Preconditioner preconditioner = Preconditioner::kAutomatic;  // as ParamOptions
 };
 
 // "ilut", "jacobi", "ic", "lu", "ldlt": the preconditioner or factorization actually used.

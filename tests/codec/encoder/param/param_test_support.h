@@ -27,11 +27,13 @@ inline TriMesh read_off(const std::string& path) {
   mesh.positions.resize(nv);
   for (Vec3& p : mesh.positions) in >> p.x >> p.y >> p.z;
   mesh.triangles.resize(nf);
+  bool all_triangles = true;
   for (Triangle& t : mesh.triangles) {
     int corners = 0;
     in >> corners >> t[0] >> t[1] >> t[2];
-    REQUIRE(corners == 3);
+    all_triangles = all_triangles && corners == 3;
   }
+  REQUIRE(all_triangles);
   REQUIRE(in.good());
   return mesh;
 }

@@ -15,6 +15,7 @@
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/param/weights.h"
 #include "tests/codec/encoder/param/param_test_support.h"
+#include "tests/support/procedural_meshes.h"
 #include "tests/support/test_data.h"
 
 namespace semiwave {
@@ -87,6 +88,18 @@ TEST_CASE("geodesic discs are discs of the requested size") {
   CHECK(patch.vertex_count() > knot.vertex_count() * 9 / 10);
   CHECK(param::cut_geodesic_disc(knot, adjacency.value(), 1u << 30, 100).status().code() ==
         StatusCode::kInvalidArgument);
+  // A torus asked for more than it has: growth must stop short of closing either handle loop.
+  const TriMesh torus = test::torus(40, 16);
+  auto torus_adjacency = HalfedgeConnectivity::build(torus.vertex_count(), torus.triangles);
+  REQUIRE(torus_adjacency.is_ok());
+  auto torus_disc = param::cut_geodesic_disc(torus, torus_adjacency.value(), 5, 100000);
+  REQUIRE(torus_disc.is_ok());
+  const TriMesh& t = torus_disc.value().patch;
+  auto t_adjacency = HalfedgeConnectivity::build(t.vertex_count(), t.triangles);
+  REQUIRE(t_adjacency.is_ok());
+  INFO(param::describe_topology(param::patch_topology(t_adjacency.value())));
+  CHECK(param::check_disc(t_adjacency.value()).is_ok());
+  CHECK(t.vertex_count() > torus.vertex_count() / 2);
 }
 
 TEST_CASE("convex weights are positive and sum to one at every interior vertex of real patches") {
