@@ -8,6 +8,8 @@ set key top left box opaque
 set grid
 set logscale xy
 set xlabel "patch vertices"
+set format y "%g"
+set xrange [50:40000]
 
 # Rows of one case; failed rows (seconds 0, error set) are skipped.
 pick(m, s, p, col) = (strcol(3) eq m && strcol(4) eq s && strcol(5) eq p && column(7) > 0) ? column(col) : 1/0

@@ -51,9 +51,9 @@ struct ParamResult {
   std::vector<Vec2> uv;  // every vertex, input order; fixed vertices exactly at their given uv
   int iterations = 0;    // max over the u and v solves; 0 for the direct solver
   double residual = 0;   // true relative residual |Ax - b| / |b| over both right-hand sides
-  double seconds = 0;    // whole call: validation, weights, assembly, solve
+  double seconds = 0;    // whole call (wall clock): validation, weights, assembly, solve
   // Extensions (compatible with the pinned contract):
-  double solve_seconds = 0;       // preconditioner/factorization + solve only
+  double solve_seconds = 0;       // preconditioner/factorization + solve only (wall clock)
   size_t fallback_vertices = 0;   // interior vertices whose fan was too degenerate for the chosen
                                   // convex weights (see weights.h for the fallback chain)
   size_t unknowns = 0;            // interior (free) vertices
