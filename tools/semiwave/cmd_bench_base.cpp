@@ -1,8 +1,11 @@
 // `semiwave bench-base [MESH...] [--repetitions N]`: seconds per base-domain stage (tiling,
 // initial curves, straightening, patch parameterization) on each mesh, shape-preserving and
-// harmonic weights side by side in one run (median of N runs each), with the ratio of totals.
+// harmonic weights side by side in one run (median of N runs each): wall seconds per stage, and
+// the process CPU seconds of the whole build (wall time is unreliable on a shared machine),
+// with the ratio of CPU totals.
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -38,6 +41,7 @@ std::vector<std::string> default_meshes() {
 struct Row {
   BaseDomain::Seconds seconds;
   double total = 0;
+  double cpu = 0;  // process CPU seconds of the whole build (the machine may be shared)
   size_t base_faces = 0, cut_vertices = 0, fallbacks = 0;
 };
 
@@ -46,13 +50,16 @@ Result<Row> run_once(const TriMesh& mesh, param::Weights weights, int repetition
   for (int r = 0; r < repetitions; ++r) {
     BaseDomainOptions options;
     options.weights = weights;
+    const std::clock_t cpu_start = std::clock();
     auto domain = build_base_domain(mesh, options);
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!domain.is_ok()) return domain.status();
     const BaseDomain& d = domain.value();
     Row row;
     row.seconds = d.seconds;
     row.total = d.seconds.tiling + d.seconds.curves + d.seconds.straightening +
                 d.seconds.parameterization;
+    row.cpu = cpu;
     row.base_faces = d.base.face_count();
     row.cut_vertices = d.stats.cut_vertices;
     row.fallbacks = d.stats.param_fallbacks;
@@ -64,8 +71,9 @@ Result<Row> run_once(const TriMesh& mesh, param::Weights weights, int repetition
 
 int run_bench_base(BenchBaseArgs args) {
   if (args.meshes.empty()) args.meshes = default_meshes();
-  std::printf("%-20s %7s %6s %-16s %7s %7s %7s %7s %7s %8s %5s\n", "mesh", "faces", "base",
-              "weights", "tiling", "curves", "straig", "param", "total", "cut_vert", "fallb");
+  std::printf("%-20s %7s %6s %-16s %7s %7s %7s %7s %7s %7s %8s %5s\n", "mesh", "faces", "base",
+              "weights", "tiling", "curves", "straig", "param", "total", "cpu", "cut_vert",
+              "fallb");
   double sum[2] = {0, 0};
   for (const std::string& path : args.meshes) {
     auto mesh = read_mesh(path);
@@ -82,22 +90,22 @@ int run_bench_base(BenchBaseArgs args) {
         continue;
       }
       const Row& r = row.value();
-      std::printf("%-20s %7zu %6zu %-16s %7.3f %7.3f %7.3f %7.3f %7.3f %8zu %5zu\n", name.c_str(),
-                  mesh.value().face_count(), r.base_faces, param::weights_name(w), r.seconds.tiling,
-                  r.seconds.curves, r.seconds.straightening, r.seconds.parameterization, r.total,
-                  r.cut_vertices, r.fallbacks);
-      totals[i] = r.total;
-      sum[i] += r.total;
+      std::printf("%-20s %7zu %6zu %-16s %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %8zu %5zu\n",
+                  name.c_str(), mesh.value().face_count(), r.base_faces, param::weights_name(w),
+                  r.seconds.tiling, r.seconds.curves, r.seconds.straightening,
+                  r.seconds.parameterization, r.total, r.cpu, r.cut_vertices, r.fallbacks);
+      totals[i] = r.cpu;
+      sum[i] += r.cpu;
       ++i;
     }
     if (totals[0] > 0 && totals[1] > 0) {
-      std::printf("%-20s harmonic / shape-preserving total time: %.2f\n", name.c_str(),
+      std::printf("%-20s harmonic / shape-preserving CPU time: %.2f\n", name.c_str(),
                   totals[1] / totals[0]);
     }
     std::fflush(stdout);
   }
   if (sum[0] > 0 && sum[1] > 0) {
-    std::printf("all meshes: shape-preserving %.3f s, harmonic %.3f s, ratio %.2f\n", sum[0],
+    std::printf("all meshes (CPU): shape-preserving %.3f s, harmonic %.3f s, ratio %.2f\n", sum[0],
                 sum[1], sum[1] / sum[0]);
   }
   return 0;

@@ -3,6 +3,7 @@
 // target face counts, and clear errors for inputs it cannot take.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -124,6 +125,113 @@ TEST_CASE("base domains of the real meshes are valid", "[base_domain][real]") {
       check_domain(b.input, b.domain);
     }
   }
+}
+
+}  // namespace
+}  // namespace semiwave
+
+namespace semiwave {
+namespace {
+
+TEST_CASE("--base-faces targets are met within a factor 1.5 on the bunny", "[base_domain][real]") {
+  const TriMesh& bunny = built("bunny00.off").input;
+  for (int target : {100, 400}) {
+    SECTION("target " + std::to_string(target)) {
+      BaseDomainOptions options;
+      options.target_base_faces = target;
+      auto domain = build_base_domain(bunny, options);
+      INFO(domain.status().to_string());
+      REQUIRE(domain.is_ok());
+      const double faces = static_cast<double>(domain.value().base.face_count());
+      CHECK(faces >= target / 1.5);
+      CHECK(faces <= target * 1.5);
+      if (target == 100) check_domain(bunny, domain.value());
+    }
+  }
+}
+
+TEST_CASE("harmonic and mean-value patch maps give valid domains too", "[base_domain][real]") {
+  const TriMesh& input = built("mushroom.off").input;
+  for (param::Weights w : {param::Weights::kHarmonic, param::Weights::kMeanValue}) {
+    SECTION(param::weights_name(w)) {
+      BaseDomainOptions options;
+      options.weights = w;
+      options.straightening_passes = 2;
+      auto domain = build_base_domain(input, options);
+      INFO(domain.status().to_string());
+      REQUIRE(domain.is_ok());
+      check_domain(input, domain.value());
+    }
+  }
+}
+
+TEST_CASE("inputs the base domain cannot take give clear errors", "[base_domain][errors]") {
+  SECTION("empty") {
+    auto r = build_base_domain(TriMesh{});
+    REQUIRE(!r.is_ok());
+    CHECK(r.status().code() == StatusCode::kInvalidMesh);
+  }
+  SECTION("too small to tile: a tetrahedron") {
+    TriMesh tet;
+    tet.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    tet.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    auto r = build_base_domain(tet);
+    REQUIRE(!r.is_ok());
+    CHECK(r.status().code() == StatusCode::kInvalidMesh);
+    CHECK(!r.status().message().empty());
+  }
+  SECTION("non-manifold: three faces on one edge") {
+    TriMesh fin = test::icosphere(2);
+    const Triangle t = fin.triangles[0];
+    fin.positions.push_back({3, 3, 3});
+    fin.triangles.push_back({t[1], t[0], static_cast<uint32_t>(fin.positions.size() - 1)});
+    auto r = build_base_domain(fin);
+    REQUIRE(!r.is_ok());
+    CHECK(r.status().code() == StatusCode::kInvalidMesh);
+    CHECK(r.status().message().find("base domain") != std::string::npos);
+  }
+  SECTION("non-finite position") {
+    TriMesh sphere = test::icosphere(2);
+    sphere.positions[3].x = std::nan("");
+    auto r = build_base_domain(sphere);
+    REQUIRE(!r.is_ok());
+    CHECK(r.status().code() == StatusCode::kInvalidMesh);
+  }
+  SECTION("negative options") {
+    BaseDomainOptions options;
+    options.straightening_passes = -1;
+    auto r = build_base_domain(test::icosphere(3), options);
+    REQUIRE(!r.is_ok());
+    CHECK(r.status().code() == StatusCode::kInvalidArgument);
+  }
+}
+
+TEST_CASE("semiwave base writes the base mesh, the patches and a JSON report", "[base_domain][cli]") {
+  const std::string dir = test::temp_dir();
+  const test::CommandResult r =
+      test::run_cli({"base", test::real_mesh("knot1.off"), dir + "/base.off", "--patches",
+                     dir + "/patches.ply", "--json"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  for (const char* key : {"\"base_vertices\"", "\"base_faces\"", "\"genus\": 1",
+                          "\"boundary_loops\": 0", "\"components\": 1", "\"tiling\"",
+                          "\"straightening\"", "\"parameterization\""}) {
+    CHECK(r.out.find(key) != std::string::npos);
+  }
+  auto base = read_mesh(dir + "/base.off");
+  REQUIRE(base.is_ok());
+  CHECK(base.value().face_count() > 0);
+  auto patches = read_mesh(dir + "/patches.ply");
+  REQUIRE(patches.is_ok());
+  auto knot = read_mesh(test::real_mesh("knot1.off"));
+  REQUIRE(knot.is_ok());
+  CHECK(patches.value().face_count() == knot.value().face_count());
+
+  test::write_file(dir + "/fin.off",
+                   "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  const test::CommandResult bad = test::run_cli({"base", dir + "/fin.off", dir + "/out.off"});
+  CHECK(bad.exit_code == 2);
+  CHECK(!bad.err.empty());
 }
 
 }  // namespace
