@@ -94,6 +94,8 @@ int run_remesh(const RemeshArgs& args) {
                                 {"base_vertices", d.base.positions.size()},
                                 {"base_faces", d.base.triangles.size()},
                                 {"geometric_levels", args.geometric},
+                                {"subcharts", remeshed.value().subcharts},
+                                {"affine_fallbacks", remeshed.value().affine_fallbacks},
                                 {"levels", levels},
                                 {"seconds", seconds}}
                      .dump(2)

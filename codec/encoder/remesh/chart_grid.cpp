@@ -1,17 +1,10 @@
-#include "codec/encoder/remesh/chart_segments.h"
+#include "codec/encoder/remesh/chart_grid.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace semiwave {
 namespace {
-
-// One piece of the curve: the segment's parameter interval inside one chart triangle and the
-// surface points at its ends (the map is affine inside a triangle, so the piece is straight).
-struct Piece {
-  double t0, t1;
-  Vec3 x0, x1;
-};
 
 Vec3 interpolate_in_triangle(const Chart& chart, uint32_t t, Vec2 p) {
   const Triangle& tri = chart.triangles[t];
@@ -24,60 +17,6 @@ Vec3 interpolate_in_triangle(const Chart& chart, uint32_t t, Vec2 p) {
   wc = std::clamp(wc, 0.0, 1.0 - wb);
   const double wa = 1.0 - wb - wc;
   return wa * chart.xyz[tri[0]] + wb * chart.xyz[tri[1]] + wc * chart.xyz[tri[2]];
-}
-
-// The pieces of the curve over segment a-b, sorted along the segment, overlaps removed.
-std::vector<Piece> curve_pieces(const ChartGrid& grid, Vec2 a, Vec2 b) {
-  const Chart& chart = grid.chart();
-  const Vec2 d = b - a;
-  const double scale = std::max(norm(d), 1e-300);
-  std::vector<uint32_t> candidates;
-  grid.for_candidates(a, b, [&](uint32_t t) { candidates.push_back(t); });
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-
-  std::vector<Piece> pieces;
-  for (uint32_t t : candidates) {
-    const Triangle& tri = chart.triangles[t];
-    double lo = 0.0, hi = 1.0;
-    bool empty = false;
-    for (int k = 0; k < 3 && !empty; ++k) {
-      const Vec2 p = chart.uv[tri[k]], q = chart.uv[tri[(k + 1) % 3]];
-      const Vec2 e = q - p;
-      // Inside the ccw triangle: cross(e, s(t) - p) >= 0, i.e. c0 + c1 t >= -tol.
-      const double c0 = cross(e, a - p);
-      const double c1 = cross(e, d);
-      const double tol = 1e-12 * norm(e) * scale;
-      if (std::abs(c1) <= 1e-300) {
-        if (c0 < -tol) empty = true;
-      } else if (c1 > 0) {
-        lo = std::max(lo, (-tol - c0) / c1);
-      } else {
-        hi = std::min(hi, (-tol - c0) / c1);
-      }
-      if (lo >= hi) empty = true;
-    }
-    if (empty) continue;
-    pieces.push_back({lo, hi, interpolate_in_triangle(chart, t, a + lo * d),
-                      interpolate_in_triangle(chart, t, a + hi * d)});
-  }
-  std::sort(pieces.begin(), pieces.end(),
-            [](const Piece& p, const Piece& q) { return p.t0 < q.t0 || (p.t0 == q.t0 && p.t1 > q.t1); });
-  // Neighbouring triangles overlap on their shared edge (and a segment along an edge lies in
-  // both): keep each stretch of the segment once.
-  std::vector<Piece> kept;
-  double covered = -1.0;
-  for (Piece p : pieces) {
-    if (p.t1 <= covered) continue;
-    if (p.t0 < covered) {
-      const double s = (covered - p.t0) / (p.t1 - p.t0);
-      p.x0 = (1.0 - s) * p.x0 + s * p.x1;
-      p.t0 = covered;
-    }
-    kept.push_back(p);
-    covered = p.t1;
-  }
-  return kept;
 }
 
 }  // namespace
@@ -113,30 +52,38 @@ int ChartGrid::cell(double x) const {
   return std::clamp(c, 0, resolution_ - 1);
 }
 
-double surface_curve_length(const ChartGrid& grid, Vec2 a, Vec2 b) {
-  double length = 0.0;
-  for (const Piece& p : curve_pieces(grid, a, b)) length += distance(p.x0, p.x1);
-  return length;
-}
-
-std::optional<SurfaceCurvePoint> arclength_midpoint(const ChartGrid& grid, Vec2 a, Vec2 b) {
-  const std::vector<Piece> pieces = curve_pieces(grid, a, b);
-  double total = 0.0;
-  for (const Piece& p : pieces) total += distance(p.x0, p.x1);
-  const Vec2 d = b - a;
-  if (pieces.empty()) return std::nullopt;
-  double remaining = 0.5 * total;
-  for (const Piece& p : pieces) {
-    const double len = distance(p.x0, p.x1);
-    if (remaining <= len && len > 0.0) {
-      const double s = remaining / len;
-      const double t = p.t0 + s * (p.t1 - p.t0);
-      return SurfaceCurvePoint{a + t * d, (1.0 - s) * p.x0 + s * p.x1};
+Vec3 locate_in_chart(const ChartGrid& grid, Vec2 p) {
+  const Chart& chart = grid.chart();
+  uint32_t best = UINT32_MAX;
+  double best_score = -HUGE_VAL;
+  grid.for_candidates(p, p, [&](uint32_t t) {
+    const Triangle& tri = chart.triangles[t];
+    const Vec2 a = chart.uv[tri[0]], b = chart.uv[tri[1]], c = chart.uv[tri[2]];
+    const double area = cross(b - a, c - a);
+    if (!(area > 0)) return;
+    const double wb = cross(p - a, c - a) / area, wc = cross(b - a, p - a) / area;
+    const double score = std::min({1.0 - wb - wc, wb, wc});  // >= 0 inside
+    if (score > best_score) {
+      best_score = score;
+      best = t;
     }
-    remaining -= len;
+  });
+  if (best == UINT32_MAX) {  // p off the grid's cells' triangles: search everything
+    for (uint32_t t = 0; t < chart.triangles.size(); ++t) {
+      const Triangle& tri = chart.triangles[t];
+      const Vec2 a = chart.uv[tri[0]], b = chart.uv[tri[1]], c = chart.uv[tri[2]];
+      const double area = cross(b - a, c - a);
+      if (!(area > 0)) continue;
+      const double wb = cross(p - a, c - a) / area, wc = cross(b - a, p - a) / area;
+      const double score = std::min({1.0 - wb - wc, wb, wc});
+      if (score > best_score) {
+        best_score = score;
+        best = t;
+      }
+    }
   }
-  const Piece& last = pieces.back();
-  return SurfaceCurvePoint{a + last.t1 * d, last.x1};
+  if (best == UINT32_MAX) return chart.xyz.empty() ? Vec3{} : chart.xyz.front();
+  return interpolate_in_triangle(chart, best, p);
 }
 
 }  // namespace semiwave

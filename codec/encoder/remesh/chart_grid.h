@@ -1,10 +1,8 @@
-// Curves on the input surface that are straight segments in a base face's chart, and their
-// arclength midpoints: the geometric ("geometrically uniform", Eck et al. 1995) sampling rule
-// places each new vertex at the middle, measured on the surface, of its parent edge's curve.
+// Point location inside one chart (a planar triangulation with surface positions), for the
+// geometric resampling's own region maps.
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 #include "codec/common/vec3.h"
@@ -33,19 +31,9 @@ class ChartGrid {
   std::vector<uint32_t> cell_triangles_;
 };
 
-struct SurfaceCurvePoint {
-  Vec2 uv;   // in the chart
-  Vec3 xyz;  // on the input surface
-};
-
-// The point of the surface curve over the chart segment a-b at half its surface arclength;
-// nullopt if the segment misses the chart (a and b outside the canonical triangle).
-// Precondition: a and b lie in the canonical triangle (up to rounding). Cost: linear in the
-// number of chart triangles near the segment.
-std::optional<SurfaceCurvePoint> arclength_midpoint(const ChartGrid& grid, Vec2 a, Vec2 b);
-
-// Surface length of the curve over the chart segment a-b.
-double surface_curve_length(const ChartGrid& grid, Vec2 a, Vec2 b);
+// The surface point at chart position p (clamped into the chart: the nearest triangle when p
+// falls in none by rounding). Cost: the triangles in p's grid cell.
+Vec3 locate_in_chart(const ChartGrid& grid, Vec2 p);
 
 template <typename Visit>
 void ChartGrid::for_candidates(Vec2 a, Vec2 b, Visit&& visit) const {

@@ -5,9 +5,10 @@
 // Sampling rules, level by level (a level-j vertex is the midpoint of its parent edge (a, b)):
 //   * parametric: at the midpoint of a and b in the parameter plane of the base face's chart,
 //     i.e. at the dyadic barycentric points of each base face;
-//   * geometric (Eck et al. 1995; the seed paper's Figure 4): at the middle, measured on the
-//     surface, of the curve over the chart segment a-b, so samples spread evenly on the surface
-//     instead of following the chart's distortion.
+//   * geometric (Eck et al. 1995; the seed paper's Figure 4): each level-(j-1) triangle's region
+//     re-parameterized on its own with its sides spaced by surface arclength, and split at that
+//     map's midpoints (geometric_sampling.h), so samples spread evenly on the surface instead of
+//     following the distortion of the base face's chart.
 // The seed's mix: the first `geometric_levels` levels geometric, then parametric up to J
 // (its Figure 4 (e) and (f): 3 + 1 and 3 + 2). Each vertex is computed once, so vertices on
 // shared base edges and base vertices are shared: the remesh is watertight where the input is
@@ -31,9 +32,10 @@ struct RemeshOptions {
 };
 
 struct Remesh {
-  std::vector<Vec3> positions;           // finest level, hierarchy order (level j = prefix V_j)
-  std::vector<DomainPoint> locations;    // where each vertex was sampled, in domain faces
-  std::vector<double> level_seconds;     // per level 0..J
+  std::vector<Vec3> positions;        // finest level, hierarchy order (level j = prefix V_j)
+  std::vector<double> level_seconds;  // per level 0..J
+  size_t subcharts = 0;               // geometric levels: regions re-parameterized on their own
+  size_t affine_fallbacks = 0;        // ... of which kept the parent's map (own map flipped)
 };
 
 // Samples every vertex of `hierarchy` on the surface of `domain`.

@@ -1,0 +1,33 @@
+// Geometrically uniform sampling (Eck et al. 1995, section on remeshing; the seed paper's
+// Figure 4): level by level, each triangle's region of the surface is re-parameterized on its
+// own onto a triangle whose sides are spaced by surface arclength, and split 1-to-4 at the
+// midpoints of that parameterization. Its edge midpoints are the arclength midpoints of the
+// edge curves, and its inner edges follow the region's own map rather than the distortion of
+// the base face's chart, so samples spread evenly over the surface.
+#pragma once
+
+#include <cstddef>
+
+#include "codec/common/semi_regular.h"
+#include "codec/common/status.h"
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/remesh/base_correspondence.h"
+
+namespace semiwave {
+
+struct GeometricSamplingStats {
+  size_t subcharts = 0;         // region maps computed (all geometric levels)
+  size_t affine_fallbacks = 0;  // regions whose own map failed or flipped: kept affine instead
+};
+
+// Positions of every vertex of `hierarchy`: levels 1..G by geometric splitting, levels G+1..J
+// parametrically inside the level-G regions' maps (G = min(geometric_levels, J)). Level 0
+// vertices are the corners of the charts. `positions` is resized to the finest level.
+// Preconditions: as remesh() (face_map relates the hierarchy's base faces to domain faces,
+// with the same orientation). Errors: kInternal if a level's vertex is not reached.
+Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
+                        const BaseFaceMap& face_map, int geometric_levels,
+                        std::vector<Vec3>* positions, std::vector<double>* level_seconds,
+                        GeometricSamplingStats* stats);
+
+}  // namespace semiwave
