@@ -98,6 +98,14 @@ TEST_CASE("info --json on the other real meshes", "[cli][info][real]") {
   }
 }
 
+TEST_CASE("info on cow: a duplicate vertex is kept apart, not welded into a pinch",
+          "[cli][info][real]") {
+  const nlohmann::json j = info_json(real_mesh("cow.off"));
+  CHECK(j["read"]["duplicate_vertices_kept"] == 1);
+  CHECK(j["non_manifold_vertices"] == 0);
+  CHECK(j["vertices"] == 2904);
+}
+
 TEST_CASE("info prints an aligned human-readable report", "[cli][info][real]") {
   const test::CommandResult r = run_cli({"info", real_mesh("elephant.off")});
   REQUIRE(r.exit_code == 0);

@@ -10,6 +10,7 @@
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_report.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/stream_info.h"
 
 namespace semiwave::cli {
 namespace {
@@ -25,11 +26,9 @@ bool starts_with_stream_magic(const std::string& path) {
   return in.read(magic, 3) && magic[0] == 'S' && magic[1] == 'W' && magic[2] == 'V';
 }
 
-// Streams are the format engineer's: replace this with the stream description.
+// Streams: tools/semiwave/stream_info.cpp (header fields, every chunk, decodable levels).
 int stream_info(const InfoOptions& options) {
-  return report_error(
-      Status(StatusCode::kUnsupportedFormat,
-             "'" + options.path + "' is a Semiwave stream; `info` does not describe streams yet"));
+  return print_stream_info(options.path, options.json);
 }
 
 nlohmann::ordered_json vec_json(const Vec3& v) {
@@ -72,6 +71,7 @@ nlohmann::ordered_json report_json(const std::string& path, const MeshReadReport
                {"polygons_triangulated", read.polygons_triangulated},
                {"nonconvex_polygons", read.nonconvex_polygons},
                {"duplicate_vertices_welded", read.duplicate_vertices_welded},
+               {"duplicate_vertices_kept", read.duplicate_vertices_kept},
                {"unreferenced_vertices_dropped", read.unreferenced_vertices_dropped},
                {"double_precision", read.double_precision}};
   j["valid"] = validity.is_ok();
@@ -110,6 +110,10 @@ void print_report_text(const std::string& path, const MeshReadReport& read, cons
   row("read", num(read.duplicate_vertices_welded) + " duplicate vertices welded, " +
                   num(read.unreferenced_vertices_dropped) + " unreferenced dropped, " +
                   num(read.polygons_triangulated) + " polygons triangulated" +
+                  (read.duplicate_vertices_kept == 0
+                       ? ""
+                       : ", " + num(read.duplicate_vertices_kept) +
+                             " duplicates kept apart (welding would pinch fans)") +
                   (read.double_precision ? "" : ", coordinates parsed as float"));
   if (r.components.size() > 1) {
     constexpr size_t kShown = 10;

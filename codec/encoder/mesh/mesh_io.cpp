@@ -182,11 +182,15 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
   for (Triangle& t : triangles) {
     for (uint32_t& v : t) v = representative[v];
   }
-  const std::vector<uint32_t> fans = count_vertex_fans(soup.positions.size(), triangles);
   std::vector<uint32_t> group_size(soup.positions.size(), 0);
   for (uint32_t rep : representative) ++group_size[rep];
+  bool any_weld = false;  // most files have no duplicates: skip the fan count then
+  for (uint32_t v = 0; v < representative.size(); ++v)
+    any_weld = any_weld || representative[v] != v;
+  const std::vector<uint32_t> fans =
+      any_weld ? count_vertex_fans(soup.positions.size(), triangles) : std::vector<uint32_t>();
   bool reverted = false;
-  for (uint32_t v = 0; v < representative.size(); ++v) {
+  for (uint32_t v = 0; v < representative.size() && any_weld; ++v) {
     const uint32_t rep = representative[v];
     if (group_size[rep] > 1 && fans[rep] > 1) {
       r.duplicate_vertices_kept += rep != v;
