@@ -3,12 +3,60 @@
 #include <cmath>
 #include <string>
 
-#include "codec/common/halfedge.h"
 
 namespace semiwave {
 namespace {
 
-constexpr uint32_t kInvalid = HalfedgeConnectivity::kInvalid;
+constexpr uint32_t kInvalid = 0xffffffffu;
+
+// Halfedge adjacency of a level already known to be an oriented 2-manifold (the hierarchy
+// validated the base): HalfedgeConnectivity's semantics (h = 3f + k, outgoing(v) = the
+// boundary halfedge leaving v if any, else its lowest-index outgoing halfedge) without its
+// hash map and checks: a per-vertex CSR of outgoing halfedges, twins found by scanning the
+// other end's few outgoing halfedges. Linear time and memory.
+class LevelAdjacency {
+ public:
+  LevelAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles)
+      : triangles_(triangles) {
+    const auto hcount = static_cast<uint32_t>(triangles.size() * 3);
+    start_.assign(size_t{vertex_count} + 1, 0);
+    for (uint32_t h = 0; h < hcount; ++h) ++start_[from_vertex(h) + 1];
+    for (uint32_t v = 0; v < vertex_count; ++v) start_[v + 1] += start_[v];
+    halfedges_.resize(hcount);
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (uint32_t h = 0; h < hcount; ++h) halfedges_[fill[from_vertex(h)]++] = h;
+    twin_.assign(hcount, kInvalid);
+    for (uint32_t h = 0; h < hcount; ++h) twin_[h] = find(to_vertex(h), from_vertex(h));
+    outgoing_.assign(vertex_count, kInvalid);
+    for (uint32_t v = 0; v < vertex_count; ++v) {
+      for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) {
+        const uint32_t h = halfedges_[i];
+        if (outgoing_[v] == kInvalid || twin_[h] == kInvalid) outgoing_[v] = h;
+      }
+    }
+  }
+
+  static uint32_t next(uint32_t h) { return h - h % 3 + (h % 3 + 1) % 3; }
+  static uint32_t prev(uint32_t h) { return h - h % 3 + (h % 3 + 2) % 3; }
+  uint32_t from_vertex(uint32_t h) const { return triangles_[h / 3][h % 3]; }
+  uint32_t to_vertex(uint32_t h) const { return triangles_[h / 3][(h % 3 + 1) % 3]; }
+  uint32_t twin(uint32_t h) const { return twin_[h]; }
+  uint32_t outgoing(uint32_t v) const { return outgoing_[v]; }
+  bool is_boundary_vertex(uint32_t v) const {
+    return outgoing_[v] != kInvalid && twin_[outgoing_[v]] == kInvalid;
+  }
+  uint32_t rotate_ccw(uint32_t h) const { return twin_[prev(h)]; }
+  // The halfedge a -> b, or kInvalid.
+  uint32_t find(uint32_t a, uint32_t b) const {
+    for (uint32_t i = start_[a]; i < start_[a + 1]; ++i)
+      if (to_vertex(halfedges_[i]) == b) return halfedges_[i];
+    return kInvalid;
+  }
+
+ private:
+  const std::vector<Triangle>& triangles_;
+  std::vector<uint32_t> start_, halfedges_, twin_, outgoing_;
+};
 constexpr double kPi = 3.14159265358979323846;
 
 // The coordinate axis least aligned with unit vector n (ties: lowest axis), a deterministic
@@ -34,27 +82,18 @@ class StencilWriter {
   LevelStencil* s_;
 };
 
-// Halfedge of the coarse edge (a, b), either direction; kInvalid if absent.
-uint32_t find_halfedge(const HalfedgeConnectivity& c, uint32_t a, uint32_t b) {
-  for (int pass = 0; pass < 2; ++pass) {
-    const uint32_t from = pass == 0 ? a : b, to = pass == 0 ? b : a;
-    const uint32_t start = c.outgoing(from);
-    if (start == kInvalid) continue;
-    uint32_t h = start;
-    do {
-      if (c.to_vertex(h) == to) return h;
-      h = c.rotate_ccw(h);
-    } while (h != kInvalid && h != start);
-  }
-  return kInvalid;
+// Halfedge of the coarse edge (a, b): a -> b if it exists, else b -> a; kInvalid if absent.
+uint32_t find_halfedge(const LevelAdjacency& c, uint32_t a, uint32_t b) {
+  const uint32_t h = c.find(a, b);
+  return h != kInvalid ? h : c.find(b, a);
 }
 
-uint32_t opposite(const HalfedgeConnectivity& c, uint32_t h) {
-  return c.to_vertex(HalfedgeConnectivity::next(h));
+uint32_t opposite(const LevelAdjacency& c, uint32_t h) {
+  return c.to_vertex(LevelAdjacency::next(h));
 }
 
 // Valence of an interior vertex from its outgoing halfedge h (rotation wraps around).
-uint32_t interior_valence(const HalfedgeConnectivity& c, uint32_t h) {
+uint32_t interior_valence(const LevelAdjacency& c, uint32_t h) {
   uint32_t k = 0;
   uint32_t g = h;
   do {
@@ -66,7 +105,7 @@ uint32_t interior_valence(const HalfedgeConnectivity& c, uint32_t h) {
 
 // Zorin et al.'s stencil around interior vertex from_vertex(h) of valence k: 3/4 of the
 // vertex, s_j of its ring starting at to_vertex(h); scaled by `scale` (1/2 when averaged).
-void add_irregular(const HalfedgeConnectivity& c, uint32_t h, uint32_t k, double scale,
+void add_irregular(const LevelAdjacency& c, uint32_t h, uint32_t k, double scale,
                    StencilWriter* out) {
   out->add(c.from_vertex(h), 0.75 * scale);
   uint32_t g = h;
@@ -86,7 +125,7 @@ void add_irregular(const HalfedgeConnectivity& c, uint32_t h, uint32_t k, double
 
 // Butterfly wing: the vertex across the edge `g` of a wing triangle, or the parallelogram
 // reflection (p + q - r: r is the wing's apex-opposite vertex) when g is on the boundary.
-void add_wing(const HalfedgeConnectivity& c, uint32_t g, uint32_t reflect_from, double w,
+void add_wing(const LevelAdjacency& c, uint32_t g, uint32_t reflect_from, double w,
               StencilWriter* out) {
   const uint32_t t = c.twin(g);
   if (t != kInvalid) {
@@ -98,7 +137,7 @@ void add_wing(const HalfedgeConnectivity& c, uint32_t g, uint32_t reflect_from, 
   }
 }
 
-void add_butterfly(const HalfedgeConnectivity& c, uint32_t h, StencilWriter* out) {
+void add_butterfly(const LevelAdjacency& c, uint32_t h, StencilWriter* out) {
   const uint32_t a = c.from_vertex(h), b = c.to_vertex(h);
   const uint32_t t = c.twin(h);
   if (t == kInvalid) {  // boundary: four-point rule along the boundary
@@ -107,7 +146,7 @@ void add_butterfly(const HalfedgeConnectivity& c, uint32_t h, StencilWriter* out
     const uint32_t next_b = c.to_vertex(c.outgoing(b));
     uint32_t g = c.outgoing(a);
     while (c.rotate_ccw(g) != kInvalid) g = c.rotate_ccw(g);
-    const uint32_t prev_a = c.from_vertex(HalfedgeConnectivity::prev(g));
+    const uint32_t prev_a = c.from_vertex(LevelAdjacency::prev(g));
     out->add(a, 9.0 / 16.0);
     out->add(b, 9.0 / 16.0);
     out->add(prev_a, -1.0 / 16.0);
@@ -137,7 +176,7 @@ void add_butterfly(const HalfedgeConnectivity& c, uint32_t h, StencilWriter* out
   out->add(b, 0.5);
   out->add(cv, 0.125);
   out->add(dv, 0.125);
-  using H = HalfedgeConnectivity;
+  using H = LevelAdjacency;
   add_wing(c, H::next(h), a, -1.0 / 16.0, out);  // across (b, c)
   add_wing(c, H::prev(h), b, -1.0 / 16.0, out);  // across (c, a)
   add_wing(c, H::next(t), b, -1.0 / 16.0, out);  // across (a, d)
@@ -216,12 +255,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
   s.fine_count = hierarchy.vertex_count(level);
   const auto& parents = hierarchy.parents(level);
   const uint32_t count = s.new_count();
-  auto conn_or = HalfedgeConnectivity::build(s.coarse_count, hierarchy.triangles(level - 1));
-  if (!conn_or.is_ok()) {
-    return Status(StatusCode::kInternal,
-                  "wavelet stencil: coarse level: " + conn_or.status().message());
-  }
-  const HalfedgeConnectivity& c = conn_or.value();
+  const LevelAdjacency c(s.coarse_count, hierarchy.triangles(level - 1));
 
   s.predict_offsets.reserve(count + 1);
   s.predict_offsets.push_back(0);

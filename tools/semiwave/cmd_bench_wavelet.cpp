@@ -163,7 +163,7 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   std::vector<std::vector<Vec3>> coarse(levels + 1), details(levels + 1);
   double analysis_seconds = 1e30, synthesis_seconds = 1e30;
   std::vector<Vec3> current, next;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 5; ++rep) {  // best of 5: the machine is shared
     t0 = std::chrono::steady_clock::now();
     coarse[levels] = finest;
     for (int j = levels; j >= 1; --j) {
@@ -328,8 +328,12 @@ int run_bench(const BenchArgs& args) {
       auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(bases[kind].positions.size()),
                                            bases[kind].triangles, args.levels);
       if (!h.is_ok()) return report_error(h.status());
-      bench_subject(names[kind], h.value(), procedural_positions(kind, bases[kind], h.value()),
-                    nullptr);
+      const std::vector<Vec3> finest = procedural_positions(kind, bases[kind], h.value());
+      DistanceOptions distance_options;
+      distance_options.samples = args.samples;
+      const SurfaceDistanceReference ref(level_mesh(h.value(), args.levels, finest),
+                                         distance_options);
+      bench_subject(names[kind], h.value(), finest, &ref);
     }
   }
   for (const std::string& path : args.meshes) {
