@@ -1,0 +1,81 @@
+// The wavelets on a real remesh: fandisk through the base domain and the remesher (J = 3).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "codec/common/semi_regular.h"
+#include "codec/common/wavelet.h"
+#include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/surface_locator.h"
+#include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/remesh/remesh.h"
+#include "codec/encoder/wavelet/analysis.h"
+#include "codec/encoder/wavelet/closed_loop.h"
+#include "codec/encoder/wavelet/quantize.h"
+#include "tests/support/test_data.h"
+
+using namespace semiwave;
+
+TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal energy",
+          "[wavelet][real]") {
+  auto input = read_mesh(test::real_mesh("fandisk.off"));
+  REQUIRE(input.is_ok());
+  auto domain = build_base_domain(input.value());
+  REQUIRE(domain.is_ok());
+  const BaseDomain& d = domain.value();
+  const SurfaceLocator locator(d);
+  const int levels = 3;
+  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
+                                       d.base.triangles, levels);
+  REQUIRE(h.is_ok());
+  auto r = remesh(d, locator, h.value(), identity_face_map(d.base.triangles.size()), {});
+  REQUIRE(r.is_ok());
+  const std::vector<Vec3>& finest = r.value().positions;
+  const double diag = bounding_box(finest).diagonal();
+  const std::vector<Vec3> base(finest.begin(), finest.begin() + h.value().vertex_count(0));
+
+  for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
+                             WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
+    INFO(wavelet_transform_name(t));
+    auto dec = wavelet::analyze(t, WaveletUpdate::kNone, h.value(), finest);
+    REQUIRE(dec.is_ok());
+    auto back = wavelet::synthesize(t, WaveletUpdate::kNone, h.value(), dec.value().coarse[0],
+                                    dec.value().details);
+    REQUIRE(back.is_ok());
+    double worst = 0;
+    for (size_t i = 0; i < finest.size(); ++i)
+      worst = std::max(worst, distance(back.value()[i], finest[i]));
+    CHECK(worst <= 1e-12 * diag);
+
+    // Detail energy shrinks level over level on a real (piecewise smooth) surface.
+    std::vector<double> energy(levels + 1, 0.0);
+    double normal = 0, total = 0;
+    for (int j = 1; j <= levels; ++j) {
+      for (const Vec3& v : dec.value().details[j]) {
+        energy[j] += squared_norm(v) / dec.value().details[j].size();
+        normal += v.x * v.x;
+        total += squared_norm(v);
+      }
+    }
+    for (int j = 2; j <= levels; ++j) CHECK(energy[j] < energy[j - 1]);
+    if (t == WaveletTransform::kLinear) CHECK(normal > 0.5 * total);  // mostly normal
+
+    // Closed loop: every vertex within its level's bound.
+    wavelet::QuantizationOptions q;
+    q.step = 1.0 / 2000;
+    q.tangent_ratio = 2;
+    q.deadzone = 0.2;
+    const auto steps = wavelet::derive_steps(q, diag, levels);
+    auto coded = wavelet::encode_closed_loop(h.value(), base, finest, t, WaveletUpdate::kNone,
+                                             steps, q.deadzone);
+    REQUIRE(coded.is_ok());
+    const auto& rec = coded.value().reconstruction[levels];
+    for (int j = 1; j <= levels; ++j) {
+      const double bound = (0.5 + q.deadzone) * std::sqrt(steps[j].normal * steps[j].normal +
+                                                          2 * steps[j].tangent * steps[j].tangent);
+      for (uint32_t v = h.value().vertex_count(j - 1); v < h.value().vertex_count(j); ++v)
+        REQUIRE(distance(rec[v], finest[v]) <= bound * (1 + 1e-9));
+    }
+  }
+}
