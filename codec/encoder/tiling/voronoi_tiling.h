@@ -64,9 +64,12 @@ struct Tiling {
 };
 
 struct TilingOptions {
-  // Wanted number of base triangles. 0 = automatic: about 250 for a scan the size of the bunny,
-  // fewer for small meshes (at least ~20 input faces per tile on average). The conditions may
-  // force more sites, so the result is near, not at, the target.
+  // Wanted number of base triangles. 0 = automatic: min(250, input faces / 40), i.e. the seed
+  // paper's ~250 for a bunny-sized scan and ~80 input faces per tile for small meshes (never
+  // fewer than 20 faces per tile at placement). The conditions force sites of their own (thin
+  // limbs, handles, holes, 4 per component); when they overshoot the target by more than 25%
+  // the builder places fewer and keeps the nearer result, but a mesh has a floor (camel: ~220
+  // base faces whatever the target; bunny00: 100 -> 124, 400 -> 400).
   int target_base_faces = 0;
   int relaxation_rounds = 3;  // Lloyd-like moves of each site toward the centre of its tile
   uint32_t seed = 1;          // picks the first site of each component (deterministic per seed)
