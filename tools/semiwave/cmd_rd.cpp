@@ -2,6 +2,7 @@
 // Runs the baselines (Draco alone, simplify + Draco, Draco LOD chain) and, when built in,
 // Semiwave on each mesh; writes DIR/rd.csv, one plot per mesh (DIR/<mesh>.svg via gnuplot),
 // and prints a summary: at 0.5, 1, 2, 4, 8 bpv each family's best PSNR at or under the rate.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +30,7 @@ struct RdArgs {
   bool no_plot = false;
   bool no_semiwave = false;
   int levels = 4;
+  std::vector<std::string> codecs = {"draco", "simplify", "lod", "semiwave"};
   std::vector<double> steps;  // empty: SemiwaveRdOptions' default sweep
 };
 
@@ -54,11 +56,18 @@ int run_rd_command(const RdArgs& args) {
   if (args.simplifier == "openmesh" || args.simplifier == "both") {
     simplifiers.push_back(rd::Simplifier::kOpenMeshQuadric);
   }
+  auto wanted = [&](const char* codec) {
+    return std::find(args.codecs.begin(), args.codecs.end(), codec) != args.codecs.end();
+  };
   std::vector<std::unique_ptr<rd::RdCodec>> owned;
-  owned.push_back(rd::make_draco_codec());
-  for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_simplify_draco_codec(s));
-  for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_draco_lod_codec(s));
-  if (!args.no_semiwave) {
+  if (wanted("draco")) owned.push_back(rd::make_draco_codec());
+  if (wanted("simplify")) {
+    for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_simplify_draco_codec(s));
+  }
+  if (wanted("lod")) {
+    for (rd::Simplifier s : simplifiers) owned.push_back(rd::make_draco_lod_codec(s));
+  }
+  if (wanted("semiwave") && !args.no_semiwave) {
     SemiwaveRdOptions semiwave;
     semiwave.stream.levels = args.levels;
     if (!args.steps.empty()) semiwave.steps = args.steps;
@@ -138,6 +147,9 @@ void setup_rd(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-plot", args->no_plot, "Do not write or render plots");
   cmd->add_flag("--no-semiwave", args->no_semiwave, "Baselines only");
+  cmd->add_option("--codecs", args->codecs, "Codecs to run (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"draco", "simplify", "lod", "semiwave"}));
   cmd->add_option("--levels", args->levels, "Semiwave refinement levels J")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();

@@ -34,40 +34,11 @@ class SemiwaveCodec : public rd::RdCodec {
   std::string name() const override { return "semiwave"; }
 
   Status run(const TriMesh& input, const rd::StateSink& sink) const override {
-    // The stages before the quantizer do not depend on the step: run them once, the same way
-    // encode_mesh (encode_pipeline.cpp) does, then one closed loop + stream per step.
-    const SemiwaveRdOptions& o = options_;
-    BaseDomainOptions domain_options;
-    domain_options.target_base_faces = o.base_faces;
-    domain_options.weights = o.weights;
-    Result<BaseDomain> domain = build_base_domain(input, domain_options);
-    if (!domain.is_ok()) return domain.status();
-    const BaseDomain& d = domain.value();
-    Result<stream::CodedBaseMesh> coded = stream::encode_base_mesh(d.base, o.base_coder);
-    if (!coded.is_ok()) return coded.status();
-    const double tolerance = 4.0 * bounding_box(d.base.positions).diagonal() /
-                             std::ldexp(1.0, o.base_coder.quantization_bits);
-    Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
-    if (!face_map.is_ok()) return face_map.status();
-    const TriMesh& base = coded.value().decoded;
-    auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
-                                                 base.triangles, o.stream.levels);
-    if (!hierarchy.is_ok()) return hierarchy.status();
-    const SurfaceLocator locator(d);
-    RemeshOptions remesh_options;
-    remesh_options.geometric_levels = o.geometric_levels;
-    Result<Remesh> remeshed =
-        remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
-    if (!remeshed.is_ok()) return remeshed.status();
-
+    // The stages before the quantizer do not depend on the step: run them once.
+    Result<PreparedSemiwave> prepared = prepare_semiwave(input, options_);
+    if (!prepared.is_ok()) return prepared.status();
     for (double step : options_.steps) {
-      stream::StreamInput stream_input;
-      stream_input.base = coded.value();
-      stream_input.target = remeshed.value().positions;
-      stream_input.bbox = bounding_box(input.positions);
-      stream_input.options = o.stream;
-      stream_input.options.quantization.step = step;
-      Result<stream::EncodedStream> encoded = stream::encode_stream(stream_input);
+      Result<stream::EncodedStream> encoded = encode_prepared(prepared.value(), options_, step);
       if (!encoded.is_ok()) return encoded.status();
       const Status reported = report_truncations(encoded.value(), step_name(step), sink);
       if (!reported.is_ok()) return reported;
@@ -123,7 +94,67 @@ class SemiwaveCodec : public rd::RdCodec {
   SemiwaveRdOptions options_;
 };
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
+
+Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& o) {
+  // The same stages, in the same order, as stream::encode_mesh (`semiwave encode`).
+  PreparedSemiwave out;
+  auto t0 = std::chrono::steady_clock::now();
+  BaseDomainOptions domain_options;
+  domain_options.target_base_faces = o.base_faces;
+  domain_options.weights = o.weights;
+  Result<BaseDomain> domain = build_base_domain(input, domain_options);
+  if (!domain.is_ok()) return domain.status();
+  const BaseDomain& d = domain.value();
+  out.seconds.base_domain = seconds_since(t0);
+  out.seconds.tiling = d.seconds.tiling;
+  out.seconds.straightening = d.seconds.straightening;
+  out.seconds.parameterization = d.seconds.parameterization;
+
+  t0 = std::chrono::steady_clock::now();
+  Result<stream::CodedBaseMesh> coded = stream::encode_base_mesh(d.base, o.base_coder);
+  if (!coded.is_ok()) return coded.status();
+  // Draco moved each vertex by at most half a quantization cell per axis.
+  const double tolerance = 4.0 * bounding_box(d.base.positions).diagonal() /
+                           std::ldexp(1.0, o.base_coder.quantization_bits);
+  Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
+  if (!face_map.is_ok()) return face_map.status();
+  out.seconds.base_coding = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  const TriMesh& base = coded.value().decoded;
+  auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
+                                               base.triangles, o.stream.levels);
+  if (!hierarchy.is_ok()) return hierarchy.status();
+  const SurfaceLocator locator(d);
+  RemeshOptions remesh_options;
+  remesh_options.geometric_levels = o.geometric_levels;
+  Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
+  if (!remeshed.is_ok()) return remeshed.status();
+  out.seconds.resampling = seconds_since(t0);
+
+  out.base_vertices = base.positions.size();
+  out.base_faces = base.triangles.size();
+  out.base = std::move(coded).value();
+  out.target = std::move(remeshed.value().positions);
+  out.bbox = bounding_box(input.positions);
+  return out;
+}
+
+Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,
+                                              const SemiwaveRdOptions& options, double step) {
+  stream::StreamInput stream_input;
+  stream_input.base = prepared.base;
+  stream_input.target = prepared.target;
+  stream_input.bbox = prepared.bbox;
+  stream_input.options = options.stream;
+  stream_input.options.quantization.step = step;
+  return stream::encode_stream(stream_input);
+}
 
 std::unique_ptr<rd::RdCodec> make_semiwave_codec(const SemiwaveRdOptions& options) {
   return std::make_unique<SemiwaveCodec>(options);

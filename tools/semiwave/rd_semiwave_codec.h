@@ -27,4 +27,22 @@ struct SemiwaveRdOptions {
 
 std::unique_ptr<rd::RdCodec> make_semiwave_codec(const SemiwaveRdOptions& options = {});
 
+// The step-independent part of the encoder, for sweeps and benchmarks: everything up to the
+// quantizer, with the time of each stage (steady clock).
+struct PreparedSemiwave {
+  stream::CodedBaseMesh base;  // Draco bytes and the decoded base the hierarchy is built on
+  std::vector<Vec3> target;    // finest-level remesh positions, hierarchy order
+  BoundingBox bbox;            // of the input
+  size_t base_vertices = 0, base_faces = 0;
+  struct Seconds {
+    double tiling = 0, straightening = 0, parameterization = 0;  // base domain's own split
+    double base_domain = 0, base_coding = 0, resampling = 0;
+  } seconds;
+};
+Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& options);
+
+// The stream for one step on a prepared mesh (closed loop, entropy coding, writing).
+Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,
+                                              const SemiwaveRdOptions& options, double step);
+
 }  // namespace semiwave::cli

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The rate-distortion benchmark (issue #8): Semiwave against Draco alone, simplify + Draco and
+# Draco LOD chains on bunny00, fandisk, camel, elephant and ChineseDragon-10kv, one command.
+# A benchmark, not a CI test: tens of minutes on one core.
+#
+#   tools/rd.sh [OUT_DIR] [extra `semiwave rd` options, e.g. --simplifier both]
+#
+# Writes OUT_DIR/rd.csv, OUT_DIR/<mesh>.svg (and .png when ImageMagick is present) and
+# OUT_DIR/summary.txt (also printed). Builds the CLI in $SEMIWAVE_BUILD_DIR (default build/).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${SEMIWAVE_BUILD_DIR:-$root/build}"
+out="${1:-$root/rd-results}"
+shift || true
+if [[ ! -x "$build/tools/semiwave" ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$build" --target semiwave -j "$(nproc)"
+fi
+"$root/tools/fetch_test_data.sh"
+data="${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}"
+meshes=()
+for m in bunny00 fandisk camel elephant ChineseDragon-10kv; do meshes+=("$data/$m.off"); done
+mkdir -p "$out"
+# 50k metric samples: PSNR within +-0.03 dB across seeds on bunny00 (semiwave bench --metric).
+"$build/tools/semiwave" rd "${meshes[@]}" --out "$out" --samples 50000 "$@" | tee "$out/summary.txt"
+if command -v convert > /dev/null; then
+  for svg in "$out"/*.svg; do convert -density 110 "$svg" "${svg%.svg}.png" 2> /dev/null || true; done
+fi
+echo "rd.sh: results in $out"
