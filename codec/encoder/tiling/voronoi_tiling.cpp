@@ -493,12 +493,13 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
     const uint32_t u = adjacency.from_vertex(h), w = adjacency.to_vertex(h);
     if (graph.boundary_vertex[u] && graph.boundary_vertex[w] &&
         graph.vertex_loop[u] != graph.vertex_loop[w]) {
-      return Status(
-          StatusCode::kInvalidMesh,
-          "boundary loops " + std::to_string(graph.vertex_loop[u]) + " and " +
-              std::to_string(graph.vertex_loop[w]) + " are joined by the interior edge (" +
-              std::to_string(u) + ", " + std::to_string(w) +
-              "): tiling needs an interior vertex between two boundary loops (split that edge)");
+      return Status(StatusCode::kInvalidMesh,
+                    "boundary loops " + std::to_string(graph.vertex_loop[u]) + " and " +
+                        std::to_string(graph.vertex_loop[w]) +
+                        " are joined by the interior edge (" + std::to_string(u) + ", " +
+                        std::to_string(w) +
+                        "): tiling needs an interior vertex between two boundary loops "
+                        "(separate_boundary_loops() splits such edges)");
     }
   }
   std::vector<uint8_t> has_interior_vertex(graph.component_count, 0);

@@ -83,12 +83,12 @@ struct TilingOptions {
 // Errors: kInvalidMesh for an empty mesh, non-finite positions, a component too small to tile
 // ("component N has only K faces ..."), a bounded component without an interior vertex, or two
 // boundary loops joined by an interior edge (the tile holding that edge would touch both loops,
-// which no dual triangulation allows: split such edges first); kInvalidArgument for a negative
-// target or relaxation count or an adjacency of another mesh; kLimitExceeded when a component
-// still violates the conditions after a bounded number of repair rounds and fresh starts (very
-// coarse components, e.g. an icosahedron, or strips two faces wide): never an endless loop.
-// Cost: a few face-Dijkstra passes per repair round, O(F log F) each; about 0.1-0.2 s of CPU for
-// the 75k-face bunny.
+// which no dual triangulation allows: separate_boundary_loops.h splits such edges);
+// kInvalidArgument for a negative target or relaxation count or an adjacency of another mesh;
+// kLimitExceeded when a component still violates the conditions after a bounded number of repair
+// rounds and fresh starts (very coarse components, e.g. an icosahedron, or strips two faces wide):
+// never an endless loop. Cost: a few face-Dijkstra passes per repair round, O(F log F) each; about
+// 0.1-0.2 s of CPU for the 75k-face bunny.
 Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
                                     const TilingOptions& options);
 

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
+#include "codec/encoder/tiling/separate_boundary_loops.h"
 #include "codec/encoder/tiling/surface_topology.h"
 #include "tests/codec/encoder/tiling/tiling_fixture.h"
 #include "tests/support/procedural_meshes.h"
@@ -401,6 +403,28 @@ TEST_CASE("Meshes too small to tile and bad options are refused", "[tiling]") {
     Result<Tiling> tiling = build_voronoi_tiling(mesh, adjacency.value(), TilingOptions{});
     CHECK(tiling.status().code() == StatusCode::kInvalidMesh);
     CHECK(tiling.status().message().find("joined by the interior edge") != std::string::npos);
+    // Splitting the edges between the loops makes it tileable, with the same loops.
+    size_t splits = 0;
+    Result<TriMesh> separated = separate_boundary_loops(mesh, &splits);
+    REQUIRE(separated.is_ok());
+    CHECK(splits > 0);
+    CHECK(separated.value().positions.size() == mesh.positions.size() + splits);
+    CHECK(separated.value().face_count() == mesh.face_count() + 2 * splits);
+    auto split_adjacency =
+        HalfedgeConnectivity::build(separated.value().vertex_count(), separated.value().triangles);
+    REQUIRE(split_adjacency.is_ok());
+    CHECK(std::abs(surface_area(separated.value()) - surface_area(mesh)) < 1e-12);
+    Result<Tiling> split_tiling =
+        build_voronoi_tiling(separated.value(), split_adjacency.value(), TilingOptions{});
+    INFO(split_tiling.status().to_string());
+    REQUIRE(split_tiling.is_ok());
+    require_valid_tiling(separated.value(), split_adjacency.value(), split_tiling.value());
+    // A mesh with nothing to split comes back unchanged.
+    const TriMesh sphere = test::icosphere(2);
+    Result<TriMesh> same = separate_boundary_loops(sphere, &splits);
+    REQUIRE(same.is_ok());
+    CHECK(splits == 0);
+    CHECK(same.value().triangles == sphere.triangles);
   }
   SECTION("an empty mesh") {
     TriMesh mesh;
