@@ -22,6 +22,7 @@ struct BaseArgs {
   std::string input, output, patches, param = "shape-preserving";
   int base_faces = 0;
   int straightening_passes = 1;
+  uint32_t seed = 1;
   bool json = false;
 };
 
@@ -57,6 +58,7 @@ int run_base(const BaseArgs& args) {
   options.target_base_faces = args.base_faces;
   options.weights = weights_from_name(args.param);
   options.straightening_passes = args.straightening_passes;
+  options.tiling.seed = args.seed;
   auto domain = build_base_domain(input.value(), options);
   if (!domain.is_ok()) return report_error(domain.status());
   const BaseDomain& d = domain.value();
@@ -118,6 +120,8 @@ void setup_base(CLI::App& app) {
   cmd->add_option("--straightening-passes", args->straightening_passes,
                   "Edge straightening passes")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Tiling seed (picks the first site of each component)")
       ->capture_default_str();
   cmd->add_option("--patches", args->patches,
                   "Also write the input coloured by base face (PLY)");

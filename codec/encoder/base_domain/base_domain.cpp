@@ -213,16 +213,14 @@ Status cut_initial_curves(Builder& b) {
         if (b.base_adjacency.is_boundary_edge(e)) continue;
         const uint32_t target = b.chain_point[e];
         if (target == site) continue;  // the site is on this chain: the other tile's segment
-        if (locked.size() > target && locked[target] == 2) continue;
+        if (locked.size() > target && locked[target] == 2) continue;  // cut from the other face
         base_domain::SegmentOptions so;
         std::vector<uint32_t> path;
         locked.resize(b.mesh.vertex_count(), 0);
-        const uint8_t was = locked[target];
         locked[target] = 0;  // the target itself is reachable
         Status s = base_domain::insert_segment(b.mesh, b.uv, site, target, set, so, locked, &path);
         if (!s.is_ok()) return internal("initial curve of base edge " + std::to_string(e) +
                                         " in tile " + std::to_string(tile) + ": " + s.message());
-        (void)was;
         locked[target] = 2;
         SEMIWAVE_RETURN_IF_ERROR(base_domain::mark_path(b.mesh, path, e));
       }

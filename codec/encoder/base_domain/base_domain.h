@@ -31,7 +31,10 @@ struct Chart {
 
 struct BaseDomain {
   TriMesh base;                       // sites (positions of input vertices), ccw like the input
-  std::vector<uint32_t> site_vertex;  // input vertex of each base vertex
+  // Input vertex of each base vertex: the tiling's site, except that a site on its tile's boundary
+  // (away from the input boundary) moves to an interior vertex of the tile, where the tile's
+  // curves can meet (stats.moved_sites).
+  std::vector<uint32_t> site_vertex;
   // One per base face. Boundary vertices on a shared base edge have the same xyz on both sides
   // and matching (mirrored) parameters: both sides space them by the same chord lengths.
   std::vector<Chart> charts;

@@ -236,3 +236,37 @@ TEST_CASE("semiwave base writes the base mesh, the patches and a JSON report", "
 
 }  // namespace
 }  // namespace semiwave
+
+namespace semiwave {
+namespace {
+
+// Robustness sweep over targets, seeds and passes on every dev mesh, with the full checks.
+// Hidden (run with `test_base_domain "[.sweep]"`): too slow for every CI run.
+TEST_CASE("sweep: every mesh, target, seed and pass count builds a valid domain",
+          "[.sweep][base_domain]") {
+  for (const char* name : {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
+                           "mushroom.off", "ChineseDragon-10kv.off", "bones.off", "camel.off",
+                           "cow.off"}) {
+    const TriMesh& input = built(name).input;
+    for (int target : {60, 150, 500}) {
+      for (uint32_t seed : {2u, 3u}) {
+        BaseDomainOptions options;
+        options.target_base_faces = target;
+        options.tiling.seed = seed;
+        options.straightening_passes = seed == 2 ? 1 : 2;
+        auto domain = build_base_domain(input, options);
+        INFO(name << " target " << target << " seed " << seed << ": "
+                  << domain.status().to_string());
+        if (!domain.is_ok() && domain.status().code() != StatusCode::kInternal) {
+          WARN("not built: " << domain.status().to_string());
+          continue;
+        }
+        REQUIRE(domain.is_ok());
+        check_domain(input, domain.value());
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace semiwave
