@@ -23,10 +23,17 @@ std::vector<ComponentSteps> derive_steps(const QuantizationOptions& options, dou
   return steps;
 }
 
-double step_for_psnr(double psnr_db) {
-  // Calibrated (bench-wavelet): measured rms / (step * diag / sqrt(12)) on the dev meshes.
-  constexpr double kKappa = 1.0;
-  return std::sqrt(12.0) * std::pow(10.0, -psnr_db / 20.0) / kKappa;
+QuantizationOptions recommended_quantization(double step) {
+  QuantizationOptions q;
+  q.step = step;
+  q.tangent_ratio = 2.0;
+  q.deadzone = 0.2;
+  return q;
+}
+
+double step_for_psnr(double psnr_db, double deadzone) {
+  const double kappa = 0.70 + 1.4 * deadzone;  // see quantize.h
+  return std::sqrt(12.0) * std::pow(10.0, -psnr_db / 20.0) / kappa;
 }
 
 QuantizedLevel quantize_level(const std::vector<Vec3>& local_details, const ComponentSteps& steps,

@@ -27,10 +27,19 @@ struct QuantizationOptions {
 std::vector<ComponentSteps> derive_steps(const QuantizationOptions& options, double bbox_diagonal,
                                          int levels);
 
-// A PSNR target (20 log10(diag / rms), dB) mapped to QuantizationOptions::step by the model
-// rms = kappa * step * diag / sqrt(12) (uniform quantization noise on the normal component,
-// kappa calibrated by `semiwave bench-wavelet`).
-double step_for_psnr(double psnr_db);
+// The settings bench-wavelet measured best on the dev meshes (bunny00, fandisk, camel at
+// J = 5): tangential step twice the normal one (tangential errors barely move the surface:
+// -20% to -30% bits at equal surface PSNR), deadzone 0.2 (a few % fewer bits at equal PSNR).
+// The defaults of QuantizationOptions stay the plain quantizer (the golden streams use them).
+QuantizationOptions recommended_quantization(double step);
+
+// A PSNR target (20 log10(diag / rms), dB, rms = surface distance between the decoded and the
+// unquantized remesh) mapped to QuantizationOptions::step by the model
+// rms = kappa * step * diag / sqrt(12), kappa = 0.70 + 1.4 * deadzone, calibrated by
+// bench-wavelet on bunny00, fandisk and camel (J = 5, all transforms, steps 2^-8..2^-12,
+// tangent ratios 1..4): measured kappa 0.60..0.75 at deadzone 0, 0.76..1.17 at 0.2, i.e.
+// the PSNR reached is within about +-1.5 dB of the target. The remeshing error comes on top.
+double step_for_psnr(double psnr_db, double deadzone = 0.0);
 
 // Quantizes local details (normal, tangent, bitangent) of one level.
 QuantizedLevel quantize_level(const std::vector<Vec3>& local_details, const ComponentSteps& steps,

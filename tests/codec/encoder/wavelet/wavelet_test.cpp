@@ -253,3 +253,40 @@ TEST_CASE("closed loop rejects mismatched input", "[wavelet]") {
                                                0.0);
   CHECK(bad_steps.status().code() == StatusCode::kInvalidArgument);
 }
+
+TEST_CASE("PSNR model: a target maps to a step that reaches it within the calibration",
+          "[wavelet]") {
+  // The icosphere surface, closed loop without deadzone: measured vertex-normal RMS vs the
+  // model's prediction (normal error only, as the surface distance sees it).
+  test::ProceduralSurface s = test::make_surface(Surface::kSphere, 4);
+  test::perturb(&s.finest, 0.002, 4);
+  const double diag = test::bbox_diagonal(s.finest);
+  CHECK(wavelet::step_for_psnr(60) > wavelet::step_for_psnr(70));
+  CHECK(wavelet::step_for_psnr(60, 0.2) < wavelet::step_for_psnr(60, 0.0));
+  const wavelet::QuantizationOptions q = wavelet::recommended_quantization(1.0 / 1000);
+  CHECK(q.step == 1.0 / 1000);
+  CHECK(q.tangent_ratio > 1.0);
+  const double step = wavelet::step_for_psnr(70.0);
+  const auto steps = wavelet::derive_steps({step, 1.0, 0.0, 1.0}, diag, 4);
+  const std::vector<Vec3> base(s.finest.begin(), s.finest.begin() + s.hierarchy.vertex_count(0));
+  auto r = wavelet::encode_closed_loop(s.hierarchy, base, s.finest, WaveletTransform::kLinear,
+                                       WaveletUpdate::kNone, steps, 0.0);
+  REQUIRE(r.is_ok());
+  // Normal-component error of the new vertices of the finest level, in the frames there.
+  auto stencil = build_level_stencil(WaveletTransform::kLinear, s.hierarchy, 4);
+  REQUIRE(stencil.is_ok());
+  std::vector<LocalFrame> frames;
+  compute_frames(stencil.value(), r.value().reconstruction[3], &frames);
+  double se = 0;
+  const uint32_t first = s.hierarchy.vertex_count(3);
+  for (uint32_t o = 0; o < stencil.value().new_count(); ++o) {
+    const Vec3 e = r.value().reconstruction[4][first + o] - s.finest[first + o];
+    se += dot(e, frames[o].normal) * dot(e, frames[o].normal);
+  }
+  const double rms = std::sqrt(se / stencil.value().new_count()) / diag;
+  const double psnr = 20 * std::log10(1.0 / rms);
+  // Uniform noise in the normal direction: rms = step / sqrt(12), i.e. kappa = 1 here,
+  // 20 log10(0.7) = -3.1 dB from the model that also averages over the surface.
+  CHECK(psnr > 70.0 - 3.1 - 1.0);
+  CHECK(psnr < 70.0 - 3.1 + 1.0);
+}
