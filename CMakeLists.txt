@@ -13,6 +13,16 @@ option(SEMIWAVE_WERROR "Treat compiler warnings as errors (CI turns this on)" OF
 option(SEMIWAVE_BUILD_ENCODER "Build the encoder, the CLI and the tests (needs Eigen, OpenMesh, CGAL)" ON)
 option(SEMIWAVE_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SEMIWAVE_FUZZ "Build libFuzzer targets (clang only)" OFF)
+set(SEMIWAVE_SANITIZE "" CACHE STRING
+    "Comma-separated sanitizers for every target, e.g. address,undefined (tools/sanitize_test.sh)")
+if(SEMIWAVE_SANITIZE)
+  add_compile_options(-fsanitize=${SEMIWAVE_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SEMIWAVE_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)  # GCC 12 false positives under ASan
+  endif()
+endif()
 set(SEMIWAVE_DATA_DIR "$ENV{HOME}/.cache/semiwave/meshes" CACHE PATH
     "Folder holding the real test meshes (filled by tools/fetch_test_data.sh)")
 
@@ -30,6 +40,10 @@ find_package(zstd CONFIG REQUIRED)
 
 add_subdirectory(format)
 add_subdirectory(codec)
+add_subdirectory(tools/examples)  # decode_example.c: the decoder from C, alone
+if(SEMIWAVE_FUZZ)
+  add_subdirectory(tools/fuzz)  # libFuzzer targets over the decoder (tools/fuzz.sh)
+endif()
 if(SEMIWAVE_BUILD_ENCODER)
   add_subdirectory(tools)
   if(SEMIWAVE_BUILD_TESTS)

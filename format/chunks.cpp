@@ -49,7 +49,10 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown lifting update " + std::to_string(h.update));
   }
-  if (h.transform > kTransformButterfly) {
+  if (h.update != kUpdateNone && h.transform == kTransformButterflyNormal) {
+    return fail(FormatStatus::kMalformed, why, "the butterfly-normal transform takes no update");
+  }
+  if (h.transform > kTransformButterflyNormal) {
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown wavelet transform " + std::to_string(h.transform));
   }

@@ -19,6 +19,7 @@ inline constexpr int kMaxLevels = 12;  // 4^12 * F0 faces is far past any sane l
 inline constexpr uint8_t kTransformLinear = 0;
 inline constexpr uint8_t kTransformLoop = 1;
 inline constexpr uint8_t kTransformButterfly = 2;
+inline constexpr uint8_t kTransformButterflyNormal = 3;  // takes no update step
 // On-disk values of the coefficient coding (frozen).
 inline constexpr uint8_t kCodingZigzagVarintPlanarZstd = 0;
 // On-disk values of the lifting update step (frozen; same numbers as WaveletUpdate).

@@ -121,8 +121,14 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
     }
   }
   format::ChunkView chunk;
-  label_level_ = stage_ == Stage::kLevels && levels_ready() <= header_.levels ? levels_ready() : -1;
-  switch (format::parse_chunk(data, size, limits_.max_chunk_bytes, &chunk)) {
+  const format::FormatStatus framing =
+      format::parse_chunk(data, size, limits_.max_chunk_bytes, &chunk);
+  // A LEVL chunk's message names the level it should hold, even when its bytes are corrupt.
+  label_level_ = chunk.type == format::kChunkLevel && stage_ == Stage::kLevels &&
+                         levels_ready() <= header_.levels
+                     ? levels_ready()
+                     : -1;
+  switch (framing) {
     case format::FormatStatus::kNeedMoreData:
       *needed = size < format::kChunkHeaderSize ? format::kChunkHeaderSize : chunk.total_size;
       return SWV_OK;
@@ -138,7 +144,6 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
     default:
       return fail(SWV_ERROR_INTERNAL, "unexpected framing status");
   }
-  if (chunk.type != format::kChunkLevel) label_level_ = -1;
   if (swv_status s = handle_chunk(chunk)) return s;
   *used = chunk.total_size;
   unit_offset_ += chunk.total_size;

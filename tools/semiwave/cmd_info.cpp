@@ -11,6 +11,7 @@
 #include "codec/encoder/mesh/mesh_report.h"
 #include "tools/semiwave/command.h"
 #include "tools/semiwave/stream_info.h"
+#include "tools/semiwave/stream_info.h"
 
 namespace semiwave::cli {
 namespace {

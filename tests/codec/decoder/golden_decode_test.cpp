@@ -179,7 +179,7 @@ TEST_CASE("unknown major version, trailing garbage and foreign bytes are their o
   }
   std::mt19937 rng(11);
   for (int trial = 0; trial < 200; ++trial) {
-    std::vector<uint8_t> noise(1 + rng() % 4000);
+    std::vector<uint8_t> noise(8 + rng() % 4000);
     for (auto& b : noise) b = static_cast<uint8_t>(rng());
     if (trial % 2) std::copy(bytes.begin(), bytes.begin() + 8, noise.begin());  // valid preamble
     Decoder d;

@@ -1,0 +1,63 @@
+// libFuzzer target over the decoder's whole input surface. Input = one mode byte, then the
+// stream bytes. Mode bit 7: feed in pieces of 1 + (mode & 0x3F) bytes (the incremental
+// paths); bit 6: first rewrite every chunk's CRC to match, so mutations get past the
+// checksum into the header, Draco, zstd and coefficient parsers. Then finish() and every
+// ready level is read back. Any crash, sanitizer report, leak or hang is a bug.
+// Seeds: the golden streams with a few mode bytes (tools/fuzz.sh).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "codec/decoder/semiwave_decoder.h"
+#include "format/container.h"
+#include "format/crc32.h"
+
+namespace {
+
+void fix_checksums(std::vector<uint8_t>* s) {
+  size_t pos = semiwave::format::kPreambleSize;
+  while (pos + semiwave::format::kChunkOverhead <= s->size()) {
+    const uint32_t length = semiwave::format::load_u32(s->data() + pos + 4);
+    if (length > s->size() - pos - semiwave::format::kChunkOverhead) break;
+    const uint32_t crc = semiwave::format::crc32(s->data() + pos, 8 + size_t{length});
+    for (int i = 0; i < 4; ++i) (*s)[pos + 8 + length + i] = static_cast<uint8_t>(crc >> (8 * i));
+    pos += semiwave::format::kChunkOverhead + length;
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  const uint8_t mode = data[0];
+  std::vector<uint8_t> stream(data + 1, data + size);
+  if (mode & 0x40u) fix_checksums(&stream);
+  swv_limits limits;
+  swv_limits_default(&limits);
+  limits.max_faces = 1u << 20;  // keep each input's work small
+  limits.max_vertices = 1u << 19;
+  limits.max_chunk_bytes = 1u << 22;
+  swv_decoder* d = swv_decoder_create(&limits);
+  if (d == nullptr) return 0;
+  const size_t piece = (mode & 0x80u) ? 1 + (mode & 0x3Fu) : stream.size() + 1;
+  for (size_t i = 0; i < stream.size(); i += piece) {
+    const size_t n = piece < stream.size() - i ? piece : stream.size() - i;
+    if (swv_decoder_feed(d, stream.data() + i, n) != SWV_OK) break;
+  }
+  swv_decoder_finish(d);
+  (void)swv_decoder_error_message(d);
+  const int ready = swv_decoder_levels_ready(d);
+  for (int k = 0; k < ready; ++k) {
+    size_t v = 0, t = 0;
+    if (swv_decoder_mesh(d, k, nullptr, 0, nullptr, 0, &v, &t) != SWV_OK) __builtin_trap();
+    std::vector<float> xyz(3 * v);
+    std::vector<uint32_t> idx(3 * t);
+    if (swv_decoder_mesh(d, k, xyz.data(), v, idx.data(), idx.size(), nullptr, nullptr) != SWV_OK)
+      __builtin_trap();
+    for (uint32_t i : idx) {
+      if (i >= v) __builtin_trap();  // the decoder promises valid indices
+    }
+  }
+  swv_decoder_destroy(d);
+  return 0;
+}

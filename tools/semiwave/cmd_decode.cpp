@@ -1,0 +1,125 @@
+// `semiwave decode IN.swv OUT_MESH [--level k] [--bytes N] [--best-effort] [--json]`:
+// decodes a stream (or its first N bytes, as a viewer mid-download does) and writes one level.
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "codec/decoder/semiwave_decoder.hpp"
+#include "codec/encoder/mesh/mesh_io.h"
+#include "tools/semiwave/command.h"
+
+namespace semiwave::cli {
+namespace {
+
+struct DecodeArgs {
+  std::string in, out;
+  int level = -1;  // -1: the finest available
+  long long bytes = -1;
+  bool best_effort = false;
+  bool json = false;
+};
+
+int run_decode(const DecodeArgs& a) {
+  std::ifstream in(a.in, std::ios::binary);
+  if (!in) return report_error(Status(StatusCode::kIoError, "cannot open '" + a.in + "'"));
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool prefix = a.bytes >= 0 && static_cast<size_t>(a.bytes) < bytes.size();
+  if (prefix) bytes.resize(static_cast<size_t>(a.bytes));
+
+  Decoder d;
+  swv_status s = d.feed(bytes);
+  // A prefix is expected to stop mid-stream; a whole file must be complete.
+  if (s == SWV_OK && !prefix) s = d.finish();
+  const int ready = d.levels_ready();
+  const int total = d.level_count();
+  std::string warning;
+  if (s != SWV_OK) {
+    const std::string what = a.in + ": " + d.error_message();
+    if (!a.best_effort || ready == 0) {
+      return report_error(Status(s == SWV_ERROR_NOT_A_STREAM || s == SWV_ERROR_UNSUPPORTED_VERSION
+                                     ? StatusCode::kUnsupportedFormat
+                                     : StatusCode::kMalformedInput,
+                                 what + (ready ? " (--best-effort writes level " +
+                                                     std::to_string(ready - 1) + ")"
+                                               : "")));
+    }
+    warning = what;
+  }
+  if (ready == 0) {
+    return report_error(Status(StatusCode::kMalformedInput,
+                               a.in + ": no level complete within the first " +
+                                   std::to_string(bytes.size()) + " bytes (the base mesh ends later)"));
+  }
+  int level = a.level < 0 ? ready - 1 : a.level;
+  if (level >= ready) {
+    return report_error(Status(StatusCode::kInvalidArgument,
+                               "level " + std::to_string(level) + " is not available: " +
+                                   std::to_string(ready) + " of " + std::to_string(total) +
+                                   " levels are complete" +
+                                   (prefix ? " within the first " + std::to_string(bytes.size()) + " bytes" : "")));
+  }
+  TriMesh mesh;
+  std::vector<double> xyz;
+  std::vector<uint32_t> idx;
+  if (d.mesh(level, &xyz, &idx) != SWV_OK) {
+    return report_error(Status(StatusCode::kInternal, "decoder refused a ready level"));
+  }
+  mesh.positions.resize(xyz.size() / 3);
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    mesh.positions[v] = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+  }
+  mesh.triangles.resize(idx.size() / 3);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    mesh.triangles[f] = {idx[3 * f], idx[3 * f + 1], idx[3 * f + 2]};
+  }
+  const Status written = write_mesh(a.out, mesh);
+  if (!written.is_ok()) return report_error(written);
+  if (!warning.empty()) {
+    std::cerr << "semiwave: warning: " << warning << "; best effort: wrote level " << level
+              << ", the finest before the error\n";
+  }
+  if (a.json) {
+    nlohmann::json j = {{"input", a.in},         {"output", a.out},
+                        {"bytes_read", bytes.size()}, {"level", level},
+                        {"levels_ready", ready}, {"levels_in_stream", total},
+                        {"complete", d.complete()}, {"vertices", mesh.positions.size()},
+                        {"triangles", mesh.triangles.size()}};
+    if (!warning.empty()) j["error"] = warning;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "decoded level " << level << " of levels 0.." << total - 1 << " ("
+              << mesh.positions.size() << " vertices, " << mesh.triangles.size()
+              << " triangles) from " << bytes.size() << " bytes" << (prefix ? " (prefix)" : "")
+              << " -> " << a.out << "\n";
+  }
+  return 0;
+}
+
+void setup_decode(CLI::App& app) {
+  auto a = std::make_shared<DecodeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "decode", "Decode a Semiwave stream (.swv) and write one level as a mesh (.obj .off .ply .stl)");
+  cmd->add_option("IN", a->in, "the stream")->required();
+  cmd->add_option("OUT_MESH", a->out, "the mesh to write (format by extension)")->required();
+  cmd->add_option("--level", a->level, "level to write (default: the finest available)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--bytes", a->bytes,
+                  "decode only the first N bytes, as a viewer mid-download; writes the finest "
+                  "level complete within them")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--best-effort", a->best_effort,
+                "on a corrupt or truncated stream, write the finest level before the error "
+                "(warning on stderr, exit 0) instead of failing");
+  cmd->add_flag("--json", a->json, "print a JSON summary");
+  cmd->callback([a] { exit_code() = run_decode(*a); });
+}
+
+}  // namespace
+
+SEMIWAVE_REGISTER_COMMAND("decode", setup_decode);
+
+}  // namespace semiwave::cli

@@ -1,0 +1,176 @@
+#include "tools/semiwave/stream_info.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "codec/common/wavelet.h"
+#include "codec/decoder/semiwave_decoder.hpp"
+#include "format/chunks.h"
+#include "format/container.h"
+#include "tools/semiwave/command.h"
+
+namespace semiwave::cli {
+namespace {
+
+const char* transform_name(uint8_t t) {
+  return t <= format::kTransformButterflyNormal ? wavelet_transform_name(static_cast<WaveletTransform>(t))
+                                          : "unknown";
+}
+
+}  // namespace
+
+int print_stream_info(const std::string& path, bool json) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return report_error(Status(StatusCode::kIoError, "cannot open '" + path + "'"));
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
+  nlohmann::json j;
+  j["file"] = path;
+  j["bytes"] = bytes.size();
+  format::Preamble pre;
+  const format::FormatStatus ps = format::parse_preamble(bytes.data(), bytes.size(), &pre);
+  if (ps == format::FormatStatus::kOk || ps == format::FormatStatus::kUnsupportedVersion) {
+    j["format_version"] = std::to_string(pre.major) + "." + std::to_string(pre.minor);
+  }
+  // Chunks by framing alone, so a description survives a chunk the decoder rejects.
+  nlohmann::json chunks = nlohmann::json::array();
+  size_t pos = format::kPreambleSize;
+  while (ps == format::FormatStatus::kOk && pos < bytes.size()) {
+    format::ChunkView c;
+    const format::FormatStatus s =
+        format::parse_chunk(bytes.data() + pos, bytes.size() - pos, 0xFFFFFFFFu, &c);
+    nlohmann::json cj = {{"index", chunks.size()}, {"offset", pos}};
+    if (s == format::FormatStatus::kNeedMoreData) {
+      cj["type"] = bytes.size() - pos >= 4 ? format::chunk_type_name(format::load_u32(&bytes[pos]))
+                                            : "?";
+      cj["truncated"] = true;
+      chunks.push_back(cj);
+      break;
+    }
+    cj["type"] = format::chunk_type_name(c.type);
+    cj["payload_bytes"] = c.length;
+    cj["chunk_bytes"] = c.total_size;
+    cj["crc_ok"] = s == format::FormatStatus::kOk;
+    std::string why;
+    if (c.type == format::kChunkHeader && s == format::FormatStatus::kOk) {
+      format::StreamHeader h;
+      if (format::parse_header(c.payload, c.length, &h, &why) == format::FormatStatus::kOk) {
+        nlohmann::json hj;
+        hj["flags"] = h.flags;
+        hj["transform"] = transform_name(h.transform);
+        hj["update"] = h.update == format::kUpdateEdgeEighth ? "edge-eighth" : "none";
+        hj["levels"] = h.levels;
+        hj["coefficient_coding"] = h.coefficient_coding;
+        hj["base_vertices"] = h.base_vertex_count;
+        hj["base_faces"] = h.base_face_count;
+        hj["finest_faces"] = format::level_face_count(h.base_face_count, h.levels);
+        hj["bbox_min"] = h.bbox_min;
+        hj["bbox_max"] = h.bbox_max;
+        nlohmann::json steps = nlohmann::json::array();
+        for (const auto& st : h.steps) steps.push_back({{"normal", st[0]}, {"tangent", st[1]}});
+        hj["steps"] = steps;
+        j["header"] = hj;
+      }
+    } else if (c.type == format::kChunkLevel && s == format::FormatStatus::kOk) {
+      format::LevelChunkHeader h;
+      if (format::parse_level_chunk_header(c.payload, c.length, &h, &why) ==
+          format::FormatStatus::kOk) {
+        cj["level"] = h.level;
+        cj["part"] = h.part;
+        cj["parts"] = h.part_count;
+        cj["first_vertex"] = h.first_vertex;
+        cj["vertices"] = h.vertex_count;
+      }
+    }
+    chunks.push_back(cj);
+    pos += c.total_size;
+  }
+  j["chunks"] = chunks;
+
+  // The decoder's view: which levels come out and how many bytes each needs.
+  Decoder d;
+  nlohmann::json levels = nlohmann::json::array();
+  int ready = 0;
+  std::vector<size_t> ends = {std::min(bytes.size(), format::kPreambleSize)};
+  for (const auto& c : chunks) {
+    if (c.contains("chunk_bytes")) ends.push_back(c["offset"].get<size_t>() + c["chunk_bytes"].get<size_t>());
+  }
+  ends.push_back(bytes.size());
+  size_t fed = 0;
+  for (size_t end : ends) {
+    if (end < fed) continue;
+    if (d.feed(bytes.data() + fed, end - fed) != SWV_OK) break;
+    const size_t i = end - 1;
+    fed = end;
+    if (d.levels_ready() > ready) {
+      ready = d.levels_ready();
+      std::vector<float> xyz;
+      std::vector<uint32_t> idx;
+      if (d.mesh(ready - 1, &xyz, &idx) == SWV_OK) {
+        levels.push_back({{"level", ready - 1},
+                          {"vertices", xyz.size() / 3},
+                          {"triangles", idx.size() / 3},
+                          {"bytes_needed", i + 1}});
+      }
+    }
+  }
+  const swv_status status = d.error() != SWV_OK ? d.error() : d.finish();
+  j["levels"] = levels;
+  j["valid"] = status == SWV_OK;
+  if (status != SWV_OK) j["error"] = d.error_message();
+
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << path << ": Semiwave stream";
+    if (j.contains("format_version")) std::cout << " " << j["format_version"].get<std::string>();
+    std::cout << ", " << bytes.size() << " bytes\n";
+    if (j.contains("header")) {
+      const auto& h = j["header"];
+      std::cout << "  transform " << h["transform"].get<std::string>() << ", update "
+                << h["update"].get<std::string>() << ", levels " << h["levels"] << ", base "
+                << h["base_vertices"] << " vertices / " << h["base_faces"] << " faces, finest "
+                << h["finest_faces"] << " faces\n";
+      std::cout << "  bbox min " << h["bbox_min"].dump() << " max " << h["bbox_max"].dump() << "\n";
+      for (size_t k = 0; k < h["steps"].size(); ++k) {
+        std::printf("  level %zu steps: normal %.6g, tangent %.6g\n", k + 1,
+                    h["steps"][k]["normal"].get<double>(), h["steps"][k]["tangent"].get<double>());
+      }
+      std::fflush(stdout);
+    }
+    std::cout << "  chunks:\n";
+    for (const auto& c : chunks) {
+      std::cout << "    #" << c["index"] << " " << c["type"].get<std::string>() << " at byte "
+                << c["offset"];
+      if (c.contains("truncated")) {
+        std::cout << ": truncated\n";
+        continue;
+      }
+      std::cout << ", " << c["chunk_bytes"] << " bytes";
+      if (c.contains("level")) {
+        std::cout << " (level " << c["level"] << ", part " << c["part"] << "/" << c["parts"]
+                  << ", " << c["vertices"] << " vertices)";
+      }
+      if (!c["crc_ok"].get<bool>()) std::cout << " CRC MISMATCH";
+      std::cout << "\n";
+    }
+    std::cout << "  levels:\n";
+    for (const auto& l : levels) {
+      std::cout << "    level " << l["level"] << ": " << l["vertices"] << " vertices, "
+                << l["triangles"] << " triangles, ready after " << l["bytes_needed"]
+                << " bytes\n";
+    }
+    if (status != SWV_OK) std::cout << "  error: " << d.error_message() << "\n";
+  }
+  std::cout.flush();
+  if (status == SWV_OK) return 0;
+  if (!json) std::cerr << "semiwave: error: " << d.error_message() << "\n";
+  return 2;
+}
+
+}  // namespace semiwave::cli
