@@ -11,7 +11,6 @@
 #include "codec/encoder/mesh/mesh_report.h"
 #include "tools/semiwave/command.h"
 #include "tools/semiwave/stream_info.h"
-#include "tools/semiwave/stream_info.h"
 
 namespace semiwave::cli {
 namespace {
@@ -74,6 +73,7 @@ nlohmann::ordered_json report_json(const std::string& path, const MeshReadReport
                {"duplicate_vertices_welded", read.duplicate_vertices_welded},
                {"duplicate_vertices_kept", read.duplicate_vertices_kept},
                {"unreferenced_vertices_dropped", read.unreferenced_vertices_dropped},
+               {"degenerate_facets_dropped", read.degenerate_facets_dropped},
                {"double_precision", read.double_precision}};
   j["valid"] = validity.is_ok();
   if (!validity.is_ok()) j["error"] = validity.message();
@@ -108,14 +108,18 @@ void print_report_text(const std::string& path, const MeshReadReport& read, cons
   char diagonal[32];
   std::snprintf(diagonal, sizeof(diagonal), "%.9g", r.bbox_diagonal);
   row("bbox diagonal", diagonal);
-  row("read", num(read.duplicate_vertices_welded) + " duplicate vertices welded, " +
-                  num(read.unreferenced_vertices_dropped) + " unreferenced dropped, " +
-                  num(read.polygons_triangulated) + " polygons triangulated" +
-                  (read.duplicate_vertices_kept == 0
-                       ? ""
-                       : ", " + num(read.duplicate_vertices_kept) +
-                             " duplicates kept apart (welding would pinch fans)") +
-                  (read.double_precision ? "" : ", coordinates parsed as float"));
+  row("read",
+      num(read.duplicate_vertices_welded) + " duplicate vertices welded, " +
+          num(read.unreferenced_vertices_dropped) + " unreferenced dropped, " +
+          num(read.polygons_triangulated) + " polygons triangulated" +
+          (read.degenerate_facets_dropped == 0
+               ? ""
+               : ", " + num(read.degenerate_facets_dropped) + " degenerate STL facets dropped") +
+          (read.duplicate_vertices_kept == 0
+               ? ""
+               : ", " + num(read.duplicate_vertices_kept) +
+                     " duplicates kept apart (welding would pinch fans)") +
+          (read.double_precision ? "" : ", coordinates parsed as float"));
   if (r.components.size() > 1) {
     constexpr size_t kShown = 10;
     for (size_t i = 0; i < r.components.size() && i < kShown; ++i) {

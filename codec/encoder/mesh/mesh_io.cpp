@@ -68,7 +68,9 @@ Status check_soup(const PolygonSoup& soup, const FileScan& scan, const std::stri
   if (scan.vertex_count_known && scan.vertex_count != soup.positions.size()) {
     return disagree("vertices", scan.vertex_count, soup.positions.size());
   }
-  if (scan.polygon_count_known && scan.polygon_count != soup.polygon_count()) {
+  // OpenMesh's STL reader drops facets whose corners coincide (read_mesh counts them).
+  const bool may_drop = format == "stl" && soup.polygon_count() <= scan.polygon_count;
+  if (scan.polygon_count_known && scan.polygon_count != soup.polygon_count() && !may_drop) {
     return disagree("faces", scan.polygon_count, soup.polygon_count());
   }
   for (size_t v = 0; v < soup.positions.size(); ++v) {
@@ -149,6 +151,10 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
 
   r.file_vertices = soup.positions.size();
   r.file_faces = soup.polygon_count();
+  if (r.format == "stl" && scan.polygon_count_known) {
+    r.file_faces = scan.polygon_count;
+    r.degenerate_facets_dropped = scan.polygon_count - soup.polygon_count();
+  }
   if (scan.exact_positions && scan.positions.size() == soup.positions.size()) {
     bool consistent = true;
     for (size_t v = 0; v < soup.positions.size() && consistent; ++v) {
@@ -221,9 +227,13 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
   r.duplicate_vertices_welded = welded;
   r.unreferenced_vertices_dropped = soup.positions.size() - welded - mesh.positions.size();
   if (r.format == "stl") {
-    // OpenMesh's STL reader already merged the facets' repeated corners: count those too.
-    r.file_vertices = 3 * soup.polygon_count();
-    r.duplicate_vertices_welded += r.file_vertices - soup.positions.size();
+    // OpenMesh's STL reader already merged the facets' repeated corners: count those too
+    // (derived from its vertex count, so approximate when it also dropped facets).
+    r.file_vertices = 3 * r.file_faces;
+    const size_t kept_corners = 3 * soup.polygon_count();
+    if (kept_corners > soup.positions.size()) {
+      r.duplicate_vertices_welded += kept_corners - soup.positions.size();
+    }
   }
   for (Triangle& t : triangles) {
     for (uint32_t& v : t) v = new_index[v];

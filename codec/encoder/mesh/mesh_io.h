@@ -28,7 +28,8 @@ struct MeshReadReport {
   size_t duplicate_vertices_welded = 0;  // vertices merged into an identical earlier one
   size_t duplicate_vertices_kept = 0;    // duplicates left apart: merging would pinch fans
   size_t unreferenced_vertices_dropped = 0;
-  bool double_precision = false;  // positions parsed as double (else OpenMesh's float)
+  size_t degenerate_facets_dropped = 0;  // STL only: OpenMesh skips facets with equal corners
+  bool double_precision = false;         // positions parsed as double (else OpenMesh's float)
 };
 
 // Reads a mesh, choosing the reader by extension (case-insensitive .obj .off .ply .stl).

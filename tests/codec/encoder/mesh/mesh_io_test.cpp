@@ -262,6 +262,18 @@ TEST_CASE("STL's repeated corners are welded: a cube has 8 vertices", "[mesh_io]
   }
 }
 
+TEST_CASE("STL facets with coinciding corners are dropped by OpenMesh, and counted", "[mesh_io]") {
+  TriMesh m = cube();
+  m.triangles.push_back({0, 0, 1});
+  const std::string path = temp_dir() + "/degenerate.stl";
+  REQUIRE(write_mesh(path, m).is_ok());
+  MeshReadReport read;
+  const TriMesh back = read_ok(path, &read);
+  CHECK(back.face_count() == 12);
+  CHECK(read.file_faces == 13);
+  CHECK(read.degenerate_facets_dropped == 1);
+}
+
 TEST_CASE("duplicates are welded and unreferenced vertices dropped, counting both", "[mesh_io]") {
   MeshReadReport read;
   // Two triangles of a square with the shared edge's vertices repeated, plus two unused ones.
