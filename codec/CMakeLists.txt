@@ -26,8 +26,8 @@ semiwave_module(semiwave_rd encoder/rd DEPS semiwave_common semiwave_metric drac
   PRIVATE_DEPS meshoptimizer::meshoptimizer OpenMeshCore OpenMeshTools)
 semiwave_module(semiwave_wavelet encoder/wavelet DEPS semiwave_common semiwave_decoder)
 semiwave_module(semiwave_stream encoder/stream
-  DEPS semiwave_common semiwave_format semiwave_decoder semiwave_wavelet draco::draco
-       zstd::libzstd_shared)
+  DEPS semiwave_common semiwave_format semiwave_decoder semiwave_wavelet semiwave_mesh
+       semiwave_base_domain semiwave_remesh draco::draco zstd::libzstd_shared)
 
 # Everything the encoder has, for the CLI and the tests.
 add_library(semiwave_encoder INTERFACE)

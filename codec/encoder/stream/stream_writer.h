@@ -17,7 +17,7 @@
 namespace semiwave::stream {
 
 // Default zstd level: chosen by measurement (spec/FORMAT.md section 5.3).
-inline constexpr int kDefaultZstdLevel = 19;
+inline constexpr int kDefaultZstdLevel = 22;
 
 struct WriterOptions {
   int zstd_level = kDefaultZstdLevel;  // 1..22

@@ -1,0 +1,159 @@
+// `semiwave encode IN OUT.swv [--levels J] [--base-faces N] [--step S | --psnr P]
+//  [--transform loop|butterfly|linear] [--param shape-preserving|harmonic|mean-value] [--json]`:
+// the whole encoder (codec/encoder/stream/encode_mesh.h). A progress line on a terminal,
+// quiet otherwise; --json prints sizes and per-stage timings.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tools/semiwave/command.h"
+#include "codec/encoder/stream/encode_mesh.h"
+
+namespace semiwave::cli {
+namespace {
+
+using stream::EncodeMeshOptions;
+using stream::MeshEncoding;
+using stream::ProgressFunction;
+using stream::StageSeconds;
+
+struct EncodeArgs {
+  std::string in, out;
+  int levels = 4;
+  int base_faces = 0;
+  double step = 0, psnr = 0;
+  std::string transform = "loop", param = "shape-preserving", update = "none";
+  int geometric = 0;
+  unsigned chunk_vertices = 0;
+  int zstd_level = stream::kDefaultZstdLevel;
+  int base_bits = stream::BaseMeshCoderOptions{}.quantization_bits;
+  std::string base_method = "edgebreaker";
+  bool json = false;
+};
+
+int run_encode(const EncodeArgs& a) {
+  EncodeMeshOptions o;
+  o.base_faces = a.base_faces;
+  o.geometric_levels = a.geometric;
+  o.psnr = a.psnr;
+  o.stream.levels = a.levels;
+  if (a.step > 0) o.stream.quantization.step = a.step;
+  o.stream.transform = a.transform == "linear"             ? WaveletTransform::kLinear
+                       : a.transform == "butterfly"        ? WaveletTransform::kButterfly
+                       : a.transform == "butterfly-normal" ? WaveletTransform::kButterflyNormal
+                                                           : WaveletTransform::kLoop;
+  o.stream.update = a.update == "edge-eighth" ? WaveletUpdate::kEdgeEighth : WaveletUpdate::kNone;
+  o.weights = a.param == "harmonic"     ? param::Weights::kHarmonic
+              : a.param == "mean-value" ? param::Weights::kMeanValue
+                                        : param::Weights::kShapePreserving;
+  o.stream.writer.max_vertices_per_chunk = a.chunk_vertices;
+  o.stream.writer.zstd_level = a.zstd_level;
+  o.base_coder.quantization_bits = a.base_bits;
+  o.base_coder.method = a.base_method == "sequential" ? stream::DracoMethod::kSequential
+                                                      : stream::DracoMethod::kEdgebreaker;
+
+  const bool tty = isatty(STDERR_FILENO) && !a.json;
+  ProgressFunction progress;
+  if (tty) {
+    progress = [](const char* stage, int index, int count) {
+      const int width = 20, filled = width * index / count;
+      std::fprintf(stderr, "\r[%.*s%*s] %d/%d %-24s", filled, "####################",
+                   width - filled, "", index, count, stage);
+      if (index == count) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+  }
+  Result<MeshEncoding> r = stream::encode_mesh_file(a.in, a.out, o, progress);
+  if (tty && !r.is_ok()) std::fprintf(stderr, "\n");
+  if (!r.is_ok()) return report_error(r.status());
+  const MeshEncoding& e = r.value();
+  const auto& st = e.stream.stats;
+  const size_t finest_faces = e.decoded_base.triangles.size() << (2 * a.levels);
+  if (a.json) {
+    nlohmann::json levels = nlohmann::json::array();
+    for (size_t j = 0; j < st.level_bytes.size(); ++j) {
+      levels.push_back({{"level", j},
+                        {"vertices", e.stream.reconstruction[j].size()},
+                        {"faces", e.decoded_base.triangles.size() << (2 * j)},
+                        {"chunk_bytes", st.level_bytes[j]},
+                        {"packed_bytes", st.level_packed_bytes[j]}});
+    }
+    const StageSeconds& s = e.seconds;
+    nlohmann::json j = {
+        {"input", a.in},
+        {"output", a.out},
+        {"input_vertices", e.input_vertices},
+        {"input_faces", e.input_faces},
+        {"base_vertices", e.decoded_base.positions.size()},
+        {"base_faces", e.decoded_base.triangles.size()},
+        {"levels", a.levels},
+        {"finest_faces", finest_faces},
+        {"transform", a.transform},
+        {"update", a.update},
+        {"bytes", e.stream.bytes.size()},
+        {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
+        {"header_bytes", st.preamble_and_header_bytes},
+        {"level_sizes", levels},
+        {"seconds",
+         {{"read", s.read},
+          {"base_domain", s.base_domain},
+          {"base_coding", s.base_coding},
+          {"remesh", s.remesh},
+          {"closed_loop", s.closed_loop},
+          {"entropy", s.entropy},
+          {"write", s.write}}}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << a.in << " -> " << a.out << ": " << e.stream.bytes.size() << " bytes ("
+              << 8.0 * e.stream.bytes.size() / e.input_vertices << " bits per input vertex), base "
+              << e.decoded_base.triangles.size() << " faces, " << a.levels << " levels, finest "
+              << finest_faces << " faces\n";
+  }
+  return 0;
+}
+
+void setup_encode(CLI::App& app) {
+  auto a = std::make_shared<EncodeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "encode", "Encode a mesh into a progressive Semiwave stream (.swv): base domain, remesh, "
+                "subdivision wavelets, Draco base mesh, zstd coefficient layers");
+  cmd->add_option("IN", a->in, "input mesh (.obj .off .ply .stl)")->required();
+  cmd->add_option("OUT", a->out, "output stream (.swv)")->required();
+  cmd->add_option("--levels", a->levels, "refinement levels J (0..12)")->check(CLI::Range(0, 12));
+  cmd->add_option("--base-faces", a->base_faces, "target base mesh faces (0: automatic)")
+      ->check(CLI::NonNegativeNumber);
+  auto* step = cmd->add_option("--step", a->step,
+                               "normal quantization step, relative to the bbox diagonal")
+                   ->check(CLI::PositiveNumber);
+  cmd->add_option("--psnr", a->psnr, "target PSNR in dB (sets the step)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(step);
+  cmd->add_option("--transform", a->transform, "wavelet transform")
+      ->check(CLI::IsMember({"loop", "butterfly", "linear", "butterfly-normal"}));
+  cmd->add_option("--update", a->update, "lifting update step")
+      ->check(CLI::IsMember({"none", "edge-eighth"}));
+  cmd->add_option("--param", a->param, "parameterization weights")
+      ->check(CLI::IsMember({"shape-preserving", "harmonic", "mean-value"}));
+  cmd->add_option("--geometric", a->geometric, "levels sampled geometrically (remesh)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--chunk-vertices", a->chunk_vertices,
+                  "split levels into chunks of at most this many new vertices (0: one per level)");
+  cmd->add_option("--zstd-level", a->zstd_level, "zstd level")->check(CLI::Range(1, 22));
+  cmd->add_option("--base-bits", a->base_bits, "Draco position bits of the base mesh")
+      ->check(CLI::Range(8, 30));
+  cmd->add_option("--base-method", a->base_method, "Draco connectivity coder of the base mesh")
+      ->check(CLI::IsMember({"edgebreaker", "sequential"}));
+  cmd->add_flag("--json", a->json, "print sizes and per-stage timings as JSON");
+  cmd->callback([a] { exit_code() = run_encode(*a); });
+}
+
+}  // namespace
+
+SEMIWAVE_REGISTER_COMMAND("encode", setup_encode);
+
+}  // namespace semiwave::cli
