@@ -24,7 +24,7 @@ bool barycentric(Vec2 q, Vec2 a, Vec2 b, Vec2 c, double out[3]) {
 
 }  // namespace
 
-SurfaceLocator::SurfaceLocator(const BaseDomain& domain) : domain_(&domain) {
+SurfaceLocator::SurfaceLocator(const BaseDomain& domain) : charts_(domain.charts.data()) {
   grids_.resize(domain.charts.size());
   for (size_t f = 0; f < domain.charts.size(); ++f) {
     const Chart& chart = domain.charts[f];
@@ -60,7 +60,7 @@ SurfaceLocator::SurfaceLocator(const BaseDomain& domain) : domain_(&domain) {
 }
 
 SurfaceLocator::Location SurfaceLocator::locate(const DomainPoint& p) const {
-  const Chart& chart = domain_->charts[p.face];
+  const Chart& chart = charts_[p.face];
   const Grid& grid = grids_[p.face];
   double u = std::max(p.u, 0.0), v = std::max(p.v, 0.0);
   if (u + v > 1.0) {
@@ -119,7 +119,7 @@ SurfaceLocator::Location SurfaceLocator::locate(const DomainPoint& p) const {
 
 Vec3 SurfaceLocator::evaluate(const DomainPoint& p) const {
   const Location l = locate(p);
-  const Chart& chart = domain_->charts[p.face];
+  const Chart& chart = charts_[p.face];
   const Triangle& t = chart.triangles[l.triangle];
   return l.bary[0] * chart.xyz[t[0]] + l.bary[1] * chart.xyz[t[1]] + l.bary[2] * chart.xyz[t[2]];
 }

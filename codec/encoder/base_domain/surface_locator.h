@@ -13,7 +13,8 @@ namespace semiwave {
 
 class SurfaceLocator {
  public:
-  // Keeps a pointer to `domain`, which must outlive the locator and not change.
+  // Keeps a pointer to domain.charts' elements: they must outlive the locator and not change
+  // (moving the BaseDomain is fine, copying or resizing its charts is not).
   explicit SurfaceLocator(const BaseDomain& domain);
 
   // The point of the input surface at p. (u, v) is clamped into the canonical triangle
@@ -35,7 +36,7 @@ class SurfaceLocator {
     std::vector<uint32_t> cell_start;   // resolution^2 + 1 offsets into cell_triangles
     std::vector<uint32_t> cell_triangles;
   };
-  const BaseDomain* domain_;
+  const Chart* charts_;
   std::vector<Grid> grids_;
 };
 

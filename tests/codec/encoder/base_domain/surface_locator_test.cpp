@@ -77,5 +77,13 @@ TEST_CASE("locator reproduces chart vertices, edges and clamps outside points",
   }
 }
 
+TEST_CASE("locator keeps working after its domain is moved", "[base_domain][locator]") {
+  BaseDomain domain = one_chart_domain(5);
+  const SurfaceLocator locator(domain);
+  const BaseDomain moved = std::move(domain);
+  REQUIRE(distance(locator.evaluate({0, 0.2, 0.6}), surface(0.2, 0.6)) < 0.05);
+  REQUIRE(distance(locator.evaluate({0, 1, 0}), moved.charts[0].xyz[5]) < 1e-14);
+}
+
 }  // namespace
 }  // namespace semiwave
