@@ -30,7 +30,7 @@ class LatticeIndexer {
       uint32_t rank = 0;
       for (uint32_t k = 1; k + 1 < n; ++k) {
         rows[k] = rank;
-        const uint32_t inside = n - 1 - k;  // i = 1 .. n-1-k
+        const uint32_t inside = n - 1 - k;                 // i = 1 .. n-1-k
         rank += (k % 2 == 1) ? inside : (inside + 1) / 2;  // even rows: odd i only
       }
     }
@@ -72,9 +72,7 @@ class LatticeIndexer {
     return static_cast<uint32_t>(uint64_t{vertex_counts_[l - 1]} + per_edge * e + t / 2);
   }
 
-  bool is_canonical(uint32_t h) const {
-    return adjacency_.edge_halfedge(adjacency_.edge(h)) == h;
-  }
+  bool is_canonical(uint32_t h) const { return adjacency_.edge_halfedge(adjacency_.edge(h)) == h; }
 
  private:
   const std::vector<Triangle>& base_;

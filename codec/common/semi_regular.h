@@ -32,8 +32,8 @@ class SemiRegularHierarchy {
   // faces; kInvalidArgument for levels < 0. Cost: linear in the finest level's size
   // (plus one hash-map pass over the base).
   static Result<SemiRegularHierarchy> build(uint32_t base_vertex_count,
-                                            const std::vector<Triangle>& base_triangles,
-                                            int levels, uint64_t max_faces = (1u << 26));
+                                            const std::vector<Triangle>& base_triangles, int levels,
+                                            uint64_t max_faces = (1u << 26));
 
   int levels() const { return static_cast<int>(vertex_counts_.size()) - 1; }
   // V_j = V0 + E0 (2^j - 1) + F0 (2^j - 1)(2^j - 2) / 2; level j's vertices are the first

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-
 namespace semiwave {
 namespace {
 
@@ -76,7 +75,9 @@ class StencilWriter {
     s_->predict_vertices.push_back(v);
     s_->predict_weights.push_back(w);
   }
-  void finish() { s_->predict_offsets.push_back(static_cast<uint32_t>(s_->predict_vertices.size())); }
+  void finish() {
+    s_->predict_offsets.push_back(static_cast<uint32_t>(s_->predict_vertices.size()));
+  }
 
  private:
   LevelStencil* s_;
@@ -187,10 +188,14 @@ void add_butterfly(const LevelAdjacency& c, uint32_t h, StencilWriter* out) {
 
 const char* wavelet_transform_name(WaveletTransform transform) {
   switch (transform) {
-    case WaveletTransform::kLinear: return "linear";
-    case WaveletTransform::kLoop: return "loop";
-    case WaveletTransform::kButterfly: return "butterfly";
-    case WaveletTransform::kButterflyNormal: return "butterfly-normal";
+    case WaveletTransform::kLinear:
+      return "linear";
+    case WaveletTransform::kLoop:
+      return "loop";
+    case WaveletTransform::kButterfly:
+      return "butterfly";
+    case WaveletTransform::kButterflyNormal:
+      return "butterfly-normal";
   }
   return "unknown";
 }
@@ -240,9 +245,9 @@ LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* 
 Result<LevelStencil> build_level_stencil(WaveletTransform transform,
                                          const SemiRegularHierarchy& hierarchy, int level) {
   if (level < 1 || level > hierarchy.levels()) {
-    return Status(StatusCode::kInvalidArgument,
-                  "wavelet stencil: level " + std::to_string(level) + " outside 1.." +
-                      std::to_string(hierarchy.levels()));
+    return Status(StatusCode::kInvalidArgument, "wavelet stencil: level " + std::to_string(level) +
+                                                    " outside 1.." +
+                                                    std::to_string(hierarchy.levels()));
   }
   if (static_cast<int>(transform) > static_cast<int>(WaveletTransform::kButterflyNormal)) {
     return Status(StatusCode::kInvalidArgument, "wavelet stencil: unknown transform " +
@@ -259,10 +264,10 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
 
   s.predict_offsets.reserve(count + 1);
   s.predict_offsets.push_back(0);
-  const size_t per_vertex = transform == WaveletTransform::kButterfly ||
-                                    transform == WaveletTransform::kButterflyNormal
-                                ? 10
-                                : 4;
+  const size_t per_vertex =
+      transform == WaveletTransform::kButterfly || transform == WaveletTransform::kButterflyNormal
+          ? 10
+          : 4;
   s.predict_vertices.reserve(size_t{count} * per_vertex);
   s.predict_weights.reserve(size_t{count} * per_vertex);
   s.frame_vertices.resize(count);
@@ -365,7 +370,8 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
   Vec3* x = fine->data();
   const uint32_t base = stencil.coarse_count;
   // World details go straight into the odd slots; evens start as the coarse positions.
-  for (uint32_t o = 0; o < stencil.new_count(); ++o) x[base + o] = to_world(frames[o], local_details[o]);
+  for (uint32_t o = 0; o < stencil.new_count(); ++o)
+    x[base + o] = to_world(frames[o], local_details[o]);
   for (uint32_t e = 0; e < base; ++e) x[e] = coarse[e];
   if (update == WaveletUpdate::kEdgeEighth) {
     for (uint32_t e = 0; e < base; ++e) {

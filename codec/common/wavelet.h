@@ -38,7 +38,7 @@ enum class WaveletTransform : uint8_t {
   kButterflyNormal = 3,
 };  // on disk
 
-enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1 };                 // on disk
+enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1 };  // on disk
 
 // "linear", "loop", "butterfly", "butterfly-normal".
 const char* wavelet_transform_name(WaveletTransform transform);

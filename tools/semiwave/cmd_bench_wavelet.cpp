@@ -1,7 +1,7 @@
 // semiwave bench-wavelet [MESH...] [--levels J] [--steps a,b,c] [--tangent-ratio r,...]
 //                        [--deadzone t,...] [--base-faces N] [--no-update] [--json]
-// Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge update): open-loop
-// coefficient energy per level and its normal share; closed-loop coding at three steps
+// Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge update):
+// open-loop coefficient energy per level and its normal share; closed-loop coding at three steps
 // (fractions of the bbox diagonal): zeroth-order entropy of the quantized symbols (bits per
 // finest vertex), vertex RMS error and surface distance to the unquantized remesh; analysis
 // and synthesis throughput (finest-level vertices per second, whole pyramid, stencils
@@ -62,8 +62,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 TriMesh icosahedron() {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   TriMesh m;
-  m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                  {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                  {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -207,64 +207,64 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
 
   // Closed-loop coding at each step.
   std::vector<Vec3> base(coarse[0]);
-  if (update == WaveletUpdate::kNone) base.assign(finest.begin(), finest.begin() + h.vertex_count(0));
+  if (update == WaveletUpdate::kNone)
+    base.assign(finest.begin(), finest.begin() + h.vertex_count(0));
   nlohmann::json coded = nlohmann::json::array();
   for (double ratio : args.tangent_ratios)
-  for (double deadzone : args.deadzones)
-  for (double step : args.steps) {
-    wavelet::QuantizationOptions q;
-    q.step = step;
-    q.tangent_ratio = ratio;
-    q.deadzone = deadzone;
-    const auto steps = wavelet::derive_steps(q, diag, levels);
-    auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, deadzone);
-    if (!r.is_ok()) {
-      coded.push_back({{"step", step}, {"error", r.status().to_string()}});
-      continue;
-    }
-    double bits = 0, normal_bits = 0;
-    size_t zeros = 0, symbols = 0;
-    for (int j = 1; j <= levels; ++j) {
-      const QuantizedLevel& l = r.value().levels[j];
-      const double bn = entropy_bits(l.normal);
-      normal_bits += bn;
-      bits += bn + entropy_bits(l.tangent) + entropy_bits(l.bitangent);
-      for (const auto* comp : {&l.normal, &l.tangent, &l.bitangent}) {
-        zeros += static_cast<size_t>(std::count(comp->begin(), comp->end(), 0));
-        symbols += comp->size();
+    for (double deadzone : args.deadzones)
+      for (double step : args.steps) {
+        wavelet::QuantizationOptions q;
+        q.step = step;
+        q.tangent_ratio = ratio;
+        q.deadzone = deadzone;
+        const auto steps = wavelet::derive_steps(q, diag, levels);
+        auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, deadzone);
+        if (!r.is_ok()) {
+          coded.push_back({{"step", step}, {"error", r.status().to_string()}});
+          continue;
+        }
+        double bits = 0, normal_bits = 0;
+        size_t zeros = 0, symbols = 0;
+        for (int j = 1; j <= levels; ++j) {
+          const QuantizedLevel& l = r.value().levels[j];
+          const double bn = entropy_bits(l.normal);
+          normal_bits += bn;
+          bits += bn + entropy_bits(l.tangent) + entropy_bits(l.bitangent);
+          for (const auto* comp : {&l.normal, &l.tangent, &l.bitangent}) {
+            zeros += static_cast<size_t>(std::count(comp->begin(), comp->end(), 0));
+            symbols += comp->size();
+          }
+        }
+        const std::vector<Vec3>& rec = r.value().reconstruction[levels];
+        double se = 0;
+        for (size_t i = 0; i < finest.size(); ++i) se += squared_norm(rec[i] - finest[i]);
+        const double vertex_rms = std::sqrt(se / vertices) / diag;
+        nlohmann::json entry = {{"step", step},
+                                {"tangent_ratio", ratio},
+                                {"deadzone", deadzone},
+                                {"bits_per_vertex", bits / vertices},
+                                {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
+                                {"zero_fraction", static_cast<double>(zeros) / symbols},
+                                {"vertex_rms", vertex_rms},
+                                {"vertex_psnr", 20 * std::log10(1.0 / vertex_rms)}};
+        if (ref) {
+          const SurfaceDistance d = ref->measure(level_mesh(h, levels, rec));
+          entry["surface_rms"] = d.rms;
+          entry["surface_psnr"] = d.psnr;
+          // kappa of quantize.h's PSNR model: rms = kappa * step * diag / sqrt(12).
+          entry["kappa"] = d.rms / (step / std::sqrt(12.0));
+        }
+        coded.push_back(entry);
       }
-    }
-    const std::vector<Vec3>& rec = r.value().reconstruction[levels];
-    double se = 0;
-    for (size_t i = 0; i < finest.size(); ++i) se += squared_norm(rec[i] - finest[i]);
-    const double vertex_rms = std::sqrt(se / vertices) / diag;
-    nlohmann::json entry = {{"step", step},
-                            {"tangent_ratio", ratio},
-                            {"deadzone", deadzone},
-                            {"bits_per_vertex", bits / vertices},
-                            {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
-                            {"zero_fraction", static_cast<double>(zeros) / symbols},
-                            {"vertex_rms", vertex_rms},
-                            {"vertex_psnr", 20 * std::log10(1.0 / vertex_rms)}};
-    if (ref) {
-      const SurfaceDistance d = ref->measure(level_mesh(h, levels, rec));
-      entry["surface_rms"] = d.rms;
-      entry["surface_psnr"] = d.psnr;
-      // kappa of quantize.h's PSNR model: rms = kappa * step * diag / sqrt(12).
-      entry["kappa"] = d.rms / (step / std::sqrt(12.0));
-    }
-    coded.push_back(entry);
-  }
   out["closed_loop"] = coded;
   return out;
 }
 
 void print_table(const nlohmann::json& subject) {
-  std::printf("\n== %s: %s vertices, %s base faces, J = %d\n",
-              subject["name"].get<std::string>().c_str(),
-              std::to_string(subject["vertices"].get<size_t>()).c_str(),
-              std::to_string(subject["base_faces"].get<size_t>()).c_str(),
-              subject["levels"].get<int>());
+  std::printf(
+      "\n== %s: %s vertices, %s base faces, J = %d\n", subject["name"].get<std::string>().c_str(),
+      std::to_string(subject["vertices"].get<size_t>()).c_str(),
+      std::to_string(subject["base_faces"].get<size_t>()).c_str(), subject["levels"].get<int>());
   std::printf("%-16s %-8s %7s  %-40s %9s %9s\n", "transform", "update", "n-share",
               "energy per level (1..J, / diag^2)", "anal Mv/s", "synt Mv/s");
   for (const auto& t : subject["transforms"]) {
@@ -279,8 +279,8 @@ void print_table(const nlohmann::json& subject) {
                 t["analysis_vertices_per_second"].get<double>() / 1e6,
                 t["synthesis_vertices_per_second"].get<double>() / 1e6);
   }
-  std::printf("%-16s %-8s %9s %5s %5s %9s %8s %10s %11s\n", "transform", "update", "step",
-              "t/n", "dz", "bits/vtx", "zeros", "vtx PSNR", "surf PSNR");
+  std::printf("%-16s %-8s %9s %5s %5s %9s %8s %10s %11s\n", "transform", "update", "step", "t/n",
+              "dz", "bits/vtx", "zeros", "vtx PSNR", "surf PSNR");
   for (const auto& t : subject["transforms"]) {
     for (const auto& c : t["closed_loop"]) {
       if (c.contains("error")) continue;

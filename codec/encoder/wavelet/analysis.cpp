@@ -72,8 +72,8 @@ Result<std::vector<Vec3>> synthesize(WaveletTransform transform, WaveletUpdate u
                                      const std::vector<std::vector<Vec3>>& details) {
   const int levels = hierarchy.levels();
   if (details.size() != static_cast<size_t>(levels) + 1) {
-    return Status(StatusCode::kInvalidArgument, "wavelet synthesis: need details for levels 0.." +
-                                                    std::to_string(levels));
+    return Status(StatusCode::kInvalidArgument,
+                  "wavelet synthesis: need details for levels 0.." + std::to_string(levels));
   }
   std::vector<Vec3> current = base, next;
   for (int j = 1; j <= levels; ++j) {

@@ -31,8 +31,8 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
                       std::to_string(hierarchy.vertex_count(levels)) + " vertices");
   }
   if (steps.size() < static_cast<size_t>(levels) + 1) {
-    return Status(StatusCode::kInvalidArgument, "closed loop: need steps for levels 1.." +
-                                                    std::to_string(levels));
+    return Status(StatusCode::kInvalidArgument,
+                  "closed loop: need steps for levels 1.." + std::to_string(levels));
   }
   if (update != WaveletUpdate::kNone && transform == WaveletTransform::kButterflyNormal) {
     return Status(StatusCode::kInvalidArgument,
@@ -83,8 +83,7 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
             u += world[s.update_details[i]];
           even[e] = coarse[e] - 0.125 * u;
         }
-        for (uint32_t o = 0; o < count; ++o)
-          world[o] = targets[j][base + o] - predict(s, even, o);
+        for (uint32_t o = 0; o < count; ++o) world[o] = targets[j][base + o] - predict(s, even, o);
       }
     }
     local.resize(count);
@@ -92,8 +91,7 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     result.levels[j] = quantize_level(local, steps[j], deadzone);
     // The decoder's path, verbatim.
     SEMIWAVE_RETURN_IF_ERROR(dequantize_level(result.levels[j], &local));
-    SEMIWAVE_RETURN_IF_ERROR(
-        synthesize_level(s, update, coarse, local, &result.reconstruction[j]));
+    SEMIWAVE_RETURN_IF_ERROR(synthesize_level(s, update, coarse, local, &result.reconstruction[j]));
   }
   return result;
 }

@@ -24,8 +24,8 @@
 namespace semiwave::wavelet {
 
 struct ClosedLoopResult {
-  std::vector<QuantizedLevel> levels;                // [j] for j = 1..J; [0] empty
-  std::vector<std::vector<Vec3>> reconstruction;     // [j] for j = 0..J; [0] = decoded base
+  std::vector<QuantizedLevel> levels;             // [j] for j = 1..J; [0] empty
+  std::vector<std::vector<Vec3>> reconstruction;  // [j] for j = 0..J; [0] = decoded base
 };
 
 // decoded_base: V_0 positions as the decoder has them; target: V_J finest positions (the

@@ -1,8 +1,7 @@
 #include "codec/common/semi_regular.h"
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -20,8 +19,8 @@ using semiwave::Vec3;
 namespace {
 
 SemiRegularHierarchy build(const TriMesh& base, int levels) {
-  auto r = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
-                                       base.triangles, levels);
+  auto r = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()), base.triangles,
+                                       levels);
   REQUIRE(r.is_ok());
   return std::move(r).value();
 }
@@ -58,7 +57,8 @@ TriMesh two_components() {
   const TriMesh b = semiwave::test::planar_grid(2, 3);
   const auto offset = static_cast<uint32_t>(a.positions.size());
   for (Vec3 p : b.positions) a.positions.push_back(p + Vec3{3, 0, 0});
-  for (Triangle t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (Triangle t : b.triangles)
+    a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   return a;
 }
 
@@ -181,10 +181,10 @@ TEST_CASE("semi-regular vertex order follows the specified rule", "[semi_regular
   REQUIRE(r.is_ok());
   const auto& dp = r.value().domain_points();
   const std::vector<std::pair<double, double>> expected = {
-      {0, 0},       {1, 0},       {0, 1},                                     // base
-      {0.5, 0},     {0.5, 0.5},   {0, 0.5},                                   // level 1
-      {0.25, 0},    {0.75, 0},    {0.75, 0.25}, {0.25, 0.75}, {0, 0.75}, {0, 0.25},  // edges
-      {0.25, 0.25}, {0.5, 0.25},  {0.25, 0.5}};                               // interior
+      {0, 0},       {1, 0},      {0, 1},                                            // base
+      {0.5, 0},     {0.5, 0.5},  {0, 0.5},                                          // level 1
+      {0.25, 0},    {0.75, 0},   {0.75, 0.25}, {0.25, 0.75}, {0, 0.75}, {0, 0.25},  // edges
+      {0.25, 0.25}, {0.5, 0.25}, {0.25, 0.5}};                                      // interior
   REQUIRE(dp.size() == expected.size());
   for (size_t i = 0; i < dp.size(); ++i) {
     CHECK(dp[i].u == expected[i].first);

@@ -1,7 +1,6 @@
 #include "codec/common/wavelet.h"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 
@@ -22,8 +21,8 @@ void check_orthonormal(const LocalFrame& f) {
 }
 
 SemiRegularHierarchy hierarchy_of(const TriMesh& m, int levels) {
-  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(m.positions.size()), m.triangles,
-                                       levels);
+  auto h =
+      SemiRegularHierarchy::build(static_cast<uint32_t>(m.positions.size()), m.triangles, levels);
   REQUIRE(h.is_ok());
   return std::move(h).value();
 }
@@ -63,8 +62,7 @@ TEST_CASE("local frame: degenerate input falls back to an orthonormal frame", "[
 }
 
 TEST_CASE("prediction stencils are affine: weights sum to one", "[wavelet]") {
-  for (const TriMesh& base :
-       {test::icosphere(0), test::torus(6, 4), test::planar_grid(3, 2)}) {
+  for (const TriMesh& base : {test::icosphere(0), test::torus(6, 4), test::planar_grid(3, 2)}) {
     const SemiRegularHierarchy h = hierarchy_of(base, 3);
     for (WaveletTransform t :
          {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
@@ -103,7 +101,8 @@ TEST_CASE("butterfly reproduces planar geometry on a regular grid interior", "[w
   for (uint32_t o = 0; o < s.value().new_count(); ++o) {
     const auto [a, b] = h.parents(1)[o];
     const Vec3 mid = 0.5 * (base.positions[a] + base.positions[b]);
-    if (s.value().predict_offsets[o + 1] - s.value().predict_offsets[o] == 8) {  // a, b, c, d + 4 wings
+    if (s.value().predict_offsets[o + 1] - s.value().predict_offsets[o] ==
+        8) {  // a, b, c, d + 4 wings
       ++regular;
       CHECK(distance(fine[h.vertex_count(0) + o], mid) < 1e-15);
     }

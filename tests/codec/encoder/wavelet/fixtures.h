@@ -3,7 +3,6 @@
 #pragma once
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <random>
 #include <string>
@@ -37,17 +36,27 @@ inline ProceduralSurface make_surface(Surface kind, int levels) {
   ProceduralSurface s;
   TriMesh base;
   switch (kind) {
-    case Surface::kSphere: base = icosphere(0); s.name = "sphere"; break;
-    case Surface::kTorus: base = torus(6, 4); s.name = "torus"; break;
-    case Surface::kHeightField: base = planar_grid(3, 3); s.name = "height field"; break;
+    case Surface::kSphere:
+      base = icosphere(0);
+      s.name = "sphere";
+      break;
+    case Surface::kTorus:
+      base = torus(6, 4);
+      s.name = "torus";
+      break;
+    case Surface::kHeightField:
+      base = planar_grid(3, 3);
+      s.name = "height field";
+      break;
   }
-  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
-                                       base.triangles, levels);
+  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()), base.triangles,
+                                       levels);
   REQUIRE(h.is_ok());
   s.hierarchy = std::move(h).value();
   auto surface = [kind](Vec3 p) {
     switch (kind) {
-      case Surface::kSphere: return normalized(p);
+      case Surface::kSphere:
+        return normalized(p);
       case Surface::kTorus: {
         const Vec3 ring = normalized(Vec3{p.x, p.y, 0.0});
         return ring + 0.35 * normalized(p - ring);

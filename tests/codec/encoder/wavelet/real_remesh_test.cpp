@@ -1,7 +1,6 @@
 // The wavelets on a real remesh: fandisk through the base domain and the remesher (J = 3).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "codec/common/semi_regular.h"

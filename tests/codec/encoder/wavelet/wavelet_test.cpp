@@ -1,11 +1,11 @@
-#include <catch2/catch.hpp>
+#include "codec/common/wavelet.h"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
 #include "codec/common/quantization.h"
-#include "codec/common/wavelet.h"
 #include "codec/encoder/wavelet/analysis.h"
 #include "codec/encoder/wavelet/closed_loop.h"
 #include "codec/encoder/wavelet/quantize.h"
@@ -60,8 +60,8 @@ TEST_CASE("perfect reconstruction: synthesis(analysis(M)) == M", "[wavelet]") {
         REQUIRE(back.is_ok());
         CHECK(max_distance(back.value(), s.finest) <= 1e-12 * diag);
         if (u == WaveletUpdate::kNone) {  // interpolating lifting: coarse levels are prefixes
-          CHECK(std::equal(d.value().coarse[0].begin(), d.value().coarse[0].end(),
-                           s.finest.begin()));
+          CHECK(
+              std::equal(d.value().coarse[0].begin(), d.value().coarse[0].end(), s.finest.begin()));
         }
       }
     }
@@ -81,7 +81,8 @@ TEST_CASE("synthesis is exactly invertible for arbitrary coefficients", "[wavele
       test::perturb(&details, 0.05, 3);
       std::vector<Vec3> fine, coarse_back, details_back;
       REQUIRE(synthesize_level(stencil.value(), u, coarse, details, &fine).is_ok());
-      REQUIRE(wavelet::analyze_level(stencil.value(), u, fine, &coarse_back, &details_back).is_ok());
+      REQUIRE(
+          wavelet::analyze_level(stencil.value(), u, fine, &coarse_back, &details_back).is_ok());
       CHECK(max_distance(coarse_back, coarse) < 1e-13);
       CHECK(max_distance(details_back, details) < 1e-13);
     }
@@ -107,9 +108,8 @@ TEST_CASE("closed loop: per-vertex error within the quantization bound", "[wavel
       REQUIRE(r.is_ok());
       const auto& rec = r.value().reconstruction;
       for (int j = 1; j <= 4; ++j) {
-        const double bound =
-            (0.5 + deadzone) *
-            std::sqrt(steps[j].normal * steps[j].normal + 2 * steps[j].tangent * steps[j].tangent);
+        const double bound = (0.5 + deadzone) * std::sqrt(steps[j].normal * steps[j].normal +
+                                                          2 * steps[j].tangent * steps[j].tangent);
         double worst = 0;
         for (uint32_t v = s.hierarchy.vertex_count(j - 1); v < s.hierarchy.vertex_count(j); ++v)
           worst = std::max(worst, distance(rec[j][v], s.finest[v]));
@@ -137,8 +137,9 @@ TEST_CASE("closed loop: the decoder's path reproduces the reconstruction bit for
       std::vector<Vec3> base(s.finest.begin(), s.finest.begin() + s.hierarchy.vertex_count(0));
       if (u != WaveletUpdate::kNone) {
         base = wavelet::analyze(t, u, s.hierarchy, s.finest).value().coarse[0];
-        for (Vec3& p : base) p = Vec3{std::round(p.x * 1e4) / 1e4, std::round(p.y * 1e4) / 1e4,
-                                      std::round(p.z * 1e4) / 1e4};
+        for (Vec3& p : base)
+          p = Vec3{std::round(p.x * 1e4) / 1e4, std::round(p.y * 1e4) / 1e4,
+                   std::round(p.z * 1e4) / 1e4};
       }
       auto r = wavelet::encode_closed_loop(s.hierarchy, base, s.finest, t, u, steps, 0.1);
       REQUIRE(r.is_ok());
@@ -248,9 +249,8 @@ TEST_CASE("closed loop rejects mismatched input", "[wavelet]") {
                                                   WaveletUpdate::kNone, steps, 0.0);
   CHECK(wrong_target.status().code() == StatusCode::kInvalidArgument);
   std::vector<ComponentSteps> zero(3);
-  auto bad_steps = wavelet::encode_closed_loop(s.hierarchy, base, s.finest,
-                                               WaveletTransform::kLoop, WaveletUpdate::kNone, zero,
-                                               0.0);
+  auto bad_steps = wavelet::encode_closed_loop(s.hierarchy, base, s.finest, WaveletTransform::kLoop,
+                                               WaveletUpdate::kNone, zero, 0.0);
   CHECK(bad_steps.status().code() == StatusCode::kInvalidArgument);
 }
 
