@@ -8,6 +8,7 @@
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
+#include <malloc.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -60,6 +61,11 @@ long proc_status_kib(const char* key) {
     if (line.rfind(key, 0) == 0) return std::stol(line.substr(line.find(':') + 1));
   }
   return -1;
+}
+// Heap bytes in use (glibc: arena blocks plus mmap-ed large blocks).
+size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
 }
 void reset_peak_rss() {
   std::ofstream("/proc/self/clear_refs") << "5";
@@ -280,11 +286,14 @@ int run_bench(const BenchArgs& a) {
   const long rss_before = proc_status_kib("VmRSS:");
   size_t finest_triangles = 0, finest_vertices = 0;
   int levels = 0;
+  size_t heap_after = 0;
+  const size_t heap_before = heap_in_use();
   {
     Decoder d;
     if (d.feed(stream_bytes) != SWV_OK) {
       return report_error(Status(StatusCode::kMalformedInput, d.error_message()));
     }
+    heap_after = heap_in_use();  // every level kept, as a viewer's decoder does
     levels = d.levels_ready();
     size_t v = 0, t = 0;
     swv_decoder_mesh(d.get(), levels - 1, nullptr, 0, nullptr, 0, &v, &t);
@@ -302,7 +311,8 @@ int run_bench(const BenchArgs& a) {
                       {"repeat", a.repeat},
                       {"semiwave_decode_seconds", sw},
                       {"semiwave_triangles_per_second", finest_triangles / sw},
-                      {"semiwave_peak_memory_mib", (peak - rss_before) / 1024.0}};
+                      {"semiwave_peak_rss_growth_mib", (peak - rss_before) / 1024.0},
+                      {"semiwave_decoder_heap_mib", (heap_after - heap_before) / 1048576.0}};
   if (!reference.triangles.empty()) {
     const std::vector<uint8_t> draco = draco_encode_mesh(reference, 14);
     const double dt = time_draco(draco, a.repeat);
@@ -325,8 +335,10 @@ int run_bench(const BenchArgs& a) {
   } else {
     std::printf("%s: %zu bytes, %d levels, finest %zu triangles\n", source.c_str(),
                 stream_bytes.size(), levels, finest_triangles);
-    std::printf("semiwave decode: %.3f ms CPU (best of %d) = %.1f M triangles/s, peak memory +%.1f MiB\n",
-                1e3 * sw, a.repeat, finest_triangles / sw / 1e6, (peak - rss_before) / 1024.0);
+    std::printf("semiwave decode: %.3f ms CPU (best of %d) = %.1f M triangles/s; decoder heap "
+                "with all levels %.1f MiB, peak RSS growth %.1f MiB\n",
+                1e3 * sw, a.repeat, finest_triangles / sw / 1e6,
+                (heap_after - heap_before) / 1048576.0, (peak - rss_before) / 1024.0);
     if (j.contains("draco_decode_seconds")) {
       std::printf("draco decode (%zu triangles, %zu bytes): %.3f ms CPU = %.1f M triangles/s; ratio %.2f\n",
                   reference.triangles.size(), size_t(j["draco_bytes"]),

@@ -15,10 +15,10 @@ namespace semiwave::stream {
 enum class DracoMethod { kEdgebreaker, kSequential };
 
 // Defaults chosen by measurement on base meshes of a few hundred faces (spec/FORMAT.md,
-// section 4.2): edgebreaker, 16-bit positions, Draco speed 0 (best compression).
+// section 9.2): edgebreaker, 14-bit positions, Draco speed 0 (best compression).
 struct BaseMeshCoderOptions {
   DracoMethod method = DracoMethod::kEdgebreaker;
-  int quantization_bits = 16;  // positions, 1..30 (Draco quantizes on the bounding box)
+  int quantization_bits = 14;  // positions, 1..30 (Draco quantizes on the bounding box)
   int speed = 0;               // Draco encoder speed 0..10 (decoder speed is set equal)
 };
 

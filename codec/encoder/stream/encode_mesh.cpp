@@ -46,10 +46,11 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   t0 = std::chrono::steady_clock::now();
   Result<CodedBaseMesh> coded = encode_base_mesh(d.base, options.base_coder);
   if (!coded.is_ok()) return coded.status();
-  // Draco moved each vertex by at most half a quantization cell per axis.
+  // Draco moves each coordinate by at most half a cell of (2^bits - 1) cells over the base's
+  // largest extent, so each vertex by at most sqrt(3)/2 of a cell (< diagonal / (2^bits - 1)).
   const BoundingBox base_box = bounding_box(d.base.positions);
   const double tolerance =
-      4.0 * base_box.diagonal() / std::ldexp(1.0, options.base_coder.quantization_bits);
+      base_box.diagonal() / (std::ldexp(1.0, options.base_coder.quantization_bits) - 1.0);
   Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
   if (!face_map.is_ok()) return face_map.status();
   out.seconds.base_coding = seconds_since(t0);
