@@ -174,7 +174,7 @@ TEST_CASE("geometric sampling spreads samples more evenly than parametric", "[re
     const test::DomainFixture& f = test::domain_fixture(name);
     const SemiRegularHierarchy h = hierarchy_of(f.domain, 4);
     const double parametric = triangle_quality(remesh_level(remesh_of(f, h, 0), h, 4)).edge_length_cv;
-    const double geometric = triangle_quality(remesh_level(remesh_of(f, h, 4), h, 4)).edge_length_cv;
+    const double geometric = triangle_quality(remesh_level(remesh_of(f, h, 3), h, 4)).edge_length_cv;
     WARN(name << ": edge-length CV parametric " << parametric << ", geometric " << geometric);
     CHECK(geometric < parametric);
   }
