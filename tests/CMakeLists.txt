@@ -17,8 +17,9 @@ semiwave_test(test_tiling codec/encoder/tiling DEPS semiwave_tiling semiwave_mes
 semiwave_test(test_base_domain codec/encoder/base_domain DEPS semiwave_base_domain semiwave_mesh)
 semiwave_test(test_remesh codec/encoder/remesh DEPS semiwave_remesh semiwave_metric semiwave_mesh)
 semiwave_test(test_metric codec/encoder/metric DEPS semiwave_metric)
-semiwave_test(test_rd codec/encoder/rd DEPS semiwave_rd semiwave_mesh)
 semiwave_test(test_wavelet codec/encoder/wavelet DEPS semiwave_wavelet semiwave_mesh semiwave_remesh)
 semiwave_test(test_stream codec/encoder/stream DEPS semiwave_stream semiwave_decoder semiwave_mesh)
 find_package(nlohmann_json CONFIG REQUIRED)  # test_tools parses `semiwave info --json`
+# test_rd parses `semiwave rd --json` (Semiwave against the baselines).
+semiwave_test(test_rd codec/encoder/rd DEPS semiwave_rd semiwave_mesh nlohmann_json::nlohmann_json)
 semiwave_test(test_tools tools DEPS semiwave_mesh nlohmann_json::nlohmann_json)
