@@ -5,7 +5,7 @@
 #
 #   tools/rd.sh [OUT_DIR] [extra `semiwave rd` options, e.g. --simplifier both]
 #
-# Writes OUT_DIR/rd.csv, OUT_DIR/<mesh>.svg (and .png when ImageMagick is present) and
+# Writes OUT_DIR/rd.csv, OUT_DIR/<mesh>.svg and .png (tools/plot/rd_render.sh) and
 # OUT_DIR/summary.txt (also printed). Builds the CLI in $SEMIWAVE_BUILD_DIR (default build/).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,7 +23,5 @@ for m in bunny00 fandisk camel elephant ChineseDragon-10kv; do meshes+=("$data/$
 mkdir -p "$out"
 # 50k metric samples: PSNR within +-0.03 dB across seeds on bunny00 (semiwave bench --metric).
 "$build/tools/semiwave" rd "${meshes[@]}" --out "$out" --samples 50000 "$@" | tee "$out/summary.txt"
-if command -v convert > /dev/null; then
-  for svg in "$out"/*.svg; do convert -density 110 "$svg" "${svg%.svg}.png" 2> /dev/null || true; done
-fi
+"$root/tools/plot/rd_render.sh" "$out" > /dev/null
 echo "rd.sh: results in $out"
