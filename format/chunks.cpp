@@ -33,16 +33,17 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
                           std::string* why) {
   ByteReader r(payload, length);
   StreamHeader h;
-  if (!r.u32(&h.flags) || !r.u8(&h.transform) || !r.u8(&h.levels) ||
-      !r.u8(&h.coefficient_coding) || !r.u8(&h.update) || !r.u32(&h.base_vertex_count) ||
-      !r.u32(&h.base_face_count)) {
+  if (!r.u32(&h.flags) || !r.u8(&h.transform) || !r.u8(&h.levels) || !r.u8(&h.coefficient_coding) ||
+      !r.u8(&h.update) || !r.u32(&h.base_vertex_count) || !r.u32(&h.base_face_count)) {
     return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
   }
   for (double& v : h.bbox_min) {
-    if (!r.f64(&v)) return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
+    if (!r.f64(&v))
+      return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
   }
   for (double& v : h.bbox_max) {
-    if (!r.f64(&v)) return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
+    if (!r.f64(&v))
+      return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
   }
   if (h.flags != 0) return fail(FormatStatus::kMalformed, why, "reserved header flags set");
   if (h.update > kUpdateEdgeEighth) {

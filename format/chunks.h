@@ -58,8 +58,8 @@ inline constexpr uint8_t kSplitVertexRange = 0;
 struct LevelChunkHeader {
   uint8_t level = 0;  // 1..J
   uint8_t split_kind = kSplitVertexRange;
-  uint16_t part = 0;        // 0..part_count-1, in stream order
-  uint16_t part_count = 1;  // >= 1
+  uint16_t part = 0;          // 0..part_count-1, in stream order
+  uint16_t part_count = 1;    // >= 1
   uint32_t first_vertex = 0;  // among the level's new vertices
   uint32_t vertex_count = 0;  // new vertices covered by this part
 };

@@ -26,7 +26,7 @@ bool unpack_coefficients(const uint8_t* data, size_t size, size_t vertex_count,
         if (pos == size || b == kMaxVarintBytes) return false;
         const uint8_t byte = data[pos++];
         if (b == kMaxVarintBytes - 1 && byte > 0x0Fu) return false;  // beyond 32 bits
-        if (b > 0 && byte == 0) return false;                         // redundant zero group
+        if (b > 0 && byte == 0) return false;                        // redundant zero group
         u |= static_cast<uint32_t>(byte & 0x7Fu) << (7 * b);
         if (!(byte & 0x80u)) break;
       }

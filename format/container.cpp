@@ -22,14 +22,22 @@ std::string chunk_type_name(uint32_t type) {
 
 const char* format_status_name(FormatStatus status) {
   switch (status) {
-    case FormatStatus::kOk: return "ok";
-    case FormatStatus::kNeedMoreData: return "need more data";
-    case FormatStatus::kNotAStream: return "not a Semiwave stream";
-    case FormatStatus::kUnsupportedVersion: return "unsupported major version";
-    case FormatStatus::kMalformed: return "malformed";
-    case FormatStatus::kChecksumMismatch: return "checksum mismatch";
-    case FormatStatus::kLimitExceeded: return "limit exceeded";
-    case FormatStatus::kUnsupportedFeature: return "unsupported feature";
+    case FormatStatus::kOk:
+      return "ok";
+    case FormatStatus::kNeedMoreData:
+      return "need more data";
+    case FormatStatus::kNotAStream:
+      return "not a Semiwave stream";
+    case FormatStatus::kUnsupportedVersion:
+      return "unsupported major version";
+    case FormatStatus::kMalformed:
+      return "malformed";
+    case FormatStatus::kChecksumMismatch:
+      return "checksum mismatch";
+    case FormatStatus::kLimitExceeded:
+      return "limit exceeded";
+    case FormatStatus::kUnsupportedFeature:
+      return "unsupported feature";
   }
   return "unknown";
 }

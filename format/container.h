@@ -20,7 +20,7 @@ inline constexpr uint8_t kMagic[4] = {0x53, 0x57, 0x56, 0x1A};  // "SWV" then Ct
 inline constexpr uint8_t kMajorVersion = 1;
 inline constexpr uint8_t kMinorVersion = 0;
 inline constexpr size_t kPreambleSize = 8;
-inline constexpr size_t kChunkHeaderSize = 8;  // type + length
+inline constexpr size_t kChunkHeaderSize = 8;   // type + length
 inline constexpr size_t kChunkTrailerSize = 4;  // crc32
 inline constexpr size_t kChunkOverhead = kChunkHeaderSize + kChunkTrailerSize;
 

@@ -122,16 +122,15 @@ swv_status swv_decoder_header_info(const swv_decoder* decoder, swv_header_info* 
 swv_status swv_decoder_mesh(const swv_decoder* decoder, int level, float* vertices,
                             size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
                             size_t* vertex_count, size_t* triangle_count) {
-  return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity,
-                   vertex_count, triangle_count);
+  return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity, vertex_count,
+                   triangle_count);
 }
 
 swv_status swv_decoder_mesh_double(const swv_decoder* decoder, int level, double* vertices,
-                                   size_t vertex_capacity, uint32_t* indices,
-                                   size_t index_capacity, size_t* vertex_count,
-                                   size_t* triangle_count) {
-  return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity,
-                   vertex_count, triangle_count);
+                                   size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
+                                   size_t* vertex_count, size_t* triangle_count) {
+  return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity, vertex_count,
+                   triangle_count);
 }
 
 swv_status swv_decoder_error(const swv_decoder* decoder) {
@@ -147,22 +146,38 @@ const char* swv_decoder_error_message(const swv_decoder* decoder) {
 
 const char* swv_decoder_error_name(swv_status code) {
   switch (code) {
-    case SWV_OK: return "ok";
-    case SWV_ERROR_NOT_A_STREAM: return "not a Semiwave stream";
-    case SWV_ERROR_UNSUPPORTED_VERSION: return "unsupported format version";
-    case SWV_ERROR_UNSUPPORTED_FEATURE: return "unsupported feature";
-    case SWV_ERROR_CHECKSUM: return "checksum mismatch";
-    case SWV_ERROR_MALFORMED: return "malformed stream";
-    case SWV_ERROR_TRUNCATED: return "truncated stream";
-    case SWV_ERROR_TRAILING_DATA: return "trailing data after the end chunk";
-    case SWV_ERROR_LIMIT_EXCEEDED: return "limit exceeded";
-    case SWV_ERROR_BASE_MESH: return "invalid base mesh";
-    case SWV_ERROR_COEFFICIENTS: return "invalid coefficient data";
-    case SWV_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case SWV_ERROR_BUFFER_TOO_SMALL: return "buffer too small";
-    case SWV_ERROR_LEVEL_NOT_READY: return "level not ready";
-    case SWV_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case SWV_ERROR_INTERNAL: return "internal error";
+    case SWV_OK:
+      return "ok";
+    case SWV_ERROR_NOT_A_STREAM:
+      return "not a Semiwave stream";
+    case SWV_ERROR_UNSUPPORTED_VERSION:
+      return "unsupported format version";
+    case SWV_ERROR_UNSUPPORTED_FEATURE:
+      return "unsupported feature";
+    case SWV_ERROR_CHECKSUM:
+      return "checksum mismatch";
+    case SWV_ERROR_MALFORMED:
+      return "malformed stream";
+    case SWV_ERROR_TRUNCATED:
+      return "truncated stream";
+    case SWV_ERROR_TRAILING_DATA:
+      return "trailing data after the end chunk";
+    case SWV_ERROR_LIMIT_EXCEEDED:
+      return "limit exceeded";
+    case SWV_ERROR_BASE_MESH:
+      return "invalid base mesh";
+    case SWV_ERROR_COEFFICIENTS:
+      return "invalid coefficient data";
+    case SWV_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case SWV_ERROR_BUFFER_TOO_SMALL:
+      return "buffer too small";
+    case SWV_ERROR_LEVEL_NOT_READY:
+      return "level not ready";
+    case SWV_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case SWV_ERROR_INTERNAL:
+      return "internal error";
   }
   return "unknown status";
 }

@@ -19,9 +19,9 @@ Status decode_coefficient_frame(ZSTD_DCtx* context, const uint8_t* frame, size_t
     return Status(StatusCode::kMalformedInput, "zstd frame does not declare its content size");
   }
   if (content > format::max_packed_size(vertex_count) || content < 3 * vertex_count) {
-    return Status(StatusCode::kMalformedInput,
-                  "zstd content size " + std::to_string(content) + " impossible for " +
-                      std::to_string(vertex_count) + " vertices");
+    return Status(StatusCode::kMalformedInput, "zstd content size " + std::to_string(content) +
+                                                   " impossible for " +
+                                                   std::to_string(vertex_count) + " vertices");
   }
   const size_t frame_size = ZSTD_findFrameCompressedSize(frame, size);
   if (ZSTD_isError(frame_size) || frame_size != size) {
@@ -30,8 +30,7 @@ Status decode_coefficient_frame(ZSTD_DCtx* context, const uint8_t* frame, size_t
   scratch->resize(static_cast<size_t>(content));
   const size_t got = ZSTD_decompressDCtx(context, scratch->data(), scratch->size(), frame, size);
   if (ZSTD_isError(got)) {
-    return Status(StatusCode::kMalformedInput,
-                  std::string("zstd: ") + ZSTD_getErrorName(got));
+    return Status(StatusCode::kMalformedInput, std::string("zstd: ") + ZSTD_getErrorName(got));
   }
   if (got != content) {
     return Status(StatusCode::kMalformedInput, "zstd frame shorter than its declared size");

@@ -19,9 +19,9 @@ Result<TriMesh> decode_draco_base_mesh(const uint8_t* data, size_t size) {
   draco::Decoder decoder;
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok()) {
-    return Status(StatusCode::kMalformedInput,
-                  std::string("Draco could not decode the base mesh: ") +
-                      decoded.status().error_msg());
+    return Status(
+        StatusCode::kMalformedInput,
+        std::string("Draco could not decode the base mesh: ") + decoded.status().error_msg());
   }
   const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   const draco::PointAttribute* position =
@@ -35,8 +35,7 @@ Result<TriMesh> decode_draco_base_mesh(const uint8_t* data, size_t size) {
   for (draco::PointIndex p(0); p < points; ++p) {
     float xyz[3];
     const draco::AttributeValueIndex value = position->mapped_index(p);
-    if (value.value() >= position->size() ||
-        !position->ConvertValue<float, 3>(value, xyz)) {
+    if (value.value() >= position->size() || !position->ConvertValue<float, 3>(value, xyz)) {
       return Status(StatusCode::kMalformedInput, "Draco base mesh positions are unreadable");
     }
     const Vec3 v{xyz[0], xyz[1], xyz[2]};

@@ -33,21 +33,21 @@ extern "C" {
 
 typedef enum swv_status {
   SWV_OK = 0,
-  SWV_ERROR_NOT_A_STREAM = 1,       /* wrong magic: not a Semiwave stream */
+  SWV_ERROR_NOT_A_STREAM = 1,        /* wrong magic: not a Semiwave stream */
   SWV_ERROR_UNSUPPORTED_VERSION = 2, /* a major version this decoder does not know */
   SWV_ERROR_UNSUPPORTED_FEATURE = 3, /* unknown critical chunk, transform or coding */
-  SWV_ERROR_CHECKSUM = 4,           /* a chunk's CRC-32 does not match: corrupt bytes */
-  SWV_ERROR_MALFORMED = 5,          /* a field out of range, reserved bits set, bad order */
-  SWV_ERROR_TRUNCATED = 6,          /* finish() before the end chunk */
-  SWV_ERROR_TRAILING_DATA = 7,      /* bytes after the end chunk */
-  SWV_ERROR_LIMIT_EXCEEDED = 8,     /* the stream declares more than the limits allow */
-  SWV_ERROR_BASE_MESH = 9,          /* Draco could not decode the base mesh, or it is invalid */
-  SWV_ERROR_COEFFICIENTS = 10,      /* a zstd frame or its coefficient layout is invalid */
-  SWV_ERROR_INVALID_ARGUMENT = 11,  /* the caller passed a bad argument */
-  SWV_ERROR_BUFFER_TOO_SMALL = 12,  /* mesh(): capacity below the level's size */
-  SWV_ERROR_LEVEL_NOT_READY = 13,   /* mesh(): level >= levels_ready() */
+  SWV_ERROR_CHECKSUM = 4,            /* a chunk's CRC-32 does not match: corrupt bytes */
+  SWV_ERROR_MALFORMED = 5,           /* a field out of range, reserved bits set, bad order */
+  SWV_ERROR_TRUNCATED = 6,           /* finish() before the end chunk */
+  SWV_ERROR_TRAILING_DATA = 7,       /* bytes after the end chunk */
+  SWV_ERROR_LIMIT_EXCEEDED = 8,      /* the stream declares more than the limits allow */
+  SWV_ERROR_BASE_MESH = 9,           /* Draco could not decode the base mesh, or it is invalid */
+  SWV_ERROR_COEFFICIENTS = 10,       /* a zstd frame or its coefficient layout is invalid */
+  SWV_ERROR_INVALID_ARGUMENT = 11,   /* the caller passed a bad argument */
+  SWV_ERROR_BUFFER_TOO_SMALL = 12,   /* mesh(): capacity below the level's size */
+  SWV_ERROR_LEVEL_NOT_READY = 13,    /* mesh(): level >= levels_ready() */
   SWV_ERROR_OUT_OF_MEMORY = 14,
-  SWV_ERROR_INTERNAL = 15           /* a bug */
+  SWV_ERROR_INTERNAL = 15 /* a bug */
 } swv_status;
 
 /* Resource limits, all checked before allocation. Zero fields take the defaults. */
@@ -108,9 +108,8 @@ swv_status swv_decoder_mesh(const swv_decoder* decoder, int level, float* vertic
                             size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
                             size_t* vertex_count, size_t* triangle_count);
 swv_status swv_decoder_mesh_double(const swv_decoder* decoder, int level, double* vertices,
-                                   size_t vertex_capacity, uint32_t* indices,
-                                   size_t index_capacity, size_t* vertex_count,
-                                   size_t* triangle_count);
+                                   size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
+                                   size_t* vertex_count, size_t* triangle_count);
 
 /* The sticky error (SWV_OK if none) and its message ("" if none): the message names the
  * chunk, e.g. "chunk #3 'LEVL' (level 2) at byte 1180: checksum mismatch". The pointer

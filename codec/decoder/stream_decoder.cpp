@@ -18,7 +18,8 @@ swv_limits resolve_limits(const swv_limits* limits) {
   if (limits->max_chunk_bytes) out.max_chunk_bytes = limits->max_chunk_bytes;
   if (limits->max_vertices) out.max_vertices = limits->max_vertices;
   if (limits->max_faces) out.max_faces = limits->max_faces;
-  if (limits->max_levels) out.max_levels = std::min<uint32_t>(limits->max_levels, format::kMaxLevels);
+  if (limits->max_levels)
+    out.max_levels = std::min<uint32_t>(limits->max_levels, format::kMaxLevels);
   return out;
 }
 
@@ -35,8 +36,8 @@ swv_status StreamDecoder::fail(swv_status code, const std::string& what) {
 }
 
 std::string StreamDecoder::chunk_label(uint32_t type) const {
-  std::string s = "chunk #" + std::to_string(chunk_index_) + " '" + format::chunk_type_name(type) +
-                  "'";
+  std::string s =
+      "chunk #" + std::to_string(chunk_index_) + " '" + format::chunk_type_name(type) + "'";
   if (label_level_ >= 0) s += " (level " + std::to_string(label_level_) + ")";
   return s + " at byte " + std::to_string(unit_offset_);
 }
@@ -46,9 +47,8 @@ swv_status StreamDecoder::feed(const uint8_t* data, size_t size) {
   if (size == 0) return SWV_OK;
   if (data == nullptr) return SWV_ERROR_INVALID_ARGUMENT;  // caller's bug: not sticky
   if (size > limits_.max_stream_bytes - bytes_fed_) {
-    return fail(SWV_ERROR_LIMIT_EXCEEDED,
-                "stream longer than max_stream_bytes (" +
-                    std::to_string(limits_.max_stream_bytes) + ")");
+    return fail(SWV_ERROR_LIMIT_EXCEEDED, "stream longer than max_stream_bytes (" +
+                                              std::to_string(limits_.max_stream_bytes) + ")");
   }
   size_t used = 0, needed = 0;
   // Complete the unit whose first bytes arrived earlier, a few bytes at a time (the header
@@ -67,9 +67,9 @@ swv_status StreamDecoder::feed(const uint8_t* data, size_t size) {
   }
   while (size > 0) {
     if (stage_ == Stage::kDone) {
-      return fail(SWV_ERROR_TRAILING_DATA,
-                  std::to_string(size) + " bytes after the end chunk, at byte " +
-                      std::to_string(bytes_fed_));
+      return fail(SWV_ERROR_TRAILING_DATA, std::to_string(size) +
+                                               " bytes after the end chunk, at byte " +
+                                               std::to_string(bytes_fed_));
     }
     if (swv_status s = step(data, size, &used, &needed)) return s;
     if (used == 0) {
@@ -93,8 +93,8 @@ swv_status StreamDecoder::finish() {
                                                         ? "the preamble"
                                                         : "chunk #" + std::to_string(chunk_index_));
   return fail(SWV_ERROR_TRUNCATED, "stream truncated after " + std::to_string(bytes_fed_) +
-                                       " bytes (" + where + "); " +
-                                       std::to_string(levels_ready()) + " levels complete");
+                                       " bytes (" + where + "); " + std::to_string(levels_ready()) +
+                                       " levels complete");
 }
 
 swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, size_t* needed) {
@@ -110,8 +110,9 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
         *needed = format::kPreambleSize;
         return SWV_OK;
       case format::FormatStatus::kNotAStream:
-        return fail(SWV_ERROR_NOT_A_STREAM,
-                    "not a Semiwave stream (it must start with the bytes 53 57 56 1A, \"SWV\\x1A\")");
+        return fail(
+            SWV_ERROR_NOT_A_STREAM,
+            "not a Semiwave stream (it must start with the bytes 53 57 56 1A, \"SWV\\x1A\")");
       case format::FormatStatus::kUnsupportedVersion:
         return fail(SWV_ERROR_UNSUPPORTED_VERSION,
                     "format major version " + std::to_string(preamble_.major) +
@@ -133,10 +134,10 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
       *needed = size < format::kChunkHeaderSize ? format::kChunkHeaderSize : chunk.total_size;
       return SWV_OK;
     case format::FormatStatus::kLimitExceeded:
-      return fail(SWV_ERROR_LIMIT_EXCEEDED,
-                  chunk_label(chunk.type) + ": payload of " + std::to_string(chunk.length) +
-                      " bytes above max_chunk_bytes (" + std::to_string(limits_.max_chunk_bytes) +
-                      ")");
+      return fail(SWV_ERROR_LIMIT_EXCEEDED, chunk_label(chunk.type) + ": payload of " +
+                                                std::to_string(chunk.length) +
+                                                " bytes above max_chunk_bytes (" +
+                                                std::to_string(limits_.max_chunk_bytes) + ")");
     case format::FormatStatus::kChecksumMismatch:
       return fail(SWV_ERROR_CHECKSUM, chunk_label(chunk.type) + ": checksum mismatch (corrupt)");
     case format::FormatStatus::kOk:
@@ -180,9 +181,10 @@ swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
   }
   if (chunk.type == format::kChunkLevel) return handle_level(chunk);
   if (levels_ready() != header_.levels + 1 || chunk.length != 0) {
-    return fail(SWV_ERROR_MALFORMED,
-                label + ": end chunk " +
-                    (chunk.length ? "not empty" : "before level " + std::to_string(levels_ready())));
+    return fail(
+        SWV_ERROR_MALFORMED,
+        label + ": end chunk " +
+            (chunk.length ? "not empty" : "before level " + std::to_string(levels_ready())));
   }
   stage_ = Stage::kDone;
   return SWV_OK;
@@ -192,22 +194,24 @@ swv_status StreamDecoder::handle_header(const format::ChunkView& chunk) {
   const std::string label = chunk_label(chunk.type);
   std::string why;
   switch (format::parse_header(chunk.payload, chunk.length, &header_, &why)) {
-    case format::FormatStatus::kOk: break;
+    case format::FormatStatus::kOk:
+      break;
     case format::FormatStatus::kUnsupportedFeature:
       return fail(SWV_ERROR_UNSUPPORTED_FEATURE, label + ": " + why);
-    default: return fail(SWV_ERROR_MALFORMED, label + ": " + why);
+    default:
+      return fail(SWV_ERROR_MALFORMED, label + ": " + why);
   }
   if (header_.levels > limits_.max_levels) {
-    return fail(SWV_ERROR_LIMIT_EXCEEDED, label + ": " + std::to_string(header_.levels) +
-                                              " levels above max_levels");
+    return fail(SWV_ERROR_LIMIT_EXCEEDED,
+                label + ": " + std::to_string(header_.levels) + " levels above max_levels");
   }
   const uint64_t finest_faces = format::level_face_count(header_.base_face_count, header_.levels);
   if (header_.base_vertex_count > limits_.max_vertices || finest_faces > limits_.max_faces) {
-    return fail(SWV_ERROR_LIMIT_EXCEEDED,
-                label + ": " + std::to_string(finest_faces) + " faces at level " +
-                    std::to_string(header_.levels) + " (or the base's " +
-                    std::to_string(header_.base_vertex_count) +
-                    " vertices) above the decoder's limits");
+    return fail(SWV_ERROR_LIMIT_EXCEEDED, label + ": " + std::to_string(finest_faces) +
+                                              " faces at level " + std::to_string(header_.levels) +
+                                              " (or the base's " +
+                                              std::to_string(header_.base_vertex_count) +
+                                              " vertices) above the decoder's limits");
   }
   have_header_ = true;
   stage_ = Stage::kBase;
@@ -238,8 +242,7 @@ swv_status StreamDecoder::handle_base(const format::ChunkView& chunk) {
   if (hierarchy_->vertex_count(header_.levels) > limits_.max_vertices) {
     return fail(SWV_ERROR_LIMIT_EXCEEDED,
                 label + ": " + std::to_string(hierarchy_->vertex_count(header_.levels)) +
-                    " vertices at level " + std::to_string(header_.levels) +
-                    " above max_vertices");
+                    " vertices at level " + std::to_string(header_.levels) + " above max_vertices");
   }
   positions_.reserve(header_.levels + 1);
   positions_.push_back(std::move(mesh.positions));
@@ -252,15 +255,17 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
   format::LevelChunkHeader h;
   std::string why;
   switch (format::parse_level_chunk_header(chunk.payload, chunk.length, &h, &why)) {
-    case format::FormatStatus::kOk: break;
+    case format::FormatStatus::kOk:
+      break;
     case format::FormatStatus::kUnsupportedFeature:
       return fail(SWV_ERROR_UNSUPPORTED_FEATURE, label + ": " + why);
-    default: return fail(SWV_ERROR_MALFORMED, label + ": " + why);
+    default:
+      return fail(SWV_ERROR_MALFORMED, label + ": " + why);
   }
   const int level = levels_ready();
   if (level > header_.levels) {
-    return fail(SWV_ERROR_MALFORMED, label + ": more levels than the header's " +
-                                         std::to_string(header_.levels));
+    return fail(SWV_ERROR_MALFORMED,
+                label + ": more levels than the header's " + std::to_string(header_.levels));
   }
   if (h.level != level) {
     return fail(SWV_ERROR_MALFORMED, label + ": holds level " + std::to_string(h.level) +

@@ -44,9 +44,7 @@ class StreamDecoder {
 
   // Preconditions: level < levels_ready().
   const std::vector<Vec3>& positions(int level) const { return positions_[level]; }
-  const std::vector<Triangle>& triangles(int level) const {
-    return hierarchy_->triangles(level);
-  }
+  const std::vector<Triangle>& triangles(int level) const { return hierarchy_->triangles(level); }
 
   swv_status error() const { return error_; }
   const std::string& error_message() const { return error_message_; }

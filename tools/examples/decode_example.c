@@ -44,8 +44,7 @@ int main(int argc, char** argv) {
     swv_decoder_mesh(d, ready - 1, NULL, 0, NULL, 0, &v, &t);
     float* xyz = (float*)malloc(3 * v * sizeof(float));
     uint32_t* idx = (uint32_t*)malloc(3 * t * sizeof(uint32_t));
-    if (xyz && idx &&
-        swv_decoder_mesh(d, ready - 1, xyz, v, idx, 3 * t, NULL, NULL) == SWV_OK) {
+    if (xyz && idx && swv_decoder_mesh(d, ready - 1, xyz, v, idx, 3 * t, NULL, NULL) == SWV_OK) {
       float lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
       for (size_t i = 0; i < v; ++i) {
         for (int k = 0; k < 3; ++k) {

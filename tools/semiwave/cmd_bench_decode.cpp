@@ -12,9 +12,9 @@
 #include <zstd.h>
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -26,10 +26,10 @@
 
 #include "codec/decoder/semiwave_decoder.hpp"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/stream/procedural.h"
 #include "format/coefficient_layout.h"
 #include "tools/semiwave/command.h"
-#include "codec/encoder/stream/encode_mesh.h"
 
 namespace semiwave::cli {
 namespace {
@@ -67,9 +67,7 @@ size_t heap_in_use() {
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
 }
-void reset_peak_rss() {
-  std::ofstream("/proc/self/clear_refs") << "5";
-}
+void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 std::vector<uint8_t> draco_encode_mesh(const TriMesh& m, int bits) {
   draco::Mesh dm;
@@ -79,7 +77,8 @@ std::vector<uint8_t> draco_encode_mesh(const TriMesh& m, int bits) {
   pos.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, 12, 0);
   draco::PointAttribute* a = dm.attribute(dm.AddAttribute(pos, true, n));
   for (uint32_t v = 0; v < n; ++v) {
-    const float xyz[3] = {float(m.positions[v].x), float(m.positions[v].y), float(m.positions[v].z)};
+    const float xyz[3] = {float(m.positions[v].x), float(m.positions[v].y),
+                          float(m.positions[v].z)};
     a->SetAttributeValue(draco::AttributeValueIndex(v), xyz);
   }
   dm.SetNumFaces(m.triangles.size());
@@ -198,7 +197,8 @@ nlohmann::json layout_study(const std::vector<QuantizedLevel>& levels) {
       total[name] += bytes;
     };
     add("planar_varint_raw", planar.size());
-    for (int lvl : {1, 3, 9, 19, 22}) add("planar_varint_zstd" + std::to_string(lvl), zstd_size(planar, lvl));
+    for (int lvl : {1, 3, 9, 19, 22})
+      add("planar_varint_zstd" + std::to_string(lvl), zstd_size(planar, lvl));
     add("interleaved_varint_zstd19", zstd_size(interleaved, 19));
     add("planar_int32_zstd19", zstd_size(fixed32, 19));
     add("planar_zigzag_byteplanes_zstd19", zstd_size(byteplanes, 19));
@@ -223,11 +223,12 @@ nlohmann::json base_coder_study(const TriMesh& base, const stream::StreamOptions
       if (!input.is_ok()) continue;
       auto e = stream::encode_stream(input.value());
       if (!e.is_ok()) continue;
-      rows.push_back({{"method", method == stream::DracoMethod::kEdgebreaker ? "edgebreaker" : "sequential"},
-                      {"bits", bits},
-                      {"base_faces", base.triangles.size()},
-                      {"base_chunk_bytes", e.value().stats.level_bytes[0]},
-                      {"stream_bytes", e.value().bytes.size()}});
+      rows.push_back(
+          {{"method", method == stream::DracoMethod::kEdgebreaker ? "edgebreaker" : "sequential"},
+           {"bits", bits},
+           {"base_faces", base.triangles.size()},
+           {"base_chunk_bytes", e.value().stats.level_bytes[0]},
+           {"stream_bytes", e.value().bytes.size()}});
     }
   }
   return rows;
@@ -321,7 +322,8 @@ int run_bench(const BenchArgs& a) {
     j["draco_settings"] = "edgebreaker, 14-bit positions, speed 3 (compression level 7)";
     j["draco_decode_seconds"] = dt;
     j["draco_triangles_per_second"] = reference.triangles.size() / dt;
-    j["semiwave_over_draco_throughput"] = (finest_triangles / sw) / (reference.triangles.size() / dt);
+    j["semiwave_over_draco_throughput"] =
+        (finest_triangles / sw) / (reference.triangles.size() / dt);
   }
   if (a.layout_study && !quantized.empty()) {
     j["layout_study"] = layout_study(quantized);
@@ -335,16 +337,18 @@ int run_bench(const BenchArgs& a) {
   } else {
     std::printf("%s: %zu bytes, %d levels, finest %zu triangles\n", source.c_str(),
                 stream_bytes.size(), levels, finest_triangles);
-    std::printf("semiwave decode: %.3f ms CPU (best of %d) = %.1f M triangles/s; decoder heap "
-                "with all levels %.1f MiB, peak RSS growth %.1f MiB\n",
-                1e3 * sw, a.repeat, finest_triangles / sw / 1e6,
-                (heap_after - heap_before) / 1048576.0, (peak - rss_before) / 1024.0);
+    std::printf(
+        "semiwave decode: %.3f ms CPU (best of %d) = %.1f M triangles/s; decoder heap "
+        "with all levels %.1f MiB, peak RSS growth %.1f MiB\n",
+        1e3 * sw, a.repeat, finest_triangles / sw / 1e6, (heap_after - heap_before) / 1048576.0,
+        (peak - rss_before) / 1024.0);
     if (j.contains("draco_decode_seconds")) {
-      std::printf("draco decode (%zu triangles, %zu bytes): %.3f ms CPU = %.1f M triangles/s; ratio %.2f\n",
-                  reference.triangles.size(), size_t(j["draco_bytes"]),
-                  1e3 * j["draco_decode_seconds"].get<double>(),
-                  j["draco_triangles_per_second"].get<double>() / 1e6,
-                  j["semiwave_over_draco_throughput"].get<double>());
+      std::printf(
+          "draco decode (%zu triangles, %zu bytes): %.3f ms CPU = %.1f M triangles/s; ratio %.2f\n",
+          reference.triangles.size(), size_t(j["draco_bytes"]),
+          1e3 * j["draco_decode_seconds"].get<double>(),
+          j["draco_triangles_per_second"].get<double>() / 1e6,
+          j["semiwave_over_draco_throughput"].get<double>());
     }
     if (j.contains("layout_study")) std::cout << j["layout_study"]["total"].dump(2) << "\n";
     if (j.contains("base_coder_study")) std::cout << j["base_coder_study"].dump() << "\n";
@@ -365,9 +369,11 @@ void setup_bench_decode(CLI::App& app) {
   cmd->add_option("--procedural-splits", a->procedural_splits,
                   "procedural base: icosahedron split this many times")
       ->check(CLI::Range(0, 4));
-  cmd->add_option("--repeat", a->repeat, "timed repetitions (best kept)")->check(CLI::Range(1, 1000));
-  cmd->add_flag("--layout-study", a->layout_study,
-                "also measure coefficient layouts, zstd levels and (procedural) base coder options");
+  cmd->add_option("--repeat", a->repeat, "timed repetitions (best kept)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_flag(
+      "--layout-study", a->layout_study,
+      "also measure coefficient layouts, zstd levels and (procedural) base coder options");
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->callback([a] { exit_code() = run_bench(*a); });
 }

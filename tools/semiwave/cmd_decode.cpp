@@ -26,7 +26,8 @@ struct DecodeArgs {
 int run_decode(const DecodeArgs& a) {
   std::ifstream in(a.in, std::ios::binary);
   if (!in) return report_error(Status(StatusCode::kIoError, "cannot open '" + a.in + "'"));
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   const bool prefix = a.bytes >= 0 && static_cast<size_t>(a.bytes) < bytes.size();
   if (prefix) bytes.resize(static_cast<size_t>(a.bytes));
 
@@ -40,27 +41,27 @@ int run_decode(const DecodeArgs& a) {
   if (s != SWV_OK) {
     const std::string what = a.in + ": " + d.error_message();
     if (!a.best_effort || ready == 0) {
-      return report_error(Status(s == SWV_ERROR_NOT_A_STREAM || s == SWV_ERROR_UNSUPPORTED_VERSION
-                                     ? StatusCode::kUnsupportedFormat
-                                     : StatusCode::kMalformedInput,
-                                 what + (ready ? " (--best-effort writes level " +
-                                                     std::to_string(ready - 1) + ")"
-                                               : "")));
+      return report_error(Status(
+          s == SWV_ERROR_NOT_A_STREAM || s == SWV_ERROR_UNSUPPORTED_VERSION
+              ? StatusCode::kUnsupportedFormat
+              : StatusCode::kMalformedInput,
+          what + (ready ? " (--best-effort writes level " + std::to_string(ready - 1) + ")" : "")));
     }
     warning = what;
   }
   if (ready == 0) {
-    return report_error(Status(StatusCode::kMalformedInput,
-                               a.in + ": no level complete within the first " +
-                                   std::to_string(bytes.size()) + " bytes (the base mesh ends later)"));
+    return report_error(
+        Status(StatusCode::kMalformedInput, a.in + ": no level complete within the first " +
+                                                std::to_string(bytes.size()) +
+                                                " bytes (the base mesh ends later)"));
   }
   int level = a.level < 0 ? ready - 1 : a.level;
   if (level >= ready) {
-    return report_error(Status(StatusCode::kInvalidArgument,
-                               "level " + std::to_string(level) + " is not available: " +
-                                   std::to_string(ready) + " of " + std::to_string(total) +
-                                   " levels are complete" +
-                                   (prefix ? " within the first " + std::to_string(bytes.size()) + " bytes" : "")));
+    return report_error(
+        Status(StatusCode::kInvalidArgument,
+               "level " + std::to_string(level) + " is not available: " + std::to_string(ready) +
+                   " of " + std::to_string(total) + " levels are complete" +
+                   (prefix ? " within the first " + std::to_string(bytes.size()) + " bytes" : "")));
   }
   TriMesh mesh;
   std::vector<double> xyz;
@@ -83,10 +84,14 @@ int run_decode(const DecodeArgs& a) {
               << ", the finest before the error\n";
   }
   if (a.json) {
-    nlohmann::json j = {{"input", a.in},         {"output", a.out},
-                        {"bytes_read", bytes.size()}, {"level", level},
-                        {"levels_ready", ready}, {"levels_in_stream", total},
-                        {"complete", d.complete()}, {"vertices", mesh.positions.size()},
+    nlohmann::json j = {{"input", a.in},
+                        {"output", a.out},
+                        {"bytes_read", bytes.size()},
+                        {"level", level},
+                        {"levels_ready", ready},
+                        {"levels_in_stream", total},
+                        {"complete", d.complete()},
+                        {"vertices", mesh.positions.size()},
                         {"triangles", mesh.triangles.size()}};
     if (!warning.empty()) j["error"] = warning;
     std::cout << j.dump(2) << "\n";
@@ -102,7 +107,8 @@ int run_decode(const DecodeArgs& a) {
 void setup_decode(CLI::App& app) {
   auto a = std::make_shared<DecodeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "decode", "Decode a Semiwave stream (.swv) and write one level as a mesh (.obj .off .ply .stl)");
+      "decode",
+      "Decode a Semiwave stream (.swv) and write one level as a mesh (.obj .off .ply .stl)");
   cmd->add_option("IN", a->in, "the stream")->required();
   cmd->add_option("OUT_MESH", a->out, "the mesh to write (format by extension)")->required();
   cmd->add_option("--level", a->level, "level to write (default: the finest available)")

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tools/semiwave/command.h"
 #include "codec/encoder/stream/encode_mesh.h"
+#include "tools/semiwave/command.h"
 
 namespace semiwave::cli {
 namespace {
@@ -84,29 +84,28 @@ int run_encode(const EncodeArgs& a) {
                         {"packed_bytes", st.level_packed_bytes[j]}});
     }
     const StageSeconds& s = e.seconds;
-    nlohmann::json j = {
-        {"input", a.in},
-        {"output", a.out},
-        {"input_vertices", e.input_vertices},
-        {"input_faces", e.input_faces},
-        {"base_vertices", e.decoded_base.positions.size()},
-        {"base_faces", e.decoded_base.triangles.size()},
-        {"levels", a.levels},
-        {"finest_faces", finest_faces},
-        {"transform", a.transform},
-        {"update", a.update},
-        {"bytes", e.stream.bytes.size()},
-        {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
-        {"header_bytes", st.preamble_and_header_bytes},
-        {"level_sizes", levels},
-        {"seconds",
-         {{"read", s.read},
-          {"base_domain", s.base_domain},
-          {"base_coding", s.base_coding},
-          {"remesh", s.remesh},
-          {"closed_loop", s.closed_loop},
-          {"entropy", s.entropy},
-          {"write", s.write}}}};
+    nlohmann::json j = {{"input", a.in},
+                        {"output", a.out},
+                        {"input_vertices", e.input_vertices},
+                        {"input_faces", e.input_faces},
+                        {"base_vertices", e.decoded_base.positions.size()},
+                        {"base_faces", e.decoded_base.triangles.size()},
+                        {"levels", a.levels},
+                        {"finest_faces", finest_faces},
+                        {"transform", a.transform},
+                        {"update", a.update},
+                        {"bytes", e.stream.bytes.size()},
+                        {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
+                        {"header_bytes", st.preamble_and_header_bytes},
+                        {"level_sizes", levels},
+                        {"seconds",
+                         {{"read", s.read},
+                          {"base_domain", s.base_domain},
+                          {"base_coding", s.base_coding},
+                          {"remesh", s.remesh},
+                          {"closed_loop", s.closed_loop},
+                          {"entropy", s.entropy},
+                          {"write", s.write}}}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << a.in << " -> " << a.out << ": " << e.stream.bytes.size() << " bytes ("
@@ -120,16 +119,17 @@ int run_encode(const EncodeArgs& a) {
 void setup_encode(CLI::App& app) {
   auto a = std::make_shared<EncodeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "encode", "Encode a mesh into a progressive Semiwave stream (.swv): base domain, remesh, "
-                "subdivision wavelets, Draco base mesh, zstd coefficient layers");
+      "encode",
+      "Encode a mesh into a progressive Semiwave stream (.swv): base domain, remesh, "
+      "subdivision wavelets, Draco base mesh, zstd coefficient layers");
   cmd->add_option("IN", a->in, "input mesh (.obj .off .ply .stl)")->required();
   cmd->add_option("OUT", a->out, "output stream (.swv)")->required();
   cmd->add_option("--levels", a->levels, "refinement levels J (0..12)")->check(CLI::Range(0, 12));
   cmd->add_option("--base-faces", a->base_faces, "target base mesh faces (0: automatic)")
       ->check(CLI::NonNegativeNumber);
-  auto* step = cmd->add_option("--step", a->step,
-                               "normal quantization step, relative to the bbox diagonal")
-                   ->check(CLI::PositiveNumber);
+  auto* step =
+      cmd->add_option("--step", a->step, "normal quantization step, relative to the bbox diagonal")
+          ->check(CLI::PositiveNumber);
   cmd->add_option("--psnr", a->psnr, "target PSNR in dB (sets the step)")
       ->check(CLI::PositiveNumber)
       ->excludes(step);

@@ -18,8 +18,9 @@ namespace semiwave::cli {
 namespace {
 
 const char* transform_name(uint8_t t) {
-  return t <= format::kTransformButterflyNormal ? wavelet_transform_name(static_cast<WaveletTransform>(t))
-                                          : "unknown";
+  return t <= format::kTransformButterflyNormal
+             ? wavelet_transform_name(static_cast<WaveletTransform>(t))
+             : "unknown";
 }
 
 }  // namespace
@@ -46,8 +47,8 @@ int print_stream_info(const std::string& path, bool json) {
         format::parse_chunk(bytes.data() + pos, bytes.size() - pos, 0xFFFFFFFFu, &c);
     nlohmann::json cj = {{"index", chunks.size()}, {"offset", pos}};
     if (s == format::FormatStatus::kNeedMoreData) {
-      cj["type"] = bytes.size() - pos >= 4 ? format::chunk_type_name(format::load_u32(&bytes[pos]))
-                                            : "?";
+      cj["type"] =
+          bytes.size() - pos >= 4 ? format::chunk_type_name(format::load_u32(&bytes[pos])) : "?";
       cj["truncated"] = true;
       chunks.push_back(cj);
       break;
@@ -98,7 +99,8 @@ int print_stream_info(const std::string& path, bool json) {
   int ready = 0;
   std::vector<size_t> ends = {std::min(bytes.size(), format::kPreambleSize)};
   for (const auto& c : chunks) {
-    if (c.contains("chunk_bytes")) ends.push_back(c["offset"].get<size_t>() + c["chunk_bytes"].get<size_t>());
+    if (c.contains("chunk_bytes"))
+      ends.push_back(c["offset"].get<size_t>() + c["chunk_bytes"].get<size_t>());
   }
   ends.push_back(bytes.size());
   size_t fed = 0;
@@ -153,8 +155,8 @@ int print_stream_info(const std::string& path, bool json) {
       }
       std::cout << ", " << c["chunk_bytes"] << " bytes";
       if (c.contains("level")) {
-        std::cout << " (level " << c["level"] << ", part " << c["part"] << "/" << c["parts"]
-                  << ", " << c["vertices"] << " vertices)";
+        std::cout << " (level " << c["level"] << ", part " << c["part"] << "/" << c["parts"] << ", "
+                  << c["vertices"] << " vertices)";
       }
       if (!c["crc_ok"].get<bool>()) std::cout << " CRC MISMATCH";
       std::cout << "\n";
@@ -162,8 +164,7 @@ int print_stream_info(const std::string& path, bool json) {
     std::cout << "  levels:\n";
     for (const auto& l : levels) {
       std::cout << "    level " << l["level"] << ": " << l["vertices"] << " vertices, "
-                << l["triangles"] << " triangles, ready after " << l["bytes_needed"]
-                << " bytes\n";
+                << l["triangles"] << " triangles, ready after " << l["bytes_needed"] << " bytes\n";
     }
     if (status != SWV_OK) std::cout << "  error: " << d.error_message() << "\n";
   }

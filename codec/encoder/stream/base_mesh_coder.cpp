@@ -65,8 +65,8 @@ Result<CodedBaseMesh> encode_base_mesh(const TriMesh& base, const BaseMeshCoderO
   Result<TriMesh> decoded =
       decoder::decode_draco_base_mesh(out.draco_bytes.data(), out.draco_bytes.size());
   if (!decoded.is_ok()) {
-    return Status(StatusCode::kInternal, "Draco cannot decode its own base mesh: " +
-                                             decoded.status().message());
+    return Status(StatusCode::kInternal,
+                  "Draco cannot decode its own base mesh: " + decoded.status().message());
   }
   out.decoded = std::move(decoded).value();
   if (out.decoded.positions.size() != base.positions.size() ||

@@ -30,6 +30,7 @@ struct CodedBaseMesh {
 // Precondition: `base` is a triangle mesh with every index in range. Fails with
 // kInvalidArgument for options out of range, kInvalidMesh when Draco refuses the mesh or
 // the decoded mesh has a different vertex or face count (Draco split or merged vertices).
-Result<CodedBaseMesh> encode_base_mesh(const TriMesh& base, const BaseMeshCoderOptions& options = {});
+Result<CodedBaseMesh> encode_base_mesh(const TriMesh& base,
+                                       const BaseMeshCoderOptions& options = {});
 
 }  // namespace semiwave::stream

@@ -74,7 +74,8 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   stream_input.target = std::move(remeshed.value().positions);
   stream_input.bbox = bounding_box(input.positions);
   stream_input.options = options.stream;
-  if (options.psnr > 0) stream_input.options.quantization.step = wavelet::step_for_psnr(options.psnr);
+  if (options.psnr > 0)
+    stream_input.options.quantization.step = wavelet::step_for_psnr(options.psnr);
   Result<EncodedStream> encoded = encode_stream(stream_input);
   if (!encoded.is_ok()) return encoded.status();
   out.stream = std::move(encoded).value();
@@ -84,8 +85,7 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   return out;
 }
 
-Result<MeshEncoding> encode_mesh_file(const std::string& input_path,
-                                      const std::string& output_path,
+Result<MeshEncoding> encode_mesh_file(const std::string& input_path, const std::string& output_path,
                                       const EncodeMeshOptions& options,
                                       const ProgressFunction& progress) {
   if (progress) progress("read", 0, kStages);

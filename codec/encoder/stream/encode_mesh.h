@@ -44,8 +44,7 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
 
 // Reads `input_path` (any format read_mesh takes), encodes, writes the stream to
 // `output_path` (unless empty).
-Result<MeshEncoding> encode_mesh_file(const std::string& input_path,
-                                      const std::string& output_path,
+Result<MeshEncoding> encode_mesh_file(const std::string& input_path, const std::string& output_path,
                                       const EncodeMeshOptions& options,
                                       const ProgressFunction& progress = {});
 

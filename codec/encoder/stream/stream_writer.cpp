@@ -138,12 +138,12 @@ Result<EncodedStream> encode_stream(const StreamInput& input) {
   header.bbox_min = {input.bbox.min.x, input.bbox.min.y, input.bbox.min.z};
   header.bbox_max = {input.bbox.max.x, input.bbox.max.y, input.bbox.max.z};
   for (int j = 1; j <= opt.levels; ++j) {
-    header.steps.push_back({loop.value().levels[j].steps.normal,
-                            loop.value().levels[j].steps.tangent});
+    header.steps.push_back(
+        {loop.value().levels[j].steps.normal, loop.value().levels[j].steps.tangent});
   }
   const auto t1 = std::chrono::steady_clock::now();
-  auto bytes = write_stream(header, input.base.draco_bytes, loop.value().levels, opt.writer,
-                            &result.stats);
+  auto bytes =
+      write_stream(header, input.base.draco_bytes, loop.value().levels, opt.writer, &result.stats);
   if (!bytes.is_ok()) return bytes.status();
   result.stats.entropy_seconds = seconds_since(t1);
   result.stats.closed_loop_seconds = std::chrono::duration<double>(t1 - t0).count();

@@ -45,7 +45,8 @@ struct StreamInput {
 
 struct StreamStatistics {
   size_t preamble_and_header_bytes = 0;
-  std::vector<size_t> level_bytes;  // [0] the BASE chunk, [j] level j's LEVL chunks (framing included)
+  std::vector<size_t>
+      level_bytes;  // [0] the BASE chunk, [j] level j's LEVL chunks (framing included)
   std::vector<size_t> level_packed_bytes;  // [j] coefficient bytes before zstd ([0] = 0)
   size_t end_bytes = 0;
   double closed_loop_seconds = 0, entropy_seconds = 0;

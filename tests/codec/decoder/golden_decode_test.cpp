@@ -149,8 +149,8 @@ TEST_CASE("a corrupt level chunk names the chunk and keeps the coarser levels", 
   CHECK(d.feed(c) == SWV_ERROR_CHECKSUM);
   CHECK(d.error() == SWV_ERROR_CHECKSUM);
   CHECK(d.levels_ready() == 2);
-  CHECK(d.error_message() ==
-        "chunk #3 'LEVL' (level 2) at byte " + std::to_string(target) + ": checksum mismatch (corrupt)");
+  CHECK(d.error_message() == "chunk #3 'LEVL' (level 2) at byte " + std::to_string(target) +
+                                 ": checksum mismatch (corrupt)");
   // Sticky: more bytes change nothing.
   CHECK(d.feed(bytes) == SWV_ERROR_CHECKSUM);
   CHECK(d.levels_ready() == 2);

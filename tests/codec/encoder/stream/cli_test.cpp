@@ -96,7 +96,8 @@ TEST_CASE("semiwave info on a stream lists the header and every chunk", "[cli]")
 TEST_CASE("semiwave encode then decode a real mesh", "[cli][dev]") {
   const std::string dir = test::temp_dir();
   const std::string swv = dir + "/fandisk.swv", out = dir + "/fandisk2.ply";
-  auto r = test::run_cli({"encode", test::real_mesh("fandisk.off"), swv, "--levels", "2", "--json"});
+  auto r =
+      test::run_cli({"encode", test::real_mesh("fandisk.off"), swv, "--levels", "2", "--json"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -107,6 +108,7 @@ TEST_CASE("semiwave encode then decode a real mesh", "[cli][dev]") {
   auto mesh = read_mesh(out);
   REQUIRE(mesh.is_ok());
   CHECK(mesh.value().triangles.size() == j["finest_faces"].get<size_t>());
-  r = test::run_cli({"encode", test::real_mesh("fandisk.off"), swv, "--step", "0.001", "--psnr", "60"});
+  r = test::run_cli(
+      {"encode", test::real_mesh("fandisk.off"), swv, "--step", "0.001", "--psnr", "60"});
   CHECK(r.exit_code != 0);
 }

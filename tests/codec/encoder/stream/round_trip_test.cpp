@@ -48,8 +48,8 @@ void check_decodes_exactly(const EncodedStream& e, size_t piece) {
 }  // namespace
 
 TEST_CASE("every level decodes bit for bit to the closed loop's prediction", "[stream]") {
-  for (auto transform : {WaveletTransform::kLinear, WaveletTransform::kLoop,
-                         WaveletTransform::kButterfly}) {
+  for (auto transform :
+       {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
     for (auto update : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
       StreamOptions o;
       o.levels = 3;
