@@ -12,6 +12,7 @@
 #include <string>
 
 #include "codec/encoder/stream/encode_mesh.h"
+#include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
 
 namespace semiwave::cli {
@@ -27,7 +28,7 @@ struct EncodeArgs {
   int levels = 4;
   int base_faces = 0;
   double step = 0, psnr = 0;
-  std::string transform = "loop", param = "shape-preserving", update = "none";
+  std::string transform = "butterfly-normal", param = "shape-preserving", update = "none";
   int geometric = 0;
   unsigned chunk_vertices = 0;
   int zstd_level = stream::kDefaultZstdLevel;
@@ -42,7 +43,9 @@ int run_encode(const EncodeArgs& a) {
   o.geometric_levels = a.geometric;
   o.psnr = a.psnr;
   o.stream.levels = a.levels;
-  if (a.step > 0) o.stream.quantization.step = a.step;
+  // The measured best setting for each step: tangential step 2x the normal one, deadzone 0.2.
+  o.stream.quantization =
+      wavelet::recommended_quantization(a.step > 0 ? a.step : o.stream.quantization.step);
   o.stream.transform = a.transform == "linear"             ? WaveletTransform::kLinear
                        : a.transform == "butterfly"        ? WaveletTransform::kButterfly
                        : a.transform == "butterfly-normal" ? WaveletTransform::kButterflyNormal

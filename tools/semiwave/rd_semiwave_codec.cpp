@@ -13,6 +13,7 @@
 #include "codec/encoder/remesh/base_correspondence.h"
 #include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/stream/stream_writer.h"
+#include "codec/encoder/wavelet/quantize.h"
 
 namespace semiwave::cli {
 namespace {
@@ -152,7 +153,7 @@ Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,
   stream_input.target = prepared.target;
   stream_input.bbox = prepared.bbox;
   stream_input.options = options.stream;
-  stream_input.options.quantization.step = step;
+  stream_input.options.quantization = wavelet::recommended_quantization(step);
   return stream::encode_stream(stream_input);
 }
 

@@ -75,7 +75,8 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   stream_input.bbox = bounding_box(input.positions);
   stream_input.options = options.stream;
   if (options.psnr > 0)
-    stream_input.options.quantization.step = wavelet::step_for_psnr(options.psnr);
+    stream_input.options.quantization.step =
+        wavelet::step_for_psnr(options.psnr, stream_input.options.quantization.deadzone);
   Result<EncodedStream> encoded = encode_stream(stream_input);
   if (!encoded.is_ok()) return encoded.status();
   out.stream = std::move(encoded).value();

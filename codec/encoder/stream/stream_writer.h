@@ -28,7 +28,9 @@ struct WriterOptions {
 
 struct StreamOptions {
   int levels = 4;  // J
-  WaveletTransform transform = WaveletTransform::kLoop;
+  // Butterfly-normal by measurement (bench-wavelet, J = 5): 34% fewer bits than linear at equal
+  // PSNR on bunny00, 11% on camel; linear wins by 15% on CAD (fandisk); Loop loses everywhere.
+  WaveletTransform transform = WaveletTransform::kButterflyNormal;
   WaveletUpdate update = WaveletUpdate::kNone;
   wavelet::QuantizationOptions quantization;  // steps relative to the bbox diagonal
   WriterOptions writer;

@@ -70,7 +70,7 @@ TEST_CASE("bunny00: Semiwave beats Draco 8-bit and holds the simplify+Draco fron
   const std::vector<Point> points = run_rd(
       {semiwave::test::real_mesh("bunny00.off"), "--codecs", "draco,simplify,semiwave",
        "--draco-bits", "8", "--fractions", "64,32,16,8", "--simplify-bits", "8,9,10,11,12",
-       "--levels", "4", "--steps", "0.001953125,0.0009765625"});
+       "--levels", "4", "--steps", "0.0009765625,0.00048828125"});
   const auto draco8 = std::find_if(points.begin(), points.end(),
                                    [](const Point& p) { return p.codec == "draco"; });
   REQUIRE(draco8 != points.end());
@@ -85,13 +85,14 @@ TEST_CASE("bunny00: Semiwave beats Draco 8-bit and holds the simplify+Draco fron
   REQUIRE(smallest != nullptr);
   INFO("semiwave " << smallest->setting << " " << smallest->bpv << " bpv " << smallest->psnr
                    << " dB vs Draco q8 " << draco8->bpv << " bpv " << draco8->psnr << " dB");
-  // Measured: step 1/512 complete at 1.35 bpv, 66.98 dB, against Draco q8 at 7.94 bpv, 65.94 dB.
-  CHECK(smallest->psnr > draco8->psnr + 0.5);
+  // Measured (butterfly-normal, tangent step 2x normal, deadzone 0.2): step 1/1024 complete at
+  // 1.11 bpv, 69.48 dB, against Draco q8 at 7.94 bpv, 65.94 dB.
+  CHECK(smallest->psnr > draco8->psnr + 2.0);
 
-  // Measured at 2 bpv: Semiwave 66.98 dB (step 1/512, complete), frontier 66.79 dB
+  // Measured at 2 bpv: Semiwave 73.50 dB (step 1/2048, complete at 1.70 bpv), frontier 66.79 dB
   // (1/16 of the vertices, 13 bits; OpenMesh quadric decimation).
   const double semiwave = best_at(points, "semiwave", 2.0);
   const double frontier = best_at(points, "simplify+draco", 2.0);
   INFO("at 2 bpv: semiwave " << semiwave << " dB, simplify+draco frontier " << frontier << " dB");
-  CHECK(semiwave >= frontier - 0.3);
+  CHECK(semiwave >= frontier + 3.0);
 }
