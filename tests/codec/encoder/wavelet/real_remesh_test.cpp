@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 
 #include "codec/common/semi_regular.h"
 #include "codec/common/wavelet.h"
@@ -75,6 +76,44 @@ TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal ene
                                                           2 * steps[j].tangent * steps[j].tangent);
       for (uint32_t v = h.value().vertex_count(j - 1); v < h.value().vertex_count(j); ++v)
         REQUIRE(distance(rec[v], finest[v]) <= bound * (1 + 1e-9));
+    }
+  }
+}
+
+TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and without the update",
+          "[wavelet][real]") {
+  const std::string name = GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off",
+                                    "elephant.off", "knot1.off", "mushroom.off",
+                                    "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off");
+  INFO(name);
+  auto input = read_mesh(test::real_mesh(name));
+  REQUIRE(input.is_ok());
+  auto domain = build_base_domain(input.value());
+  REQUIRE(domain.is_ok());
+  const BaseDomain& d = domain.value();
+  const SurfaceLocator locator(d);
+  const int levels = 3;
+  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
+                                       d.base.triangles, levels);
+  REQUIRE(h.is_ok());
+  auto r = remesh(d, locator, h.value(), identity_face_map(d.base.triangles.size()), {});
+  REQUIRE(r.is_ok());
+  const std::vector<Vec3>& finest = r.value().positions;
+  const double diag = bounding_box(finest).diagonal();
+  for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
+                             WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
+    for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
+      if (t == WaveletTransform::kButterflyNormal && u != WaveletUpdate::kNone) continue;
+      INFO(wavelet_transform_name(t) << (u == WaveletUpdate::kNone ? "" : " + update"));
+      auto dec = wavelet::analyze(t, u, h.value(), finest);
+      REQUIRE(dec.is_ok());
+      auto back = wavelet::synthesize(t, u, h.value(), dec.value().coarse[0], dec.value().details);
+      REQUIRE(back.is_ok());
+      double worst = 0;
+      for (size_t i = 0; i < finest.size(); ++i) {
+        worst = std::max(worst, distance(back.value()[i], finest[i]));
+      }
+      CHECK(worst <= 1e-12 * diag);
     }
   }
 }
