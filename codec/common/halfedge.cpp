@@ -33,16 +33,15 @@ Result<HalfedgeConnectivity> HalfedgeConnectivity::build(size_t vertex_count,
       }
     }
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
-      return Status(StatusCode::kInvalidMesh,
-                    "face " + std::to_string(f) + " repeats a vertex");
+      return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) + " repeats a vertex");
     }
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t h = 3 * f + k;
       const uint32_t a = t[k], b = t[(k + 1) % 3];
       if (!directed.emplace(directed_key(a, b), h).second) {
-        return Status(StatusCode::kInvalidMesh,
-                      "non-manifold or inconsistently oriented edge (" + std::to_string(a) + ", " +
-                          std::to_string(b) + ") at face " + std::to_string(f));
+        return Status(StatusCode::kInvalidMesh, "non-manifold or inconsistently oriented edge (" +
+                                                    std::to_string(a) + ", " + std::to_string(b) +
+                                                    ") at face " + std::to_string(f));
       }
     }
   }
@@ -84,9 +83,9 @@ Result<HalfedgeConnectivity> HalfedgeConnectivity::build(size_t vertex_count,
       h = c.rotate_ccw(h);
     } while (h != kInvalid && h != c.outgoing_[v] && seen <= incident[v]);
     if (seen != incident[v]) {
-      return Status(StatusCode::kInvalidMesh,
-                    "non-manifold vertex " + std::to_string(v) + ": its " +
-                        std::to_string(incident[v]) + " faces form more than one fan");
+      return Status(StatusCode::kInvalidMesh, "non-manifold vertex " + std::to_string(v) +
+                                                  ": its " + std::to_string(incident[v]) +
+                                                  " faces form more than one fan");
     }
   }
   return c;

@@ -43,7 +43,7 @@ class [[nodiscard]] Status {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : data_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Result(T value) : data_(std::move(value)) {}         // NOLINT(google-explicit-constructor)
   Result(Status status) : data_(std::move(status)) {}  // NOLINT(google-explicit-constructor)
 
   bool is_ok() const { return std::holds_alternative<T>(data_); }
@@ -59,9 +59,9 @@ class [[nodiscard]] Result {
   std::variant<T, Status> data_;
 };
 
-#define SEMIWAVE_RETURN_IF_ERROR(expr)        \
-  do {                                        \
-    ::semiwave::Status status_tmp_ = (expr);  \
+#define SEMIWAVE_RETURN_IF_ERROR(expr)            \
+  do {                                            \
+    ::semiwave::Status status_tmp_ = (expr);      \
     if (!status_tmp_.is_ok()) return status_tmp_; \
   } while (0)
 

@@ -36,7 +36,8 @@ std::string shell_quote(const std::string& s) {
 struct TempRoot {
   std::filesystem::path path;
   TempRoot() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "semiwave-test-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "semiwave-test-XXXXXX").string();
     if (mkdtemp(pattern.data()) != nullptr) path = pattern;
   }
   ~TempRoot() {

@@ -40,12 +40,24 @@ std::array<uint8_t, 3> face_color(uint32_t i) {
   const double f = h - k, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r = v, g = t, b = p;
   switch (k % 6) {
-    case 0: r = v, g = t, b = p; break;
-    case 1: r = q, g = v, b = p; break;
-    case 2: r = p, g = v, b = t; break;
-    case 3: r = p, g = q, b = v; break;
-    case 4: r = t, g = p, b = v; break;
-    default: r = v, g = p, b = q; break;
+    case 0:
+      r = v, g = t, b = p;
+      break;
+    case 1:
+      r = q, g = v, b = p;
+      break;
+    case 2:
+      r = p, g = v, b = t;
+      break;
+    case 3:
+      r = p, g = q, b = v;
+      break;
+    case 4:
+      r = t, g = p, b = v;
+      break;
+    default:
+      r = v, g = p, b = q;
+      break;
   }
   return {static_cast<uint8_t>(255 * r), static_cast<uint8_t>(255 * g),
           static_cast<uint8_t>(255 * b)};
@@ -75,25 +87,24 @@ int run_base(const BaseArgs& args) {
   if (!topology.is_ok()) return report_error(topology.status());
   const SurfaceTopology& t = topology.value();
   if (args.json) {
-    nlohmann::json j = {
-        {"input_vertices", input.value().vertex_count()},
-        {"input_faces", input.value().face_count()},
-        {"base_vertices", d.base.vertex_count()},
-        {"base_faces", d.base.face_count()},
-        {"genus", t.genus},
-        {"boundary_loops", t.boundary_loops},
-        {"components", t.components},
-        {"param", args.param},
-        {"cut_vertices", d.stats.cut_vertices},
-        {"straightened_edges", d.stats.straightened_edges},
-        {"straightening_skipped", d.stats.straightening_skipped},
-        {"param_fallbacks", d.stats.param_fallbacks},
-        {"moved_sites", d.stats.moved_sites},
-        {"seconds",
-         {{"tiling", d.seconds.tiling},
-          {"curves", d.seconds.curves},
-          {"straightening", d.seconds.straightening},
-          {"parameterization", d.seconds.parameterization}}}};
+    nlohmann::json j = {{"input_vertices", input.value().vertex_count()},
+                        {"input_faces", input.value().face_count()},
+                        {"base_vertices", d.base.vertex_count()},
+                        {"base_faces", d.base.face_count()},
+                        {"genus", t.genus},
+                        {"boundary_loops", t.boundary_loops},
+                        {"components", t.components},
+                        {"param", args.param},
+                        {"cut_vertices", d.stats.cut_vertices},
+                        {"straightened_edges", d.stats.straightened_edges},
+                        {"straightening_skipped", d.stats.straightening_skipped},
+                        {"param_fallbacks", d.stats.param_fallbacks},
+                        {"moved_sites", d.stats.moved_sites},
+                        {"seconds",
+                         {{"tiling", d.seconds.tiling},
+                          {"curves", d.seconds.curves},
+                          {"straightening", d.seconds.straightening},
+                          {"parameterization", d.seconds.parameterization}}}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "base mesh: " << d.base.vertex_count() << " vertices, " << d.base.face_count()
@@ -117,14 +128,12 @@ void setup_base(CLI::App& app) {
   cmd->add_option("--param", args->param, "Patch parameterization weights")
       ->check(CLI::IsMember({"shape-preserving", "harmonic", "mean-value"}))
       ->capture_default_str();
-  cmd->add_option("--straightening-passes", args->straightening_passes,
-                  "Edge straightening passes")
+  cmd->add_option("--straightening-passes", args->straightening_passes, "Edge straightening passes")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Tiling seed (picks the first site of each component)")
       ->capture_default_str();
-  cmd->add_option("--patches", args->patches,
-                  "Also write the input coloured by base face (PLY)");
+  cmd->add_option("--patches", args->patches, "Also write the input coloured by base face (PLY)");
   cmd->add_flag("--json", args->json, "Print counts, topology and seconds per stage as JSON");
   cmd->callback([args] { exit_code() = run_base(*args); });
 }

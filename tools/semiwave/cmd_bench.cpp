@@ -79,9 +79,8 @@ Result<std::vector<LevelDecode>> bench_decode(const stream::EncodedStream& encod
       times[j].push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if (s != SWV_OK) {
-        return Status(StatusCode::kInternal,
-                      "decoder failed at level " + std::to_string(j) + ": " +
-                          decoder.error_message());
+        return Status(StatusCode::kInternal, "decoder failed at level " + std::to_string(j) + ": " +
+                                                 decoder.error_message());
       }
       fed = end;
       levels[j].bytes = stats.level_bytes[j];
@@ -160,8 +159,7 @@ Result<std::vector<ParamRatio>> bench_param(const TriMesh& m, const std::vector<
                            [&](const ParamRatio& p) { return p.vertices == r.patch_vertices; });
     if (it == out.end()) it = out.insert(out.end(), ParamRatio{r.patch_vertices, 0, 0});
     (r.bench_case.weights == param::Weights::kHarmonic ? it->harmonic_cg
-                                                       : it->shape_preserving_bicgstab) =
-        r.seconds;
+                                                       : it->shape_preserving_bicgstab) = r.seconds;
   }
   return out;
 }
@@ -203,8 +201,8 @@ int run_bench(const BenchArgs& args) {
 
   if (!args.json) {
     std::printf("%s: %zu vertices, %zu base faces, J = %d, step 1/%.0f, %zu stream bytes\n",
-                args.mesh.c_str(), input.positions.size(), prepared.value().base_faces,
-                args.levels, 1.0 / args.step, encoded.value().bytes.size());
+                args.mesh.c_str(), input.positions.size(), prepared.value().base_faces, args.levels,
+                1.0 / args.step, encoded.value().bytes.size());
     std::printf("\nencode stage                 seconds (wall)\n");
     for (const auto& [name, seconds] : stages) std::printf("  %-26s %9.3f\n", name, seconds);
     std::printf("\ndecode level  bytes   vertices  triangles  seconds   Mvert/s   Mtri/s\n");
@@ -216,8 +214,11 @@ int run_bench(const BenchArgs& args) {
     previous_vertices = d.vertices;
     const double vps = d.seconds > 0 ? new_vertices / d.seconds / 1e6 : 0;
     const double tps = d.seconds > 0 ? static_cast<double>(d.triangles) / d.seconds / 1e6 : 0;
-    j["decode"].push_back({{"level", level}, {"bytes", d.bytes}, {"vertices", d.vertices},
-                           {"triangles", d.triangles}, {"seconds", d.seconds},
+    j["decode"].push_back({{"level", level},
+                           {"bytes", d.bytes},
+                           {"vertices", d.vertices},
+                           {"triangles", d.triangles},
+                           {"seconds", d.seconds},
                            {"new_vertices_per_second", vps * 1e6},
                            {"triangles_per_second", tps * 1e6}});
     if (!args.json) {
@@ -226,16 +227,19 @@ int run_bench(const BenchArgs& args) {
     }
   }
   if (!args.json) {
-    std::printf("\npeak memory (getrusage maxrss): %.1f MiB after encoding, %.1f MiB after "
-                "decoding\n", encode_peak, decode_peak);
+    std::printf(
+        "\npeak memory (getrusage maxrss): %.1f MiB after encoding, %.1f MiB after "
+        "decoding\n",
+        encode_peak, decode_peak);
   }
 
   if (!args.no_param) {
     auto ratios = bench_param(input, args.param_sizes);
     if (!ratios.is_ok()) return report_error(ratios.status());
     if (!args.json) {
-      std::printf("\nFigure 2 (CPU s, median of 3): patch  shape-preserving+BiCGSTAB  "
-                  "harmonic+CG  ratio\n");
+      std::printf(
+          "\nFigure 2 (CPU s, median of 3): patch  shape-preserving+BiCGSTAB  "
+          "harmonic+CG  ratio\n");
     }
     for (const ParamRatio& r : ratios.value()) {
       const double ratio = r.harmonic_cg > 0 ? r.shape_preserving_bicgstab / r.harmonic_cg : 0;
@@ -252,18 +256,20 @@ int run_bench(const BenchArgs& args) {
 
   if (args.metric) {
     if (!args.json) {
-      std::printf("\nmetric vs Draco q8 copy, 5 seeds: samples  PSNR range (dB)  spread  "
-                  "CPU s/call  samples/s\n");
+      std::printf(
+          "\nmetric vs Draco q8 copy, 5 seeds: samples  PSNR range (dB)  spread  "
+          "CPU s/call  samples/s\n");
     }
     for (const MetricRow& r : bench_metric(input)) {
       const double queries = 2.0 * static_cast<double>(r.samples + input.positions.size());
-      j["metric"].push_back({{"samples", r.samples}, {"psnr_min", r.psnr_min},
-                             {"psnr_max", r.psnr_max}, {"cpu_seconds", r.cpu_seconds},
+      j["metric"].push_back({{"samples", r.samples},
+                             {"psnr_min", r.psnr_min},
+                             {"psnr_max", r.psnr_max},
+                             {"cpu_seconds", r.cpu_seconds},
                              {"queries_per_second", queries / r.cpu_seconds}});
       if (!args.json) {
         std::printf("  %36zu  [%.3f, %.3f]  %.3f  %9.3f  %9.0f\n", r.samples, r.psnr_min,
-                    r.psnr_max, r.psnr_max - r.psnr_min, r.cpu_seconds,
-                    queries / r.cpu_seconds);
+                    r.psnr_max, r.psnr_max - r.psnr_min, r.cpu_seconds, queries / r.cpu_seconds);
       }
     }
   }

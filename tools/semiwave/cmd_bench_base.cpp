@@ -6,8 +6,8 @@
 // evaluations per CPU second at random domain points.
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -31,11 +31,11 @@ struct BenchBaseArgs {
 std::vector<std::string> default_meshes() {
   const char* dir = std::getenv("SEMIWAVE_DATA_DIR");
   const char* home = std::getenv("HOME");
-  const std::string base = dir && *dir ? std::string(dir)
-                                       : std::string(home ? home : ".") + "/.cache/semiwave/meshes";
+  const std::string base =
+      dir && *dir ? std::string(dir) : std::string(home ? home : ".") + "/.cache/semiwave/meshes";
   std::vector<std::string> result;
-  for (const char* m : {"bunny00", "fandisk", "elephant", "knot1", "mushroom",
-                        "ChineseDragon-10kv", "bones", "camel", "cow"}) {
+  for (const char* m : {"bunny00", "fandisk", "elephant", "knot1", "mushroom", "ChineseDragon-10kv",
+                        "bones", "camel", "cow"}) {
     result.push_back(base + "/" + m + ".off");
   }
   return result;
@@ -82,8 +82,8 @@ Result<Row> run_once(const TriMesh& mesh, param::Weights weights, int repetition
     const BaseDomain& d = domain.value();
     Row row;
     row.seconds = d.seconds;
-    row.total = d.seconds.tiling + d.seconds.curves + d.seconds.straightening +
-                d.seconds.parameterization;
+    row.total =
+        d.seconds.tiling + d.seconds.curves + d.seconds.straightening + d.seconds.parameterization;
     row.cpu = cpu;
     row.base_faces = d.base.face_count();
     row.cut_vertices = d.stats.cut_vertices;
@@ -102,8 +102,8 @@ Result<Row> run_once(const TriMesh& mesh, param::Weights weights, int repetition
 int run_bench_base(BenchBaseArgs args) {
   if (args.meshes.empty()) args.meshes = default_meshes();
   std::printf("%-20s %7s %6s %-16s %7s %7s %7s %7s %7s %7s %8s %5s %6s %7s\n", "mesh", "faces",
-              "base", "weights", "tiling", "curves", "straig", "param", "total", "cpu",
-              "cut_vert", "fallb", "loc_s", "Meval/s");
+              "base", "weights", "tiling", "curves", "straig", "param", "total", "cpu", "cut_vert",
+              "fallb", "loc_s", "Meval/s");
   double sum[2] = {0, 0};
   for (const std::string& path : args.meshes) {
     auto mesh = read_mesh(path);

@@ -3,6 +3,8 @@
 // + Bi-CGSTAB against harmonic + CG (and both with direct solvers, plus controls), measured side
 // by side in one run. Writes DIR/param_bench.csv and, with gnuplot, DIR/param_time.svg and
 // DIR/param_distortion.svg (tools/plot/param_bench.gp); prints the time ratios.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -11,7 +13,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include "codec/encoder/mesh/mesh_io.h"
@@ -167,8 +168,8 @@ int run_bench_param(const BenchParamOptions& options) {
   if (!file_exists(script)) {
     std::cerr << "semiwave: warning: plot script " << script << " not found; CSV only\n";
   } else {
-    const std::string command = "gnuplot -e \"csv='" + csv_path + "'; outdir='" + options.out +
-                                "'\" '" + script + "'";
+    const std::string command =
+        "gnuplot -e \"csv='" + csv_path + "'; outdir='" + options.out + "'\" '" + script + "'";
     if (std::system(command.c_str()) != 0) {
       std::cerr << "semiwave: warning: gnuplot failed (" << command << "); CSV only\n";
     } else {

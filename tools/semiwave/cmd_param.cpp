@@ -76,10 +76,10 @@ int run_param(const ParamCommandOptions& options) {
     const bool jacobi = options.preconditioner == param::Preconditioner::kDiagonal ||
                         (options.preconditioner == param::Preconditioner::kAutomatic &&
                          options.solver == param::Solver::kConjugateGradient);
-    j["preconditioner"] = options.solver == param::Solver::kDirect ? "none"
-                          : jacobi ? "jacobi"
+    j["preconditioner"] = options.solver == param::Solver::kDirect              ? "none"
+                          : jacobi                                              ? "jacobi"
                           : options.solver == param::Solver::kConjugateGradient ? "ic"
-                                                                                 : "ilut";
+                                                                                : "ilut";
     j["iterations"] = r.iterations;
     j["residual"] = r.residual;
     j["seconds"] = r.seconds;
@@ -121,10 +121,9 @@ void setup_param(CLI::App& app) {
       {"square", param::BoundaryShape::kSquare}};
   cmd->add_option("--boundary", options->boundary, "boundary polygon (default circle)")
       ->transform(CLI::CheckedTransformer(shapes, CLI::ignore_case));
-  const std::map<std::string, param::Solver> solvers = {
-      {"bicgstab", param::Solver::kBiCgStab},
-      {"cg", param::Solver::kConjugateGradient},
-      {"direct", param::Solver::kDirect}};
+  const std::map<std::string, param::Solver> solvers = {{"bicgstab", param::Solver::kBiCgStab},
+                                                        {"cg", param::Solver::kConjugateGradient},
+                                                        {"direct", param::Solver::kDirect}};
   cmd->add_option("--solver", options->solver, "linear solver (default bicgstab)")
       ->transform(CLI::CheckedTransformer(solvers, CLI::ignore_case));
   const std::map<std::string, param::Preconditioner> preconditioners = {
@@ -132,7 +131,8 @@ void setup_param(CLI::App& app) {
       {"incomplete", param::Preconditioner::kIncomplete},
       {"jacobi", param::Preconditioner::kDiagonal}};
   cmd->add_option("--preconditioner", options->preconditioner,
-                  "iterative solvers: auto (default: ILUT for Bi-CGSTAB, Jacobi for CG), incomplete (ILUT / IC) or jacobi")
+                  "iterative solvers: auto (default: ILUT for Bi-CGSTAB, Jacobi for CG), "
+                  "incomplete (ILUT / IC) or jacobi")
       ->transform(CLI::CheckedTransformer(preconditioners, CLI::ignore_case));
   cmd->add_option("--tolerance", options->tolerance, "relative residual (default 1e-10)");
   cmd->add_flag("--json", options->json, "print one JSON object with the solve and distortion");

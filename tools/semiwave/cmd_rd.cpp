@@ -15,8 +15,8 @@
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/rd/rd_codec.h"
 #include "codec/encoder/rd/rd_suite.h"
-#include "tools/semiwave/rd_semiwave_codec.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/rd_semiwave_codec.h"
 
 namespace semiwave::cli {
 namespace {
@@ -52,7 +52,8 @@ int run_rd_command(const RdArgs& args) {
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   if (ec) {
-    return report_error(Status(StatusCode::kIoError, "cannot create " + args.out + ": " + ec.message()));
+    return report_error(
+        Status(StatusCode::kIoError, "cannot create " + args.out + ": " + ec.message()));
   }
   std::vector<rd::Simplifier> simplifiers;
   if (args.simplifier == "meshopt" || args.simplifier == "both") {
@@ -102,17 +103,21 @@ int run_rd_command(const RdArgs& args) {
     if (!args.no_plot) {
       auto script = rd::write_plot(args.out + "/" + name, name, points.value());
       if (!script.is_ok()) return report_error(script.status());
-      const std::string command =
-          "cd '" + args.out + "' && gnuplot '" + name + ".gp' 2>/dev/null";
+      const std::string command = "cd '" + args.out + "' && gnuplot '" + name + ".gp' 2>/dev/null";
       if (std::system(command.c_str()) == 0) plot = args.out + "/" + name + ".svg";
     }
     const std::string table = rd::summary_table(name, points.value(), families, "semiwave");
     if (args.json) {
       nlohmann::json rows = nlohmann::json::array();
       for (const rd::RdPoint& p : points.value()) {
-        rows.push_back({{"codec", p.codec}, {"setting", p.setting}, {"level", p.level},
-                        {"bytes", p.bytes}, {"bpv", p.bpv}, {"rms", number(p.rms)},
-                        {"hausdorff", number(p.hausdorff)}, {"psnr", number(p.psnr)},
+        rows.push_back({{"codec", p.codec},
+                        {"setting", p.setting},
+                        {"level", p.level},
+                        {"bytes", p.bytes},
+                        {"bpv", p.bpv},
+                        {"rms", number(p.rms)},
+                        {"hausdorff", number(p.hausdorff)},
+                        {"psnr", number(p.psnr)},
                         {"decode_seconds", p.decode_seconds},
                         {"decoded_vertices", p.decoded_vertices}});
       }
@@ -124,8 +129,11 @@ int run_rd_command(const RdArgs& args) {
         }
         summary.push_back(at);
       }
-      report.push_back({{"mesh", name}, {"vertices", mesh.value().positions.size()},
-                        {"points", rows}, {"summary", summary}, {"plot", plot}});
+      report.push_back({{"mesh", name},
+                        {"vertices", mesh.value().positions.size()},
+                        {"points", rows},
+                        {"summary", summary},
+                        {"plot", plot}});
     } else {
       std::cout << table << (plot.empty() ? "" : "plot: " + plot + "\n") << "\n";
     }

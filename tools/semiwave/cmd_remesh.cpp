@@ -53,8 +53,8 @@ int run_remesh(const RemeshArgs& args) {
   RemeshOptions options;
   options.geometric_levels = args.geometric;
   t0 = std::chrono::steady_clock::now();
-  Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(),
-                                   identity_face_map(d.base.triangles.size()), options);
+  Result<Remesh> remeshed =
+      remesh(d, locator, hierarchy.value(), identity_face_map(d.base.triangles.size()), options);
   if (!remeshed.is_ok()) return report_error(remeshed.status());
   const double resample_seconds = seconds_since(t0);
 

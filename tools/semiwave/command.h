@@ -29,6 +29,6 @@ int report_error(const Status& status);
 #define SEMIWAVE_CLI_CONCAT_(a, b) a##b
 #define SEMIWAVE_CLI_CONCAT(a, b) SEMIWAVE_CLI_CONCAT_(a, b)
 // One registration per file; `setup` may be a qualified name.
-#define SEMIWAVE_REGISTER_COMMAND(name, setup)                           \
+#define SEMIWAVE_REGISTER_COMMAND(name, setup)                                             \
   [[maybe_unused]] static const bool SEMIWAVE_CLI_CONCAT(semiwave_registered_, __LINE__) = \
       ::semiwave::cli::register_command(name, setup)

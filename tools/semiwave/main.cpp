@@ -31,19 +31,22 @@ int report_error(const Status& status) {
   std::cerr << "semiwave: error: " << status.message() << " [" << status_code_name(status.code())
             << "]\n";
   switch (status.code()) {
-    case StatusCode::kOk: return 0;
-    case StatusCode::kIoError: return 1;
-    case StatusCode::kInternal: return 3;
-    default: return 2;
+    case StatusCode::kOk:
+      return 0;
+    case StatusCode::kIoError:
+      return 1;
+    case StatusCode::kInternal:
+      return 3;
+    default:
+      return 2;
   }
 }
 
 }  // namespace semiwave::cli
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "Semiwave: progressive mesh streaming codec (base domain + subdivision wavelets)",
-      "semiwave"};
+  CLI::App app{"Semiwave: progressive mesh streaming codec (base domain + subdivision wavelets)",
+               "semiwave"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "semiwave 0.1.0");
   auto& commands = semiwave::cli::registry();

@@ -50,8 +50,8 @@ class SemiwaveCodec : public rd::RdCodec {
  private:
   // Feeds the stream to the decoder library one level at a time, as a viewer receives it, and
   // reports the mesh it can show after each level's last byte.
-  static Status report_truncations(const stream::EncodedStream& encoded,
-                                   const std::string& setting, const rd::StateSink& sink) {
+  static Status report_truncations(const stream::EncodedStream& encoded, const std::string& setting,
+                                   const rd::StateSink& sink) {
     const stream::StreamStatistics& stats = encoded.stats;
     Decoder decoder;
     size_t fed = 0;
@@ -68,7 +68,8 @@ class SemiwaveCodec : public rd::RdCodec {
       std::vector<double> xyz;
       std::vector<uint32_t> indices;
       if (s == SWV_OK) s = decoder.mesh(static_cast<int>(level), &xyz, &indices);
-      decode_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      decode_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (s != SWV_OK) {
         return Status(StatusCode::kInternal, "decoder on a " + std::to_string(end) +
                                                  "-byte prefix, level " + std::to_string(level) +

@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "codec/encoder/rd/rd_codec.h"
 #include "codec/encoder/param/parameterize.h"
+#include "codec/encoder/rd/rd_codec.h"
 #include "codec/encoder/stream/base_mesh_coder.h"
 #include "codec/encoder/stream/stream_writer.h"
 

@@ -35,10 +35,10 @@ struct Builder {
   const Tiling& tiling;
   const HalfedgeConnectivity& base_adjacency;  // over tiling.base_triangles
   CutMesh mesh;
-  std::vector<Vec2> uv;                 // scratch: parameter of every cut vertex (current patch)
-  std::vector<uint32_t> chain_point;    // per base edge: cut vertex in the middle of its chain
-  std::vector<uint32_t> region_seed;    // per base face: one face of its region
-  std::vector<uint32_t> sites;          // per base vertex: its cut vertex (see move_site)
+  std::vector<Vec2> uv;               // scratch: parameter of every cut vertex (current patch)
+  std::vector<uint32_t> chain_point;  // per base edge: cut vertex in the middle of its chain
+  std::vector<uint32_t> region_seed;  // per base face: one face of its region
+  std::vector<uint32_t> sites;        // per base vertex: its cut vertex (see move_site)
   BaseDomain::Stats stats;
 
   uint32_t base_edge_count() const { return static_cast<uint32_t>(base_adjacency.edge_count()); }
@@ -69,7 +69,8 @@ Status move_boundary_sites(Builder& b) {
     FaceSet set{&CutMesh::tile, tile, kNone};
     auto patch = base_domain::make_patch(
         b.mesh, base_domain::collect_faces(b.mesh, set, {tile_seed[tile]}), "a Voronoi tile");
-    if (!patch.is_ok()) return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
+    if (!patch.is_ok())
+      return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
     const Patch& p = patch.value();
     auto uv = base_domain::map_patch(p, {}, {}, map_options, &b.stats.param_fallbacks);
     if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
@@ -122,10 +123,12 @@ Status find_chain_points(Builder& b) {
     }
     uint32_t start = kNone;
     for (auto& [v, n] : next) {
-      if (n.size() > 2) return internal("tile chain of base edge " + std::to_string(e) + " branches");
+      if (n.size() > 2)
+        return internal("tile chain of base edge " + std::to_string(e) + " branches");
       if (n.size() == 1 && (start == kNone || v < start)) start = v;
     }
-    if (start == kNone) return internal("tile chain of base edge " + std::to_string(e) + " is closed");
+    if (start == kNone)
+      return internal("tile chain of base edge " + std::to_string(e) + " is closed");
     std::vector<uint32_t> path{start};
     uint32_t prev = kNone, cur = start;
     while (path.size() <= edges.size()) {
@@ -171,8 +174,10 @@ Status find_chain_points(Builder& b) {
     while (middle_edge + 2 < path.size() && arc[middle_edge + 1] < half) ++middle_edge;
     const double edge_length = arc[middle_edge + 1] - arc[middle_edge];
     if (best == SIZE_MAX || std::abs(arc[best] - half) > edge_length) {
-      const uint32_t h = base_domain::find_halfedge(b.mesh, path[middle_edge], path[middle_edge + 1]);
-      const uint32_t hr = base_domain::find_halfedge(b.mesh, path[middle_edge + 1], path[middle_edge]);
+      const uint32_t h =
+          base_domain::find_halfedge(b.mesh, path[middle_edge], path[middle_edge + 1]);
+      const uint32_t hr =
+          base_domain::find_halfedge(b.mesh, path[middle_edge + 1], path[middle_edge]);
       if (h == kNone && hr == kNone) return internal("tile chain edge not found");
       b.chain_point[e] = base_domain::split_edge(b.mesh, h != kNone ? h : hr, 0.5);
       continue;
@@ -196,7 +201,8 @@ Status cut_initial_curves(Builder& b) {
     FaceSet set{&CutMesh::tile, tile, kNone};
     auto patch = base_domain::make_patch(
         b.mesh, base_domain::collect_faces(b.mesh, set, {tile_seed[tile]}), "a Voronoi tile");
-    if (!patch.is_ok()) return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
+    if (!patch.is_ok())
+      return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
     const Patch& p = patch.value();
     auto uv = base_domain::map_patch(p, {}, {}, map_options, &b.stats.param_fallbacks);
     if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
@@ -219,8 +225,9 @@ Status cut_initial_curves(Builder& b) {
         locked.resize(b.mesh.vertex_count(), 0);
         locked[target] = 0;  // the target itself is reachable
         Status s = base_domain::insert_segment(b.mesh, b.uv, site, target, set, so, locked, &path);
-        if (!s.is_ok()) return internal("initial curve of base edge " + std::to_string(e) +
-                                        " in tile " + std::to_string(tile) + ": " + s.message());
+        if (!s.is_ok())
+          return internal("initial curve of base edge " + std::to_string(e) + " in tile " +
+                          std::to_string(tile) + ": " + s.message());
         locked[target] = 2;
         SEMIWAVE_RETURN_IF_ERROR(base_domain::mark_path(b.mesh, path, e));
       }
@@ -267,7 +274,8 @@ Status cut_initial_curves(Builder& b) {
     std::array<uint32_t, 3> key = {corners[0], corners[1], corners[2]};
     std::sort(key.begin(), key.end());
     auto it = face_of_sites.find(key);
-    if (it == face_of_sites.end()) return internal("a region's three sites are no base face" + where());
+    if (it == face_of_sites.end())
+      return internal("a region's three sites are no base face" + where());
     const uint32_t t = it->second;
     if (b.region_seed[t] != kNone) {
       return internal("base face " + std::to_string(t) + " has two regions" + where());
@@ -276,7 +284,8 @@ Status cut_initial_curves(Builder& b) {
     for (uint32_t f : faces) b.mesh.region[f] = t;
   }
   for (uint32_t t = 0; t < b.region_seed.size(); ++t) {
-    if (b.region_seed[t] == kNone) return internal("base face " + std::to_string(t) + " has no region");
+    if (b.region_seed[t] == kNone)
+      return internal("base face " + std::to_string(t) + " has no region");
   }
   return Status::ok();
 }
@@ -318,7 +327,8 @@ bool straighten_edge(Builder& b, uint32_t e) {
   base_domain::SegmentOptions so;
   so.crossable_curve = e;
   std::vector<uint32_t> path;
-  if (!base_domain::insert_segment(b.mesh, b.uv, sites[0], sites[2], set, so, locked, &path).is_ok()) {
+  if (!base_domain::insert_segment(b.mesh, b.uv, sites[0], sites[2], set, so, locked, &path)
+           .is_ok()) {
     return false;
   }
   // Drop the old curve, mark the new one, relabel: t1 = (A, B, C) lies left of A -> B.
@@ -376,7 +386,8 @@ Status parameterize_regions(Builder& b, BaseDomain& domain) {
     Patch p;
     for (int attempt = 0;; ++attempt) {
       auto patch = base_domain::make_patch(
-          b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t]}), "a base face region");
+          b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t]}),
+          "a base face region");
       if (!patch.is_ok()) {
         return internal("base face " + std::to_string(t) + ": " + patch.status().message());
       }
@@ -386,10 +397,12 @@ Status parameterize_regions(Builder& b, BaseDomain& domain) {
                         ": region boundary does not pass through its three sites in ccw order");
       }
       if (base_domain::split_dividing_edges(b.mesh, p, corners) == 0) break;
-      if (attempt == 2) return internal("base face " + std::to_string(t) + ": dividing edges remain");
+      if (attempt == 2)
+        return internal("base face " + std::to_string(t) + ": dividing edges remain");
     }
     auto uv = base_domain::map_patch(p, corners, canonical, map_options, &b.stats.param_fallbacks);
-    if (!uv.is_ok()) return internal("base face " + std::to_string(t) + ": " + uv.status().message());
+    if (!uv.is_ok())
+      return internal("base face " + std::to_string(t) + ": " + uv.status().message());
     Chart& chart = domain.charts[t];
     chart.uv = std::move(uv.value());
     chart.xyz = p.positions;
@@ -454,8 +467,16 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
   domain.vertex_tile = vertex_tiles(input, adjacency.value(), tl);
 
   start = std::chrono::steady_clock::now();
-  Builder b{input, options, tl, base_adjacency.value(), base_domain::make_cut_mesh(input, adjacency.value()),
-            {}, {}, {}, {}, {}};
+  Builder b{input,
+            options,
+            tl,
+            base_adjacency.value(),
+            base_domain::make_cut_mesh(input, adjacency.value()),
+            {},
+            {},
+            {},
+            {},
+            {}};
   b.mesh.tile = tl.face_tile;
   b.sites = tl.sites;
   SEMIWAVE_RETURN_IF_ERROR(move_boundary_sites(b));

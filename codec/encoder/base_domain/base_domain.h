@@ -30,7 +30,7 @@ struct Chart {
 };
 
 struct BaseDomain {
-  TriMesh base;                       // sites (positions of input vertices), ccw like the input
+  TriMesh base;  // sites (positions of input vertices), ccw like the input
   // Input vertex of each base vertex: the tiling's site, except that a site on its tile's boundary
   // (away from the input boundary) moves to an interior vertex of the tile, where the tile's
   // curves can meet (stats.moved_sites).
@@ -46,19 +46,19 @@ struct BaseDomain {
   } seconds;
   // Extensions: how the build went.
   struct Stats {
-    size_t cut_vertices = 0;        // vertices of the final overlay (input + curve crossings)
-    size_t moved_sites = 0;         // sites on their tile's boundary moved inside the tile
-    size_t straightened_edges = 0;  // interior base edges redrawn by straightening
+    size_t cut_vertices = 0;           // vertices of the final overlay (input + curve crossings)
+    size_t moved_sites = 0;            // sites on their tile's boundary moved inside the tile
+    size_t straightened_edges = 0;     // interior base edges redrawn by straightening
     size_t straightening_skipped = 0;  // interior base edges left as they were (degenerate diamond)
-    size_t param_fallbacks = 0;     // patch maps re-solved (direct solver / mean-value weights)
-                                    // because the first solve flipped a triangle
+    size_t param_fallbacks = 0;        // patch maps re-solved (direct solver / mean-value weights)
+                                       // because the first solve flipped a triangle
   } stats;
 };
 
 struct BaseDomainOptions {
   int target_base_faces = 0;  // 0: tiling.target_base_faces (itself 0 = automatic)
   param::Weights weights = param::Weights::kShapePreserving;  // for every patch map
-  int straightening_passes = 1;  // 0 keeps the initial curves
+  int straightening_passes = 1;                               // 0 keeps the initial curves
   TilingOptions tiling;
 };
 

@@ -66,10 +66,9 @@ Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const
                      static_cast<long>(adjacency.value().edge_count()) +
                      static_cast<long>(patch.faces.size());
   if (loops.size() != 1 || euler != 1) {
-    return Status(StatusCode::kInternal, std::string(what) + " is not a disc (" +
-                                             std::to_string(loops.size()) +
-                                             " boundary loops, Euler characteristic " +
-                                             std::to_string(euler) + ")");
+    return Status(StatusCode::kInternal,
+                  std::string(what) + " is not a disc (" + std::to_string(loops.size()) +
+                      " boundary loops, Euler characteristic " + std::to_string(euler) + ")");
   }
   patch.loop = std::move(loops[0]);
   return patch;

@@ -15,18 +15,17 @@
 namespace semiwave::base_domain {
 
 struct Patch {
-  std::vector<uint32_t> faces;     // cut-mesh faces
-  std::vector<uint32_t> vertices;  // local -> cut-mesh vertex
-  std::vector<Vec3> positions;     // local
-  std::vector<Triangle> triangles; // local, same order as faces
-  std::vector<uint32_t> loop;      // the boundary loop (local indices, ccw)
+  std::vector<uint32_t> faces;      // cut-mesh faces
+  std::vector<uint32_t> vertices;   // local -> cut-mesh vertex
+  std::vector<Vec3> positions;      // local
+  std::vector<Triangle> triangles;  // local, same order as faces
+  std::vector<uint32_t> loop;       // the boundary loop (local indices, ccw)
 };
 
 // The faces of `set` reachable from `seeds` through edges that are not curves (other than
 // `crossable`) and not boundary. kNone seeds are ignored.
 std::vector<uint32_t> collect_faces(const CutMesh& mesh, const FaceSet& set,
-                                    const std::vector<uint32_t>& seeds,
-                                    uint32_t crossable = kNone);
+                                    const std::vector<uint32_t>& seeds, uint32_t crossable = kNone);
 
 // Builds the patch of `faces`; fails (kInternal, naming `what`) unless it is a disc.
 Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const char* what);

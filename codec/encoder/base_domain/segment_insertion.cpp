@@ -34,8 +34,8 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
                       const FaceSet& faces, const SegmentOptions& options,
                       std::vector<uint8_t>& locked, std::vector<uint32_t>* path_out) {
   auto fail = [&](const std::string& what) {
-    return Status(StatusCode::kInternal, "segment " + std::to_string(from) + " -> " +
-                                             std::to_string(to) + ": " + what);
+    return Status(StatusCode::kInternal,
+                  "segment " + std::to_string(from) + " -> " + std::to_string(to) + ": " + what);
   };
   if (uv.size() < mesh.vertex_count()) uv.resize(mesh.vertex_count());
   const Vec2 origin = uv[from];
@@ -88,10 +88,11 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
           for (uint32_t h : around) {
             const uint32_t link = CutMesh::next(h);
             detail += " [f" + std::to_string(h / 3) + (faces.contains(mesh, h / 3) ? "" : "x") +
-                      " " + std::to_string(mesh.from(link)) + ":" + std::to_string(side(mesh.from(link))) +
-                      "," + std::to_string(along(uv[mesh.from(link)]) - cur_along) + " " +
-                      std::to_string(mesh.to(link)) + ":" + std::to_string(side(mesh.to(link))) + "," +
-                      std::to_string(along(uv[mesh.to(link)]) - cur_along) + "]";
+                      " " + std::to_string(mesh.from(link)) + ":" +
+                      std::to_string(side(mesh.from(link))) + "," +
+                      std::to_string(along(uv[mesh.from(link)]) - cur_along) + " " +
+                      std::to_string(mesh.to(link)) + ":" + std::to_string(side(mesh.to(link))) +
+                      "," + std::to_string(along(uv[mesh.to(link)]) - cur_along) + "]";
           }
           detail += " cur side " + std::to_string(side(cur));
         }

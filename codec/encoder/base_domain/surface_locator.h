@@ -32,8 +32,8 @@ class SurfaceLocator {
 
  private:
   struct Grid {
-    int resolution = 1;                 // cells per side over [0, 1]^2
-    std::vector<uint32_t> cell_start;   // resolution^2 + 1 offsets into cell_triangles
+    int resolution = 1;                // cells per side over [0, 1]^2
+    std::vector<uint32_t> cell_start;  // resolution^2 + 1 offsets into cell_triangles
     std::vector<uint32_t> cell_triangles;
   };
   const Chart* charts_;

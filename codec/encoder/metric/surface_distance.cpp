@@ -163,8 +163,7 @@ SurfaceDistance SurfaceDistanceReference::measure(const TriMesh& test_mesh) cons
                 test);
   SurfaceDistance d;
   const double diagonal = impl_->diagonal;
-  if (!impl_->reference.usable() || !test.usable() || !(diagonal > 0) ||
-      !std::isfinite(diagonal)) {
+  if (!impl_->reference.usable() || !test.usable() || !(diagonal > 0) || !std::isfinite(diagonal)) {
     d.rms = d.hausdorff = d.rms_ab = d.rms_ba = d.max_ab = d.max_ba = kInfinity;
     d.psnr = -kInfinity;
     return d;

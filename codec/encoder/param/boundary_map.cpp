@@ -19,7 +19,8 @@ std::vector<double> chord_parameters(const std::vector<Vec3>& positions,
   std::vector<double> t(count + 1, 0.0);
   const size_t n = loop.size();
   for (size_t k = 1; k <= count; ++k) {
-    t[k] = t[k - 1] + distance(positions[loop[(first + k - 1) % n]], positions[loop[(first + k) % n]]);
+    t[k] =
+        t[k - 1] + distance(positions[loop[(first + k - 1) % n]], positions[loop[(first + k) % n]]);
   }
   const double total = t[count];
   for (size_t k = 0; k <= count; ++k) {
@@ -106,7 +107,8 @@ std::vector<size_t> corners_by_arclength(const std::vector<Vec3>& positions,
 std::vector<Vec2> regular_polygon(size_t corners, double start_angle) {
   std::vector<Vec2> polygon(corners);
   for (size_t i = 0; i < corners; ++i) {
-    const double angle = start_angle + kTwoPi * static_cast<double>(i) / static_cast<double>(corners);
+    const double angle =
+        start_angle + kTwoPi * static_cast<double>(i) / static_cast<double>(corners);
     polygon[i] = {std::cos(angle), std::sin(angle)};
   }
   return polygon;

@@ -27,7 +27,8 @@ bool cotangent_weights(const Vec3& center, const std::vector<Vec3>& ring,
   for (size_t k = 0; k < d; ++k) {
     const Vec3& previous = ring[(k + d - 1) % d];
     const Vec3& next = ring[(k + 1) % d];
-    // Angles opposite edge (center, ring[k]) in triangles (center, previous, k) and (center, k, next).
+    // Angles opposite edge (center, ring[k]) in triangles (center, previous, k) and (center, k,
+    // next).
     const double cot_alpha = cotangent(previous, center, ring[k]);
     const double cot_beta = cotangent(next, center, ring[k]);
     (*weights)[k] = cot_alpha + cot_beta;

@@ -10,7 +10,7 @@
 namespace semiwave::param {
 
 struct PatchTopology {
-  size_t components = 0;          // connected components of faces
+  size_t components = 0;  // connected components of faces
   size_t boundary_loops = 0;
   long euler_characteristic = 0;  // V - E + F over referenced vertices
   long genus = 0;                 // (2 - chi - b) / 2, meaningful for one component

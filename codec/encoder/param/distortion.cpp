@@ -19,8 +19,7 @@ double angle_2d(Vec2 apex, Vec2 a, Vec2 b) {
 }  // namespace
 
 Distortion measure_distortion(const std::vector<Vec3>& positions,
-                              const std::vector<Triangle>& triangles,
-                              const std::vector<Vec2>& uv) {
+                              const std::vector<Triangle>& triangles, const std::vector<Vec2>& uv) {
   Distortion d;
   double angle_sum = 0.0;
   double area_3d_total = 0.0, area_2d_total = 0.0, stretch_sum = 0.0;
@@ -28,9 +27,9 @@ Distortion measure_distortion(const std::vector<Vec3>& positions,
     const Vec3 &q1 = positions[t[0]], &q2 = positions[t[1]], &q3 = positions[t[2]];
     const Vec2 p1 = uv[t[0]], p2 = uv[t[1]], p3 = uv[t[2]];
     for (int k = 0; k < 3; ++k) {
-      const double e = std::abs(angle_3d(positions[t[k]], positions[t[(k + 1) % 3]],
-                                         positions[t[(k + 2) % 3]]) -
-                                angle_2d(uv[t[k]], uv[t[(k + 1) % 3]], uv[t[(k + 2) % 3]]));
+      const double e =
+          std::abs(angle_3d(positions[t[k]], positions[t[(k + 1) % 3]], positions[t[(k + 2) % 3]]) -
+                   angle_2d(uv[t[k]], uv[t[(k + 1) % 3]], uv[t[(k + 2) % 3]]));
       angle_sum += e;
       d.angle_max = std::max(d.angle_max, e);
     }
@@ -41,10 +40,10 @@ Distortion measure_distortion(const std::vector<Vec3>& positions,
     }
     const double area_3d = 0.5 * norm(cross(q2 - q1, q3 - q1));
     // Sander et al.: partial derivatives of the affine map uv -> 3D.
-    const Vec3 ss = (1.0 / (2.0 * area_2d)) *
-                    (q1 * (p2.y - p3.y) + q2 * (p3.y - p1.y) + q3 * (p1.y - p2.y));
-    const Vec3 st = (1.0 / (2.0 * area_2d)) *
-                    (q1 * (p3.x - p2.x) + q2 * (p1.x - p3.x) + q3 * (p2.x - p1.x));
+    const Vec3 ss =
+        (1.0 / (2.0 * area_2d)) * (q1 * (p2.y - p3.y) + q2 * (p3.y - p1.y) + q3 * (p1.y - p2.y));
+    const Vec3 st =
+        (1.0 / (2.0 * area_2d)) * (q1 * (p3.x - p2.x) + q2 * (p1.x - p3.x) + q3 * (p2.x - p1.x));
     stretch_sum += area_3d * 0.5 * (dot(ss, ss) + dot(st, st));
     area_3d_total += area_3d;
     area_2d_total += area_2d;

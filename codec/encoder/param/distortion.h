@@ -10,9 +10,9 @@
 namespace semiwave::param {
 
 struct Distortion {
-  size_t flipped = 0;         // triangles with uv area <= 0 (negatively oriented or degenerate)
-  double angle_mean = 0.0;    // mean |angle3D - angle2D| over all corners, radians
-  double angle_max = 0.0;     // max of the same, radians
+  size_t flipped = 0;       // triangles with uv area <= 0 (negatively oriented or degenerate)
+  double angle_mean = 0.0;  // mean |angle3D - angle2D| over all corners, radians
+  double angle_max = 0.0;   // max of the same, radians
   // L2 stretch (Sander, Snyder, Gortler, Hoppe 2001): sqrt(sum A3D (G^2 + g^2) / 2 / sum A3D)
   // over the non-flipped triangles (G, g: singular values of the uv -> 3D Jacobian), after the uv
   // are scaled so their total area equals the 3D area: an isometry gives exactly 1, anything

@@ -99,8 +99,7 @@ void remove_dividing_edges(GeodesicDisc* disc) {
 }  // namespace
 
 std::vector<double> edge_geodesic_distance(const TriMesh& mesh,
-                                           const HalfedgeConnectivity& adjacency,
-                                           uint32_t source) {
+                                           const HalfedgeConnectivity& adjacency, uint32_t source) {
   std::vector<double> distance_to(mesh.vertex_count(), std::numeric_limits<double>::infinity());
   using Entry = std::pair<double, uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;

@@ -12,7 +12,7 @@
 namespace semiwave::param {
 
 struct GeodesicDisc {
-  TriMesh patch;                       // compact: only the disc's vertices and faces
+  TriMesh patch;                        // compact: only the disc's vertices and faces
   std::vector<uint32_t> source_vertex;  // per patch vertex: its vertex in the input mesh
   std::vector<uint32_t> source_face;    // per patch face: its face in the input mesh
   uint32_t center = 0;                  // the centre as a patch vertex (see below)
@@ -38,7 +38,6 @@ Result<GeodesicDisc> cut_geodesic_disc(const TriMesh& mesh, const HalfedgeConnec
 
 // Dijkstra distance along edges from `source` to every vertex (infinity if unreachable).
 std::vector<double> edge_geodesic_distance(const TriMesh& mesh,
-                                           const HalfedgeConnectivity& adjacency,
-                                           uint32_t source);
+                                           const HalfedgeConnectivity& adjacency, uint32_t source);
 
 }  // namespace semiwave::param

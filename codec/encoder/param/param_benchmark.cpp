@@ -30,9 +30,9 @@ bool is_symmetric(Weights w) { return w == Weights::kHarmonic || w == Weights::k
 
 std::string preconditioner_label(const BenchCase& c) {
   if (c.solver == Solver::kDirect) return is_symmetric(c.weights) ? "ldlt" : "lu";
-  const bool jacobi = c.preconditioner == Preconditioner::kDiagonal ||
-                      (c.preconditioner == Preconditioner::kAutomatic &&
-                       c.solver == Solver::kConjugateGradient);
+  const bool jacobi =
+      c.preconditioner == Preconditioner::kDiagonal ||
+      (c.preconditioner == Preconditioner::kAutomatic && c.solver == Solver::kConjugateGradient);
   if (jacobi) return "jacobi";
   return c.solver == Solver::kConjugateGradient ? "ic" : "ilut";
 }
@@ -164,8 +164,8 @@ std::string bench_rows_csv(const std::vector<BenchRow>& rows) {
     std::snprintf(line, sizeof line, "%s,%zu,%s,%s,%s,%d,%.6g,%.6g,%.6g,%.6g,%.3g,%zu,%.6g,%.6g,",
                   r.patch.c_str(), r.patch_vertices, weights_name(r.bench_case.weights),
                   solver_name(r.bench_case.solver), preconditioner_label(r.bench_case).c_str(),
-                  r.iterations, r.seconds, r.seconds_min, r.solve_seconds, r.wall_seconds, r.residual, r.flipped,
-                  r.stretch_l2, r.angle_distortion_mean);
+                  r.iterations, r.seconds, r.seconds_min, r.solve_seconds, r.wall_seconds,
+                  r.residual, r.flipped, r.stretch_l2, r.angle_distortion_mean);
     csv += line;
     csv += error + "\n";
   }

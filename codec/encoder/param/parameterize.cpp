@@ -22,8 +22,8 @@ Status check_fixed(const HalfedgeConnectivity& adjacency, const FixedBoundary& f
   const size_t n = adjacency.vertex_count();
   if (fixed.vertices.size() != fixed.uv.size()) {
     return Status(StatusCode::kInvalidArgument,
-                  "fixed boundary has " + std::to_string(fixed.vertices.size()) +
-                      " vertices but " + std::to_string(fixed.uv.size()) + " positions");
+                  "fixed boundary has " + std::to_string(fixed.vertices.size()) + " vertices but " +
+                      std::to_string(fixed.uv.size()) + " positions");
   }
   is_fixed->assign(n, 0);
   for (size_t k = 0; k < fixed.vertices.size(); ++k) {
@@ -54,10 +54,11 @@ Status check_fixed(const HalfedgeConnectivity& adjacency, const FixedBoundary& f
     }
   }
   if (missing > 0) {
-    return Status(StatusCode::kInvalidArgument,
-                  "boundary incomplete: " + std::to_string(missing) + " of " +
-                      std::to_string(boundary) + " boundary vertices have no fixed position (first: " +
-                      std::to_string(first_missing) + ")");
+    return Status(
+        StatusCode::kInvalidArgument,
+        "boundary incomplete: " + std::to_string(missing) + " of " + std::to_string(boundary) +
+            " boundary vertices have no fixed position (first: " + std::to_string(first_missing) +
+            ")");
   }
   return Status::ok();
 }
@@ -66,26 +67,33 @@ Status check_fixed(const HalfedgeConnectivity& adjacency, const FixedBoundary& f
 
 const char* weights_name(Weights weights) {
   switch (weights) {
-    case Weights::kShapePreserving: return "shape-preserving";
-    case Weights::kMeanValue: return "mean-value";
-    case Weights::kHarmonic: return "harmonic";
-    case Weights::kUniform: return "uniform";
+    case Weights::kShapePreserving:
+      return "shape-preserving";
+    case Weights::kMeanValue:
+      return "mean-value";
+    case Weights::kHarmonic:
+      return "harmonic";
+    case Weights::kUniform:
+      return "uniform";
   }
   return "unknown";
 }
 
 const char* solver_name(Solver solver) {
   switch (solver) {
-    case Solver::kBiCgStab: return "bicgstab";
-    case Solver::kConjugateGradient: return "cg";
-    case Solver::kDirect: return "direct";
+    case Solver::kBiCgStab:
+      return "bicgstab";
+    case Solver::kConjugateGradient:
+      return "cg";
+    case Solver::kDirect:
+      return "direct";
   }
   return "unknown";
 }
 
 Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
-                                 const std::vector<Triangle>& triangles,
-                                 const FixedBoundary& fixed, const ParamOptions& options) {
+                                 const std::vector<Triangle>& triangles, const FixedBoundary& fixed,
+                                 const ParamOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const size_t n = positions.size();
   for (size_t v = 0; v < n; ++v) {
@@ -124,7 +132,8 @@ Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
   }
   result.unknowns = free_vertices.size();
   if (free_vertices.empty()) {
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
 

@@ -53,10 +53,10 @@ struct ParamResult {
   double residual = 0;   // true relative residual |Ax - b| / |b| over both right-hand sides
   double seconds = 0;    // whole call (wall clock): validation, weights, assembly, solve
   // Extensions (compatible with the pinned contract):
-  double solve_seconds = 0;       // preconditioner/factorization + solve only (wall clock)
-  size_t fallback_vertices = 0;   // interior vertices whose fan was too degenerate for the chosen
-                                  // convex weights (see weights.h for the fallback chain)
-  size_t unknowns = 0;            // interior (free) vertices
+  double solve_seconds = 0;      // preconditioner/factorization + solve only (wall clock)
+  size_t fallback_vertices = 0;  // interior vertices whose fan was too degenerate for the chosen
+                                 // convex weights (see weights.h for the fallback chain)
+  size_t unknowns = 0;           // interior (free) vertices
 };
 
 // Disc patch (one boundary loop, every boundary vertex in `fixed`); uv for every vertex, input
@@ -68,8 +68,8 @@ struct ParamResult {
 // kLimitExceeded when an iterative solver does not converge in max_iterations;
 // kInternal when a solver breaks down numerically.
 Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
-                                 const std::vector<Triangle>& triangles,
-                                 const FixedBoundary& fixed, const ParamOptions& options = {});
+                                 const std::vector<Triangle>& triangles, const FixedBoundary& fixed,
+                                 const ParamOptions& options = {});
 
 // Boundary maps: `loop` = ordered boundary vertices (ccw as HalfedgeConnectivity::boundary_loops
 // gives for a ccw-oriented patch). Polygon: corners[i] = index into loop pinned to polygon[i]

@@ -12,8 +12,8 @@ namespace {
 
 std::string describe_failure(const char* name, Eigen::ComputationInfo info, int iterations,
                              double error, double tolerance) {
-  std::string s = std::string(name) + (info == Eigen::NoConvergence ? " did not converge"
-                                                                     : " broke down");
+  std::string s =
+      std::string(name) + (info == Eigen::NoConvergence ? " did not converge" : " broke down");
   s += " after " + std::to_string(iterations) + " iterations (relative residual " +
        std::to_string(error) + ", tolerance " + std::to_string(tolerance) + ")";
   return s;
@@ -48,14 +48,14 @@ Status run_iterative(const char* name, const SparseMatrix& a, const Eigen::Matri
 
 }  // namespace
 
-Status solve_sparse(const SparseMatrix& a, const Eigen::MatrixX2d& b, bool symmetric,
-                    Solver solver, Preconditioner preconditioner, double tolerance,
-                    int max_iterations, Eigen::MatrixX2d* x, SolveStats* stats) {
+Status solve_sparse(const SparseMatrix& a, const Eigen::MatrixX2d& b, bool symmetric, Solver solver,
+                    Preconditioner preconditioner, double tolerance, int max_iterations,
+                    Eigen::MatrixX2d* x, SolveStats* stats) {
   const auto start = std::chrono::steady_clock::now();
   int iterations = 0;
   if (preconditioner == Preconditioner::kAutomatic) {  // see parameterize.h for the measurement
-    preconditioner = solver == Solver::kBiCgStab ? Preconditioner::kIncomplete
-                                                 : Preconditioner::kDiagonal;
+    preconditioner =
+        solver == Solver::kBiCgStab ? Preconditioner::kIncomplete : Preconditioner::kDiagonal;
   }
   if (solver == Solver::kBiCgStab) {
     if (preconditioner == Preconditioner::kIncomplete) {
@@ -82,8 +82,8 @@ Status solve_sparse(const SparseMatrix& a, const Eigen::MatrixX2d& b, bool symme
               "CG (incomplete Cholesky)", a, b, tolerance, max_iterations, x, &iterations)));
     } else {
       SEMIWAVE_RETURN_IF_ERROR(
-          (run_iterative<Eigen::ConjugateGradient<SparseMatrix, kBoth,
-                                                  Eigen::DiagonalPreconditioner<double>>>(
+          (run_iterative<
+              Eigen::ConjugateGradient<SparseMatrix, kBoth, Eigen::DiagonalPreconditioner<double>>>(
               "CG (Jacobi)", a, b, tolerance, max_iterations, x, &iterations)));
     }
   } else {
@@ -107,8 +107,7 @@ Status solve_sparse(const SparseMatrix& a, const Eigen::MatrixX2d& b, bool symme
       }
     }
   }
-  stats->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats->iterations = iterations;
   const double b_norm = b.norm();
   stats->residual = b_norm > 0.0 ? (a * *x - b).norm() / b_norm : (a * *x - b).norm();

@@ -136,8 +136,7 @@ std::unique_ptr<RdCodec> make_draco_codec(std::vector<int> bits) {
 std::unique_ptr<RdCodec> make_simplify_draco_codec(Simplifier simplifier,
                                                    std::vector<int> denominators,
                                                    std::vector<int> bits) {
-  return std::make_unique<SimplifyDracoCodec>(simplifier, std::move(denominators),
-                                              std::move(bits));
+  return std::make_unique<SimplifyDracoCodec>(simplifier, std::move(denominators), std::move(bits));
 }
 
 std::unique_ptr<RdCodec> make_draco_lod_codec(Simplifier simplifier, int coarsest,

@@ -10,14 +10,12 @@ namespace semiwave::rd {
 
 Result<std::vector<uint8_t>> draco_encode(const TriMesh& mesh, const DracoSettings& settings) {
   if (settings.quantization_bits < 1 || settings.quantization_bits > 30) {
-    return Status(StatusCode::kInvalidArgument,
-                  "Draco quantization bits must be in 1..30, got " +
-                      std::to_string(settings.quantization_bits));
+    return Status(StatusCode::kInvalidArgument, "Draco quantization bits must be in 1..30, got " +
+                                                    std::to_string(settings.quantization_bits));
   }
   if (settings.compression_level < 0 || settings.compression_level > 10) {
-    return Status(StatusCode::kInvalidArgument,
-                  "Draco compression level must be in 0..10, got " +
-                      std::to_string(settings.compression_level));
+    return Status(StatusCode::kInvalidArgument, "Draco compression level must be in 0..10, got " +
+                                                    std::to_string(settings.compression_level));
   }
   if (mesh.triangles.empty() || mesh.positions.empty()) {
     return Status(StatusCode::kInvalidMesh, "Draco: empty mesh");
@@ -47,8 +45,7 @@ Result<std::vector<uint8_t>> draco_encode(const TriMesh& mesh, const DracoSettin
                {draco::PointIndex(t[0]), draco::PointIndex(t[1]), draco::PointIndex(t[2])});
   }
   draco::Encoder encoder;
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION,
-                                   settings.quantization_bits);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, settings.quantization_bits);
   const int speed = 10 - settings.compression_level;
   encoder.SetSpeedOptions(speed, speed);
   draco::EncoderBuffer buffer;
@@ -67,12 +64,10 @@ Result<TriMesh> draco_decode(const std::vector<uint8_t>& bytes) {
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok()) {
     return Status(StatusCode::kMalformedInput,
-                  std::string("Draco could not decode the mesh: ") +
-                      decoded.status().error_msg());
+                  std::string("Draco could not decode the mesh: ") + decoded.status().error_msg());
   }
   const std::unique_ptr<draco::Mesh> dm = std::move(decoded).value();
-  const draco::PointAttribute* position =
-      dm->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  const draco::PointAttribute* position = dm->GetNamedAttribute(draco::GeometryAttribute::POSITION);
   if (position == nullptr || position->num_components() != 3) {
     return Status(StatusCode::kMalformedInput, "Draco mesh has no 3D positions");
   }

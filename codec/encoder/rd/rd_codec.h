@@ -18,10 +18,10 @@ namespace semiwave::rd {
 
 // One decodable state: a single-rate file, or a progressive stream cut after some level.
 struct DecodedState {
-  std::string setting;     // the sweep parameter, e.g. "q11", "1/8 q10", "q12"
-  int level = 0;           // 0 for single-rate; the truncation point for progressive streams
-  uint64_t bytes = 0;      // bytes a viewer must have read to show this state (cumulative)
-  TriMesh mesh;            // what the decoder returns
+  std::string setting;  // the sweep parameter, e.g. "q11", "1/8 q10", "q12"
+  int level = 0;        // 0 for single-rate; the truncation point for progressive streams
+  uint64_t bytes = 0;   // bytes a viewer must have read to show this state (cumulative)
+  TriMesh mesh;         // what the decoder returns
   double decode_seconds = 0;
 };
 
@@ -37,8 +37,8 @@ class RdCodec {
 };
 
 // Draco alone: positions quantized to each of `bits`, compression level 10.
-std::unique_ptr<RdCodec> make_draco_codec(std::vector<int> bits = {6, 7, 8, 9, 10, 11, 12, 13,
-                                                                   14, 15, 16});
+std::unique_ptr<RdCodec> make_draco_codec(std::vector<int> bits = {6, 7, 8, 9, 10, 11, 12, 13, 14,
+                                                                   15, 16});
 
 // Simplify + Draco: the input decimated to each fraction of its vertices (denominators, e.g.
 // 64 means 1/64; 1 is the input itself, so the family's envelope is the whole single-rate

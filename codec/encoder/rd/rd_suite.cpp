@@ -4,8 +4,8 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -104,9 +104,8 @@ Status write_csv(const std::string& path, const std::vector<RdPoint>& points, bo
   if (!append) out << "mesh,codec,setting,level,bytes,bpv,rms,hausdorff,psnr,decode_seconds\n";
   for (const RdPoint& p : points) {
     out << p.mesh << ',' << p.codec << ',' << p.setting << ',' << p.level << ',' << p.bytes << ','
-        << format_double(p.bpv) << ',' << format_double(p.rms) << ','
-        << format_double(p.hausdorff) << ',' << format_double(p.psnr, "%.4f") << ','
-        << format_double(p.decode_seconds) << '\n';
+        << format_double(p.bpv) << ',' << format_double(p.rms) << ',' << format_double(p.hausdorff)
+        << ',' << format_double(p.psnr, "%.4f") << ',' << format_double(p.decode_seconds) << '\n';
   }
   if (!out) return Status(StatusCode::kIoError, "write failed: " + path);
   return Status::ok();
@@ -133,14 +132,15 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
   auto block = [&](const std::vector<RdPoint>& ps, const std::string& title,
                    const std::string& style) {
     data << "# " << title << '\n';
-    for (const RdPoint& p : ps) data << format_double(p.bpv) << ' ' << format_double(p.psnr) << '\n';
+    for (const RdPoint& p : ps)
+      data << format_double(p.bpv) << ' ' << format_double(p.psnr) << '\n';
     data << "\n\n";
     curves.push_back({title, style});
   };
   // Semiwave's streams in distinct colours; each baseline family in one colour, its
   // progressive chains dashed and titled once so the key stays readable.
-  const char* semiwave_colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                                    "#17becf", "#8c564b", "#e377c2"};
+  const char* semiwave_colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                    "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
   const char* family_colours[] = {"#7f7f7f", "#bcbd22", "#8c564b", "#e377c2", "#17becf"};
   size_t semiwave_index = 0, family_index = 0;
   for (auto& [codec, settings] : by_codec) {
@@ -155,7 +155,8 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
                   [](const RdPoint& a, const RdPoint& b) { return a.level < b.level; });
         if (is_subject) {
           const std::string colour =
-              std::string("'") + semiwave_colours[semiwave_index++ % std::size(semiwave_colours)] + "'";
+              std::string("'") + semiwave_colours[semiwave_index++ % std::size(semiwave_colours)] +
+              "'";
           block(ps, codec + " " + setting, "with linespoints lw 2.5 pt 7 ps 0.7 lc rgb " + colour);
         } else {
           block(ps, codec + " (" + std::to_string(settings.size()) + " chains)",
@@ -178,7 +179,8 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
   std::string data_name = data_path.substr(data_path.find_last_of('/') + 1);
   std::string svg_name = stem.substr(stem.find_last_of('/') + 1) + ".svg";
   gp << "# Rate-distortion plot of " << mesh_name << " (written by semiwave rd)\n"
-     << "# Run from this directory: gnuplot " << script_path.substr(script_path.find_last_of('/') + 1)
+     << "# Run from this directory: gnuplot "
+     << script_path.substr(script_path.find_last_of('/') + 1)
      << "\nset terminal svg size 1100,640 dynamic font 'Helvetica,13' background '#ffffff'\n"
      << "set output " << quoted(svg_name) << "\n"
      << "set title " << quoted(mesh_name + ": PSNR against rate (Metro RMS, bbox diagonal)") << "\n"
@@ -187,7 +189,9 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
      << "plot";
   for (size_t i = 0; i < curves.size(); ++i) {
     gp << (i ? ", \\\n    " : " ") << quoted(data_name) << " index " << i << " using 1:2 "
-       << (curves[i].style.find("notitle") != std::string::npos ? "" : "title " + quoted(curves[i].title) + " ")
+       << (curves[i].style.find("notitle") != std::string::npos
+               ? ""
+               : "title " + quoted(curves[i].title) + " ")
        << curves[i].style;
   }
   gp << "\n";
@@ -221,13 +225,17 @@ std::string summary_table(const std::string& mesh_name, const std::vector<RdPoin
     for (const std::string& f : others) {
       const double v = best_psnr_at(select_codec(points, f), r);
       best_other = std::max(best_other, v);
-      std::snprintf(line, sizeof line, " %24s", v == -std::numeric_limits<double>::infinity() ? "-" : format_double(v, "%.2f").c_str());
+      std::snprintf(
+          line, sizeof line, " %24s",
+          v == -std::numeric_limits<double>::infinity() ? "-" : format_double(v, "%.2f").c_str());
       out << line;
     }
     const double s = best_psnr_at(mine, r);
     const bool have = std::isfinite(s) && std::isfinite(best_other);
-    std::snprintf(line, sizeof line, " %10s %8s\n", s == -std::numeric_limits<double>::infinity() ? "-" : format_double(s, "%.2f").c_str(),
-                  have ? format_double(s - best_other, "%+.2f").c_str() : "-");
+    std::snprintf(
+        line, sizeof line, " %10s %8s\n",
+        s == -std::numeric_limits<double>::infinity() ? "-" : format_double(s, "%.2f").c_str(),
+        have ? format_double(s - best_other, "%+.2f").c_str() : "-");
     out << line;
   }
   return out.str();

@@ -18,7 +18,7 @@ struct RdPoint {
   std::string mesh, codec, setting;
   int level = 0;
   uint64_t bytes = 0;
-  double bpv = 0;  // 8 * bytes / input vertex count
+  double bpv = 0;                           // 8 * bytes / input vertex count
   double rms = 0, hausdorff = 0, psnr = 0;  // against the input (surface_distance.h)
   double decode_seconds = 0;
   size_t decoded_vertices = 0;

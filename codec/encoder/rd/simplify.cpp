@@ -6,11 +6,11 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
+#include <meshoptimizer.h>
+
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
-#include <meshoptimizer.h>
-
 #include <cmath>
 #include <limits>
 #include <string>
@@ -33,7 +33,8 @@ TriMesh compact(const std::vector<Vec3>& positions, const std::vector<Triangle>&
     out.positions.push_back(positions[v]);
   }
   out.triangles.reserve(triangles.size());
-  for (const Triangle& t : triangles) out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  for (const Triangle& t : triangles)
+    out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
   return out;
 }
 
@@ -81,7 +82,8 @@ TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
   OMesh om;
   std::vector<OMesh::VertexHandle> handles;
   handles.reserve(mesh.positions.size());
-  for (const Vec3& p : mesh.positions) handles.push_back(om.add_vertex(OMesh::Point(p.x, p.y, p.z)));
+  for (const Vec3& p : mesh.positions)
+    handles.push_back(om.add_vertex(OMesh::Point(p.x, p.y, p.z)));
   for (const Triangle& t : mesh.triangles) {
     om.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);  // invalid handle if non-manifold
   }
@@ -103,7 +105,8 @@ TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
   for (const auto f : om.faces()) {
     Triangle t{};
     int k = 0;
-    for (const auto v : om.fv_range(f)) t[static_cast<size_t>(k++)] = static_cast<uint32_t>(v.idx());
+    for (const auto v : om.fv_range(f))
+      t[static_cast<size_t>(k++)] = static_cast<uint32_t>(v.idx());
     triangles.push_back(t);
   }
   return compact(positions, triangles);
@@ -117,9 +120,9 @@ const char* simplifier_name(Simplifier s) {
 
 Result<TriMesh> simplify(const TriMesh& mesh, size_t target_vertices, Simplifier simplifier) {
   if (target_vertices < 4) {
-    return Status(StatusCode::kInvalidArgument,
-                  "simplify: target vertex count must be at least 4, got " +
-                      std::to_string(target_vertices));
+    return Status(
+        StatusCode::kInvalidArgument,
+        "simplify: target vertex count must be at least 4, got " + std::to_string(target_vertices));
   }
   if (mesh.triangles.empty() || mesh.positions.empty()) {
     return Status(StatusCode::kInvalidMesh, "simplify: empty mesh");

@@ -19,11 +19,11 @@ Result<BaseFaceMap> match_base_meshes(const TriMesh& domain_base, const TriMesh&
                                       double tolerance) {
   const size_t n = domain_base.positions.size();
   if (decoded.positions.size() != n || decoded.triangles.size() != domain_base.triangles.size()) {
-    return Status(StatusCode::kInternal, "decoded base mesh has " +
-                                             std::to_string(decoded.positions.size()) + " vertices and " +
-                                             std::to_string(decoded.triangles.size()) + " faces, expected " +
-                                             std::to_string(n) + " and " +
-                                             std::to_string(domain_base.triangles.size()));
+    return Status(StatusCode::kInternal,
+                  "decoded base mesh has " + std::to_string(decoded.positions.size()) +
+                      " vertices and " + std::to_string(decoded.triangles.size()) +
+                      " faces, expected " + std::to_string(n) + " and " +
+                      std::to_string(domain_base.triangles.size()));
   }
   // Nearest domain vertex for each decoded vertex, through a sort on x (base meshes are small;
   // this stays O(n log n + n k) for well-spread sites).
@@ -36,9 +36,9 @@ Result<BaseFaceMap> match_base_meshes(const TriMesh& domain_base, const TriMesh&
   std::vector<char> taken(n, 0);
   for (uint32_t i = 0; i < n; ++i) {
     const Vec3& p = decoded.positions[i];
-    auto lo = std::lower_bound(by_x.begin(), by_x.end(), p.x - tolerance, [&](uint32_t a, double x) {
-      return domain_base.positions[a].x < x;
-    });
+    auto lo =
+        std::lower_bound(by_x.begin(), by_x.end(), p.x - tolerance,
+                         [&](uint32_t a, double x) { return domain_base.positions[a].x < x; });
     uint32_t best = UINT32_MAX;
     double best_d = tolerance * tolerance;
     for (auto it = lo; it != by_x.end() && domain_base.positions[*it].x <= p.x + tolerance; ++it) {
@@ -73,8 +73,9 @@ Result<BaseFaceMap> match_base_meshes(const TriMesh& domain_base, const TriMesh&
     for (int k = 0; k < 3; ++k) t[k] = to_domain_vertex[decoded.triangles[f][k]];
     auto it = domain_faces.find(rotate_min_first(t));
     if (it == domain_faces.end() || used[it->second]) {
-      return Status(StatusCode::kInternal, "decoded base face " + std::to_string(f) +
-                                               " is not a base-domain face with the same orientation");
+      return Status(StatusCode::kInternal,
+                    "decoded base face " + std::to_string(f) +
+                        " is not a base-domain face with the same orientation");
     }
     used[it->second] = 1;
     map.domain_face[f] = it->second;

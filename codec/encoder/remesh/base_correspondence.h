@@ -15,7 +15,7 @@
 namespace semiwave {
 
 struct BaseFaceMap {
-  std::vector<uint32_t> domain_face;          // per face of the other mesh
+  std::vector<uint32_t> domain_face;           // per face of the other mesh
   std::vector<std::array<uint8_t, 3>> corner;  // corner[f][k]: the domain face's corner that
                                                // corner k of face f stands for
 };

@@ -25,15 +25,15 @@ struct Corner {
   Vec3 xyz;
   bool on_chart_edge;  // the outgoing edge lies on chart edge (edge_p, edge_q)
   uint32_t edge_p, edge_q;
-  int line;            // ... or on side `line` of the region
+  int line;  // ... or on side `line` of the region
 };
 
 class Clipper {
  public:
   Clipper(const ChartGrid& grid, const std::array<Vec2, 3>& region)
       : chart_(grid.chart()), region_(region) {
-    scale_ = std::max({norm(region[1] - region[0]), norm(region[2] - region[1]),
-                       norm(region[0] - region[2])});
+    scale_ = std::max(
+        {norm(region[1] - region[0]), norm(region[2] - region[1]), norm(region[0] - region[2])});
   }
 
   // Signed distance-like side of p against side k (>= 0 inside), snapped to 0 near the line.
@@ -163,11 +163,13 @@ class Clipper {
     }
     Vec2 centre{0, 0};
     for (const Corner& c : clean) centre = centre + (1.0 / static_cast<double>(n)) * c.uv;
-    const Corner mid{{Key::kCentre, centres_++, 0, 0}, centre, point_in(t, centre), false, 0, 0, -1};
+    const Corner mid{
+        {Key::kCentre, centres_++, 0, 0}, centre, point_in(t, centre), false, 0, 0, -1};
     const uint32_t m = vertex(mid);
     for (size_t i = 0; i < n; ++i) {
       const Vec2 a = clean[i].uv, b = clean[(i + 1) % n].uv;
-      if (cross(a - centre, b - centre) > 0) out_.triangles.push_back({m, ids[i], ids[(i + 1) % n]});
+      if (cross(a - centre, b - centre) > 0)
+        out_.triangles.push_back({m, ids[i], ids[(i + 1) % n]});
     }
   }
 

@@ -43,7 +43,8 @@ ChartGrid::ChartGrid(const Chart& chart) : chart_(&chart) {
   for (size_t c = 0; c < cells; ++c) counts[c + 1] += counts[c];
   cell_start_ = counts;
   cell_triangles_.resize(counts[cells]);
-  for (uint32_t t = 0; t < n; ++t) for_cells(t, [&](size_t c) { cell_triangles_[counts[c]++] = t; });
+  for (uint32_t t = 0; t < n; ++t)
+    for_cells(t, [&](size_t c) { cell_triangles_[counts[c]++] = t; });
 }
 
 int ChartGrid::cell(double x) const {

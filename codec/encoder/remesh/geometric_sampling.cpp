@@ -142,7 +142,8 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
   // level g's triangles come in blocks of 4^g per base face.
   auto key = [&](uint32_t face, Lattice p) {
     return (static_cast<uint64_t>(face) * static_cast<uint64_t>(resolution + 1) +
-            static_cast<uint64_t>(p[1])) * static_cast<uint64_t>(resolution + 1) +
+            static_cast<uint64_t>(p[1])) *
+               static_cast<uint64_t>(resolution + 1) +
            static_cast<uint64_t>(p[0]);
   };
   std::unordered_map<uint64_t, uint32_t> vertex_at;
@@ -211,17 +212,16 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
         std::array<Vec2, 3> region;
         std::array<Lattice, 3> lattice;
       };
-      const std::array<Child, 4> children{Child{{c0, m01, m20}, {L0, M01, M20}},
-                                          Child{{m01, c1, m12}, {M01, L1, M12}},
-                                          Child{{m20, m12, c2}, {M20, M12, L2}},
-                                          Child{{m01, m12, m20}, {M01, M12, M20}}};
+      const std::array<Child, 4> children{
+          Child{{c0, m01, m20}, {L0, M01, M20}}, Child{{m01, c1, m12}, {M01, L1, M12}},
+          Child{{m20, m12, c2}, {M20, M12, L2}}, Child{{m01, m12, m20}, {M01, M12, M20}}};
       const ChartGrid grid(cell.chart);
       for (const Child& child : children) {
         for (int c = 0; c < 3; ++c) {
           const uint32_t v = vertex_of(cell.face, child.lattice[c], level + 1);
           if (v == UINT32_MAX) {
-            return Status(StatusCode::kInternal,
-                          "geometric level " + std::to_string(level + 1) + ": lattice point missing");
+            return Status(StatusCode::kInternal, "geometric level " + std::to_string(level + 1) +
+                                                     ": lattice point missing");
           }
           if (!placed[v]) {
             (*positions)[v] = locate_in_chart(grid, child.region[c]);

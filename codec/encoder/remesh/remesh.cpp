@@ -19,10 +19,9 @@ Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
                       const SemiRegularHierarchy& hierarchy, const BaseFaceMap& face_map,
                       const RemeshOptions& options) {
   if (face_map.domain_face.size() != hierarchy.base_face_count()) {
-    return Status(StatusCode::kInvalidArgument, "face map covers " +
-                                                    std::to_string(face_map.domain_face.size()) +
-                                                    " faces, hierarchy has " +
-                                                    std::to_string(hierarchy.base_face_count()));
+    return Status(StatusCode::kInvalidArgument,
+                  "face map covers " + std::to_string(face_map.domain_face.size()) +
+                      " faces, hierarchy has " + std::to_string(hierarchy.base_face_count()));
   }
   if (options.geometric_levels < 0) {
     return Status(StatusCode::kInvalidArgument, "geometric_levels must be >= 0");
@@ -30,9 +29,8 @@ Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
   Remesh out;
   if (options.geometric_levels > 0) {
     GeometricSamplingStats stats;
-    SEMIWAVE_RETURN_IF_ERROR(sample_geometric(domain, hierarchy, face_map,
-                                              options.geometric_levels, &out.positions,
-                                              &out.level_seconds, &stats));
+    SEMIWAVE_RETURN_IF_ERROR(sample_geometric(domain, hierarchy, face_map, options.geometric_levels,
+                                              &out.positions, &out.level_seconds, &stats));
     out.subcharts = stats.subcharts;
     out.affine_fallbacks = stats.affine_fallbacks;
     return out;

@@ -1,14 +1,14 @@
 // build_base_domain on the real meshes: topology of the base mesh, bijective charts covering the
 // canonical triangle, every input vertex mapped back onto itself, continuity across base edges,
 // target face counts, and clear errors for inputs it cannot take.
-#include <catch2/catch.hpp>
+#include "codec/encoder/base_domain/base_domain.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <string>
 
 #include "codec/common/halfedge.h"
-#include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "tests/support/procedural_meshes.h"
@@ -32,7 +32,8 @@ Topology topology_of(const TriMesh& mesh) {
   t.boundary_loops = a.boundary_loops().size();
   long vertices = 0;
   for (uint32_t v = 0; v < a.vertex_count(); ++v) vertices += a.outgoing(v) != a.kInvalid;
-  const long euler = vertices - static_cast<long>(a.edge_count()) + static_cast<long>(a.face_count());
+  const long euler =
+      vertices - static_cast<long>(a.edge_count()) + static_cast<long>(a.face_count());
   // Sum over components of (2 - 2g - b) = euler.
   t.genus = (2 * static_cast<long>(t.components) - static_cast<long>(t.boundary_loops) - euler) / 2;
   return t;
@@ -75,7 +76,8 @@ void check_domain(const TriMesh& input, const BaseDomain& domain) {
     REQUIRE(chart.uv.size() == chart.xyz.size());
     double area = 0;
     for (const Triangle& t : chart.triangles) {
-      const double a = 0.5 * cross(chart.uv[t[1]] - chart.uv[t[0]], chart.uv[t[2]] - chart.uv[t[0]]);
+      const double a =
+          0.5 * cross(chart.uv[t[1]] - chart.uv[t[0]], chart.uv[t[2]] - chart.uv[t[0]]);
       bad += !(a > 0);
       area += a;
     }
@@ -116,9 +118,9 @@ void check_domain(const TriMesh& input, const BaseDomain& domain) {
 }
 
 TEST_CASE("base domains of the real meshes are valid", "[base_domain][real]") {
-  for (const char* name : {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
-                           "mushroom.off", "ChineseDragon-10kv.off", "bones.off", "camel.off",
-                           "cow.off"}) {
+  for (const char* name :
+       {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off", "mushroom.off",
+        "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off"}) {
     SECTION(name) {
       const Built& b = built(name);
       INFO(name << ": " << b.domain.base.face_count() << " base faces");
@@ -206,16 +208,17 @@ TEST_CASE("inputs the base domain cannot take give clear errors", "[base_domain]
   }
 }
 
-TEST_CASE("semiwave base writes the base mesh, the patches and a JSON report", "[base_domain][cli]") {
+TEST_CASE("semiwave base writes the base mesh, the patches and a JSON report",
+          "[base_domain][cli]") {
   const std::string dir = test::temp_dir();
   const test::CommandResult r =
       test::run_cli({"base", test::real_mesh("knot1.off"), dir + "/base.off", "--patches",
                      dir + "/patches.ply", "--json"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  for (const char* key : {"\"base_vertices\"", "\"base_faces\"", "\"genus\": 1",
-                          "\"boundary_loops\": 0", "\"components\": 1", "\"tiling\"",
-                          "\"straightening\"", "\"parameterization\""}) {
+  for (const char* key :
+       {"\"base_vertices\"", "\"base_faces\"", "\"genus\": 1", "\"boundary_loops\": 0",
+        "\"components\": 1", "\"tiling\"", "\"straightening\"", "\"parameterization\""}) {
     CHECK(r.out.find(key) != std::string::npos);
   }
   auto base = read_mesh(dir + "/base.off");
@@ -244,9 +247,9 @@ namespace {
 // Hidden (run with `test_base_domain "[.sweep]"`): too slow for every CI run.
 TEST_CASE("sweep: every mesh, target, seed and pass count builds a valid domain",
           "[.sweep][base_domain]") {
-  for (const char* name : {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
-                           "mushroom.off", "ChineseDragon-10kv.off", "bones.off", "camel.off",
-                           "cow.off"}) {
+  for (const char* name :
+       {"bunny00.off", "fandisk.off", "elephant.off", "knot1.off", "mushroom.off",
+        "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off"}) {
     const TriMesh& input = built(name).input;
     for (int target : {60, 150, 500}) {
       for (uint32_t seed : {2u, 3u}) {

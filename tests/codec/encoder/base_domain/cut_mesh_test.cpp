@@ -1,11 +1,11 @@
 // The overlay machinery on procedural meshes: edge splits keep a valid, consistently twinned
 // mesh on the same surface, and straight segments become chains of edges along the line.
-#include <catch2/catch.hpp>
+#include "codec/encoder/base_domain/cut_mesh.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "codec/common/halfedge.h"
-#include "codec/encoder/base_domain/cut_mesh.h"
 #include "codec/encoder/base_domain/segment_insertion.h"
 #include "tests/support/procedural_meshes.h"
 
@@ -85,8 +85,8 @@ TEST_CASE("segments become edge chains along the line, fanning out without cross
   const uint32_t centre = vertex_at(uv, 0.5, 0.5);
   FaceSet all{&CutMesh::tile, 0, kNone};
   std::vector<uint8_t> locked(mesh.vertex_count(), 0);
-  const std::vector<std::pair<double, double>> targets = {
-      {1, 0}, {1, 1}, {0, 1}, {0, 0}, {0.5, 1}, {1, 0.5}, {0, 0.25}, {0.25, 0}};
+  const std::vector<std::pair<double, double>> targets = {{1, 0},   {1, 1},   {0, 1},    {0, 0},
+                                                          {0.5, 1}, {1, 0.5}, {0, 0.25}, {0.25, 0}};
   for (size_t k = 0; k < targets.size(); ++k) {
     const uint32_t target = vertex_at(uv, targets[k].first, targets[k].second);
     std::vector<uint32_t> path;
@@ -128,7 +128,8 @@ TEST_CASE("a segment may not cross a curve it does not replace", "[base_domain][
   std::vector<uint32_t> path;
   SegmentOptions options;
   REQUIRE(insert_segment(mesh, uv, vertex_at(uv, 0, 0.5), vertex_at(uv, 1, 0.5), all, options,
-                         locked, &path).is_ok());
+                         locked, &path)
+              .is_ok());
   REQUIRE(mark_path(mesh, path, 1).is_ok());
   const uint32_t a = vertex_at(uv, 0.25, 0), b = vertex_at(uv, 0.75, 1);
   Status blocked = insert_segment(mesh, uv, a, b, all, options, locked, &path);

@@ -1,10 +1,9 @@
 // SurfaceLocator on a hand-made chart: a triangulated canonical triangle carrying a curved
 // surface, so that exact values are known at vertices and along edges.
-#include <catch2/catch.hpp>
-
-#include <random>
-
 #include "codec/encoder/base_domain/surface_locator.h"
+
+#include <catch2/catch.hpp>
+#include <random>
 
 namespace semiwave {
 namespace {
@@ -53,7 +52,8 @@ TEST_CASE("locator reproduces chart vertices, edges and clamps outside points",
     for (int k = 0; k < 3; ++k) {
       const Vec2 a = chart.uv[t[k]], b = chart.uv[t[(k + 1) % 3]];
       const Vec3 expect = 0.5 * (chart.xyz[t[k]] + chart.xyz[t[(k + 1) % 3]]);
-      REQUIRE(distance(locator.evaluate({0, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}), expect) < 1e-14);
+      REQUIRE(distance(locator.evaluate({0, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}), expect) <
+              1e-14);
     }
   }
   // Outside points clamp onto the triangle.

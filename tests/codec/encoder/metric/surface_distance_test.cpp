@@ -1,7 +1,6 @@
 #include "codec/encoder/metric/surface_distance.h"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 
@@ -50,7 +49,8 @@ TEST_CASE("a plane moved along its normal is at exactly the translation", "[metr
   const TriMesh plane = semiwave::test::planar_grid(8, 8, 0.2);
   const double diagonal = std::sqrt(2.0);  // of [0,1]^2
   const double shift = 0.01;
-  const SurfaceDistance d = surface_distance(plane, translated(plane, {0, 0, shift}), few_samples());
+  const SurfaceDistance d =
+      surface_distance(plane, translated(plane, {0, 0, shift}), few_samples());
   const double expected = shift / diagonal;
   CHECK(d.rms == Approx(expected).epsilon(1e-9));
   CHECK(d.hausdorff == Approx(expected).epsilon(1e-9));

@@ -1,8 +1,7 @@
 // The bench-param driver on small discs: every case runs, rows and CSV are complete.
+#include <catch2/catch.hpp>
 #include <sstream>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "codec/encoder/param/param_benchmark.h"
 #include "tests/codec/encoder/param/param_test_support.h"
@@ -17,8 +16,8 @@ TEST_CASE("the parameterization benchmark runs every case on every disc and writ
   REQUIRE(patches.is_ok());
   REQUIRE(patches.value().size() == 2);
   const std::vector<param::BenchCase> cases = param::default_bench_cases();
-  const auto rows = param::run_param_benchmark(patches.value(), cases, 2,
-                                               param::BoundaryShape::kTriangle);
+  const auto rows =
+      param::run_param_benchmark(patches.value(), cases, 2, param::BoundaryShape::kTriangle);
   REQUIRE(rows.size() == 2 * cases.size());
   for (const param::BenchRow& r : rows) {
     INFO(r.patch << " " << param::bench_case_label(r.bench_case) << ": " << r.error);
@@ -35,7 +34,8 @@ TEST_CASE("the parameterization benchmark runs every case on every disc and writ
   std::istringstream lines(csv);
   std::string header;
   std::getline(lines, header);
-  CHECK(header.rfind("patch,patch_vertices,method,solver,preconditioner,iterations,seconds,", 0) == 0);
+  CHECK(header.rfind("patch,patch_vertices,method,solver,preconditioner,iterations,seconds,", 0) ==
+        0);
   size_t count = 0;
   for (std::string line; std::getline(lines, line);) ++count;
   CHECK(count == rows.size());

@@ -1,7 +1,6 @@
 // `semiwave param` end to end on real meshes.
-#include <string>
-
 #include <catch2/catch.hpp>
+#include <string>
 
 #include "tests/codec/encoder/param/param_test_support.h"
 #include "tests/support/test_data.h"

@@ -2,11 +2,10 @@
 // I/O module's progress) and the fixed boundary of a mesh at its own positions.
 #pragma once
 
+#include <catch2/catch.hpp>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <catch2/catch.hpp>
 
 #include "codec/common/halfedge.h"
 #include "codec/common/tri_mesh.h"

@@ -1,12 +1,12 @@
+#include "codec/encoder/param/parameterize.h"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "codec/common/halfedge.h"
 #include "codec/encoder/param/boundary_map.h"
-#include "codec/encoder/param/parameterize.h"
 #include "tests/codec/encoder/param/param_test_support.h"
 #include "tests/support/procedural_meshes.h"
 
@@ -20,7 +20,8 @@ using param::Weights;
 double max_uv_error(const TriMesh& mesh, const std::vector<Vec2>& uv) {
   double worst = 0.0;
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    worst = std::max(worst, std::hypot(uv[v].x - mesh.positions[v].x, uv[v].y - mesh.positions[v].y));
+    worst =
+        std::max(worst, std::hypot(uv[v].x - mesh.positions[v].x, uv[v].y - mesh.positions[v].y));
   }
   return worst;
 }
@@ -120,7 +121,8 @@ TEST_CASE("boundary maps place the loop on a circle and on a polygon by chord le
   const std::vector<size_t> corners = param::corners_by_arclength(grid.positions, loop, 4);
   REQUIRE(corners == std::vector<size_t>{0, 8, 16, 24});
   const std::vector<Vec2> square = param::unit_square();
-  const FixedBoundary mapped = param::map_boundary_to_polygon(grid.positions, loop, corners, square);
+  const FixedBoundary mapped =
+      param::map_boundary_to_polygon(grid.positions, loop, corners, square);
   REQUIRE(mapped.vertices.size() == loop.size());
   for (size_t i = 0; i < 4; ++i) {
     CHECK(mapped.uv[corners[i]].x == square[i].x);
@@ -130,7 +132,8 @@ TEST_CASE("boundary maps place the loop on a circle and on a polygon by chord le
   CHECK(mapped.uv[4].x == Approx(0.5));
   CHECK(mapped.uv[4].y == Approx(0.0).margin(1e-15));
   // Corners out of cyclic order are rejected with an empty map (parameterize then refuses it).
-  CHECK(param::map_boundary_to_polygon(grid.positions, loop, {0, 16, 8, 24}, square).vertices.empty());
+  CHECK(param::map_boundary_to_polygon(grid.positions, loop, {0, 16, 8, 24}, square)
+            .vertices.empty());
 }
 
 TEST_CASE("parameterize names what a non-disc patch is instead") {
@@ -196,7 +199,8 @@ TEST_CASE("parameterize rejects an incomplete or malformed boundary") {
 
 TEST_CASE("an iterative solve that cannot converge is an error, not a result") {
   const TriMesh grid = test::planar_grid(40, 40, 0.3, 2);
-  const FixedBoundary fixed = param::map_boundary_to_circle(grid.positions, test::single_boundary_loop(grid));
+  const FixedBoundary fixed =
+      param::map_boundary_to_circle(grid.positions, test::single_boundary_loop(grid));
   ParamOptions options;
   options.preconditioner = param::Preconditioner::kDiagonal;
   options.max_iterations = 2;

@@ -1,11 +1,10 @@
 // Bijectivity, weight properties and solver agreement on real meshes and on geodesic discs cut
 // from them (about 100 to 20,000 vertices).
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "codec/common/halfedge.h"
 #include "codec/encoder/param/boundary_map.h"
@@ -49,9 +48,12 @@ const std::vector<NamedPatch>& patches() {
   static const std::vector<NamedPatch> all = [] {
     std::vector<NamedPatch> p;
     p.push_back({"mushroom", real("mushroom.off")});
-    for (size_t n : {100, 2000, 20000}) p.push_back({"bunny00/" + std::to_string(n), disc_from("bunny00.off", 1000, n)});
-    for (size_t n : {150, 4000}) p.push_back({"fandisk/" + std::to_string(n), disc_from("fandisk.off", 300, n)});
-    for (size_t n : {500, 8000}) p.push_back({"camel/" + std::to_string(n), disc_from("camel.off", 4000, n)});
+    for (size_t n : {100, 2000, 20000})
+      p.push_back({"bunny00/" + std::to_string(n), disc_from("bunny00.off", 1000, n)});
+    for (size_t n : {150, 4000})
+      p.push_back({"fandisk/" + std::to_string(n), disc_from("fandisk.off", 300, n)});
+    for (size_t n : {500, 8000})
+      p.push_back({"camel/" + std::to_string(n), disc_from("camel.off", 4000, n)});
     return p;
   }();
   return all;
@@ -61,9 +63,9 @@ param::FixedBoundary boundary(const TriMesh& mesh, const std::string& shape) {
   const std::vector<uint32_t> loop = test::single_boundary_loop(mesh);
   if (shape == "circle") return param::map_boundary_to_circle(mesh.positions, loop);
   const size_t corners = shape == "triangle" ? 3 : 4;
-  return param::map_boundary_to_polygon(mesh.positions, loop,
-                                        param::corners_by_arclength(mesh.positions, loop, corners),
-                                        corners == 3 ? param::regular_polygon(3) : param::unit_square());
+  return param::map_boundary_to_polygon(
+      mesh.positions, loop, param::corners_by_arclength(mesh.positions, loop, corners),
+      corners == 3 ? param::regular_polygon(3) : param::unit_square());
 }
 
 TEST_CASE("geodesic discs are discs of the requested size") {
@@ -172,8 +174,8 @@ TEST_CASE("Bi-CGSTAB, CG and the direct solvers give the same map") {
   for (const NamedPatch& p : patches()) {
     if (p.mesh.vertex_count() > 5000) continue;  // the direct reference is the slow part
     const param::FixedBoundary fixed = boundary(p.mesh, "circle");
-    for (Weights method : {Weights::kShapePreserving, Weights::kMeanValue, Weights::kUniform,
-                           Weights::kHarmonic}) {
+    for (Weights method :
+         {Weights::kShapePreserving, Weights::kMeanValue, Weights::kUniform, Weights::kHarmonic}) {
       param::ParamOptions options;
       options.weights = method;
       options.tolerance = 1e-12;
@@ -216,10 +218,12 @@ TEST_CASE("a warm start from the converged map needs (almost) no iterations") {
 TEST_CASE("the shape-preserving map of mushroom, as a planar mesh, is reproduced exactly") {
   // A real irregular planar triangulation: mushroom's own flip-free parameterization.
   const TriMesh& mushroom = real("mushroom.off");
-  auto map = param::parameterize(mushroom.positions, mushroom.triangles, boundary(mushroom, "circle"));
+  auto map =
+      param::parameterize(mushroom.positions, mushroom.triangles, boundary(mushroom, "circle"));
   REQUIRE(map.is_ok());
   TriMesh planar = mushroom;
-  for (size_t v = 0; v < planar.vertex_count(); ++v) planar.positions[v] = {map.value().uv[v].x, map.value().uv[v].y, 0.0};
+  for (size_t v = 0; v < planar.vertex_count(); ++v)
+    planar.positions[v] = {map.value().uv[v].x, map.value().uv[v].y, 0.0};
   const param::FixedBoundary own = test::boundary_at_own_positions(planar);
   for (Weights method : {Weights::kShapePreserving, Weights::kMeanValue}) {
     param::ParamOptions options;

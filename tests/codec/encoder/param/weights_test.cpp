@@ -1,12 +1,12 @@
 // The weight formulas on hand-made fans: exact cases, a centre on a segment, degenerate input.
+#include "codec/encoder/param/weights.h"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include "codec/encoder/param/distortion.h"
 #include "codec/encoder/param/parameterize.h"
-#include "codec/encoder/param/weights.h"
 #include "tests/codec/encoder/param/param_test_support.h"
 #include "tests/support/procedural_meshes.h"
 
@@ -49,8 +49,8 @@ TEST_CASE("regular fans get uniform weights; the centre on a segment (even valen
 }
 
 TEST_CASE("shape-preserving weights reproduce the centre of a planar fan (linear precision)") {
-  const std::vector<Vec3> ring = {{1.0, 0.1, 0}, {0.7, 0.9, 0}, {-0.2, 1.3, 0},
-                                  {-1.1, 0.2, 0}, {-0.4, -0.8, 0}, {0.6, -1.2, 0}, {1.5, -0.5, 0}};
+  const std::vector<Vec3> ring = {{1.0, 0.1, 0},   {0.7, 0.9, 0},  {-0.2, 1.3, 0}, {-1.1, 0.2, 0},
+                                  {-0.4, -0.8, 0}, {0.6, -1.2, 0}, {1.5, -0.5, 0}};
   const Vec3 center{0.05, -0.02, 0.0};
   for (Weights method : {Weights::kShapePreserving, Weights::kMeanValue}) {
     std::vector<double> w;
@@ -94,8 +94,8 @@ TEST_CASE("a patch with a collapsed edge still parameterizes without NaN or flip
   TriMesh grid = test::planar_grid(10, 10, 0.2, 5);
   grid.positions[45] = grid.positions[46];  // two interior vertices at one point
   const param::FixedBoundary fixed = test::boundary_at_own_positions(grid);
-  for (Weights method : {Weights::kShapePreserving, Weights::kMeanValue, Weights::kHarmonic,
-                         Weights::kUniform}) {
+  for (Weights method :
+       {Weights::kShapePreserving, Weights::kMeanValue, Weights::kHarmonic, Weights::kUniform}) {
     param::ParamOptions options;
     options.weights = method;
     auto result = param::parameterize(grid.positions, grid.triangles, fixed, options);
@@ -104,7 +104,8 @@ TEST_CASE("a patch with a collapsed edge still parameterizes without NaN or flip
     for (const Vec2& p : result.value().uv) CHECK((std::isfinite(p.x) && std::isfinite(p.y)));
     if (method == Weights::kShapePreserving || method == Weights::kMeanValue) {
       CHECK(result.value().fallback_vertices == 2);
-      CHECK(param::measure_distortion(grid.positions, grid.triangles, result.value().uv).flipped == 0);
+      CHECK(param::measure_distortion(grid.positions, grid.triangles, result.value().uv).flipped ==
+            0);
     }
   }
 }

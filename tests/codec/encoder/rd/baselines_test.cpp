@@ -1,7 +1,6 @@
 // The rate-distortion baselines on small real meshes: properties any sane codec sweep has.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <string>
@@ -60,8 +59,7 @@ TEST_CASE("Draco round trip keeps the mesh within half a quantization cell", "[r
 TEST_CASE("Draco coder errors are named", "[rd][draco]") {
   rd::DracoSettings bad;
   bad.quantization_bits = 0;
-  CHECK(rd::draco_encode(test::icosphere(1), bad).status().code() ==
-        StatusCode::kInvalidArgument);
+  CHECK(rd::draco_encode(test::icosphere(1), bad).status().code() == StatusCode::kInvalidArgument);
   CHECK(rd::draco_encode(TriMesh{}, {}).status().code() == StatusCode::kInvalidMesh);
   CHECK(rd::draco_decode({1, 2, 3, 4, 5}).status().code() == StatusCode::kMalformedInput);
   CHECK(rd::draco_decode({}).status().code() == StatusCode::kMalformedInput);
@@ -113,8 +111,7 @@ TEST_CASE("simplifiers reach the target and keep input positions", "[rd][simplif
         StatusCode::kInvalidMesh);
 }
 
-TEST_CASE("simplify + Draco: more vertices cost more bytes and lower the error",
-          "[rd][simplify]") {
+TEST_CASE("simplify + Draco: more vertices cost more bytes and lower the error", "[rd][simplify]") {
   for (const std::string name : {"cow.off", "fandisk.off"}) {
     const TriMesh mesh = load(name);
     for (rd::Simplifier s : {rd::Simplifier::kMeshoptimizer, rd::Simplifier::kOpenMeshQuadric}) {
@@ -139,7 +136,7 @@ TEST_CASE("Draco LOD chain counts cumulative bytes and ends at the full mesh", "
   const auto single = rd::make_draco_codec({11});
   const std::vector<rd::RdPoint> full = run("cow", cow, *single);
   CHECK(points.back().decoded_vertices == cow.positions.size());
-  CHECK(points.back().psnr == full.front().psnr);  // the same file decodes the same way
+  CHECK(points.back().psnr == full.front().psnr);   // the same file decodes the same way
   CHECK(points.back().bytes > full.front().bytes);  // plus every coarser file before it
   for (size_t i = 1; i < points.size(); ++i) {
     CHECK(points[i].level == points[i - 1].level + 1);
@@ -156,10 +153,13 @@ TEST_CASE("upper envelope, best rate lookup and family selection", "[rd][suite]"
     p.psnr = psnr;
     return p;
   };
-  const std::vector<rd::RdPoint> points = {
-      point("draco", 4, 60),     point("draco", 1, 50), point("draco", 2, 45),
-      point("draco", 3, 70),     point("draco-lod[openmesh]", 0.5, 40),
-      point("simplify+draco[meshopt]", 1, 55), point("simplify+draco[openmesh]", 1, 56)};
+  const std::vector<rd::RdPoint> points = {point("draco", 4, 60),
+                                           point("draco", 1, 50),
+                                           point("draco", 2, 45),
+                                           point("draco", 3, 70),
+                                           point("draco-lod[openmesh]", 0.5, 40),
+                                           point("simplify+draco[meshopt]", 1, 55),
+                                           point("simplify+draco[openmesh]", 1, 56)};
   const auto envelope = rd::upper_envelope(rd::select_codec(points, "draco"));
   REQUIRE(envelope.size() == 2);  // (1, 50), (3, 70); (2, 45) and (4, 60) are beaten
   CHECK(envelope[0].bpv == 1);

@@ -2,9 +2,8 @@
 // with the CLI, next to the encoder pipeline). Thresholds come from the measurements noted at
 // each check (tools/rd.sh, 22:50 UTC tree), minus a margin for metric noise (+-0.05 dB at 20k
 // samples, semiwave bench --metric) and encoder changes.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -22,8 +21,8 @@ struct Point {
 };
 
 std::vector<Point> run_rd(const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {"rd", "--json", "--no-plot", "--samples", "20000",
-                                   "--out", semiwave::test::temp_dir()};
+  std::vector<std::string> args = {
+      "rd", "--json", "--no-plot", "--samples", "20000", "--out", semiwave::test::temp_dir()};
   args.insert(args.end(), extra.begin(), extra.end());
   const semiwave::test::CommandResult r = semiwave::test::run_cli(args);
   INFO(r.err);
@@ -33,8 +32,8 @@ std::vector<Point> run_rd(const std::vector<std::string>& extra) {
   std::vector<Point> points;
   for (const auto& p : j[0]["points"]) {
     REQUIRE(p["psnr"].is_number());
-    points.push_back({p["codec"], p["setting"], p["level"], p["bytes"], p["bpv"], p["rms"],
-                      p["psnr"]});
+    points.push_back(
+        {p["codec"], p["setting"], p["level"], p["bytes"], p["bpv"], p["rms"], p["psnr"]});
   }
   return points;
 }
@@ -67,12 +66,12 @@ TEST_CASE("every Semiwave layer lowers the error and costs bytes", "[rd][semiwav
 
 TEST_CASE("bunny00: Semiwave beats Draco 8-bit and holds the simplify+Draco frontier at 2 bpv",
           "[rd][semiwave]") {
-  const std::vector<Point> points = run_rd(
-      {semiwave::test::real_mesh("bunny00.off"), "--codecs", "draco,simplify,semiwave",
-       "--draco-bits", "8", "--fractions", "64,32,16,8", "--simplify-bits", "8,9,10,11,12",
-       "--levels", "4", "--steps", "0.0009765625,0.00048828125"});
-  const auto draco8 = std::find_if(points.begin(), points.end(),
-                                   [](const Point& p) { return p.codec == "draco"; });
+  const std::vector<Point> points =
+      run_rd({semiwave::test::real_mesh("bunny00.off"), "--codecs", "draco,simplify,semiwave",
+              "--draco-bits", "8", "--fractions", "64,32,16,8", "--simplify-bits", "8,9,10,11,12",
+              "--levels", "4", "--steps", "0.0009765625,0.00048828125"});
+  const auto draco8 =
+      std::find_if(points.begin(), points.end(), [](const Point& p) { return p.codec == "draco"; });
   REQUIRE(draco8 != points.end());
   // The smallest complete Semiwave stream (level J) under Draco's 8-bit size.
   const Point* smallest = nullptr;

@@ -18,7 +18,8 @@ const DomainFixture& domain_fixture(const std::string& name) {
   auto domain = build_base_domain(input.value());
   INFO(name << ": " << domain.status().to_string());
   REQUIRE(domain.is_ok());
-  auto fixture = std::make_unique<DomainFixture>(std::move(input).value(), std::move(domain).value());
+  auto fixture =
+      std::make_unique<DomainFixture>(std::move(input).value(), std::move(domain).value());
   return *cache.emplace(name, std::move(fixture)).first->second;
 }
 

@@ -26,8 +26,8 @@ SemiRegularHierarchy hierarchy_of(const BaseDomain& d, int levels) {
 Remesh remesh_of(const test::DomainFixture& f, const SemiRegularHierarchy& h, int geometric) {
   RemeshOptions options;
   options.geometric_levels = geometric;
-  auto r = remesh(f.domain, f.locator, h, identity_face_map(f.domain.base.triangles.size()),
-                  options);
+  auto r =
+      remesh(f.domain, f.locator, h, identity_face_map(f.domain.base.triangles.size()), options);
   INFO(r.status().to_string());
   REQUIRE(r.is_ok());
   return std::move(r).value();
@@ -42,9 +42,9 @@ uint64_t expected_vertices(uint64_t v0, uint64_t e0, uint64_t f0, int j) {
 
 TEST_CASE("remesh of every dev mesh: exact counts, the input's topology, distance falls with j",
           "[remesh][real]") {
-  const std::string name = GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off",
-                                    "elephant.off", "knot1.off", "mushroom.off",
-                                    "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off");
+  const std::string name =
+      GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
+               "mushroom.off", "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off");
   INFO(name);
   const test::DomainFixture& f = test::domain_fixture(name);
   const int levels = 3;
@@ -58,8 +58,8 @@ TEST_CASE("remesh of every dev mesh: exact counts, the input's topology, distanc
   REQUIRE(base_topology.is_ok());
   const uint64_t v0 = f.domain.base.positions.size();
   const uint64_t f0 = f.domain.base.triangles.size();
-  const auto e0 = static_cast<uint64_t>(
-      static_cast<int64_t>(v0) + static_cast<int64_t>(f0) - base_topology.value().euler);
+  const auto e0 = static_cast<uint64_t>(static_cast<int64_t>(v0) + static_cast<int64_t>(f0) -
+                                        base_topology.value().euler);
 
   DistanceOptions distance_options;
   distance_options.samples = 20000;
@@ -105,8 +105,8 @@ TEST_CASE("the connectivity the decoder builds from the base mesh alone equals t
   auto reread = read_mesh(path);
   REQUIRE(reread.is_ok());
   const SemiRegularHierarchy encoder = hierarchy_of(f.domain, 4);
-  auto decoder = SemiRegularHierarchy::build(
-      static_cast<uint32_t>(reread.value().positions.size()), reread.value().triangles, 4);
+  auto decoder = SemiRegularHierarchy::build(static_cast<uint32_t>(reread.value().positions.size()),
+                                             reread.value().triangles, 4);
   REQUIRE(decoder.is_ok());
   for (int j = 0; j <= 4; ++j) {
     CHECK(decoder.value().triangles(j) == encoder.triangles(j));
@@ -164,7 +164,7 @@ TEST_CASE("bunny00 at J = 5: within 0.01% of the diagonal in RMS (PSNR >= 80 dB)
   options.samples = 100000;
   const SurfaceDistance d = surface_distance(f.input, remesh_level(r, h, 5), options);
   WARN("bunny00 J=5 (3 geometric + 2 parametric): PSNR " << d.psnr << " dB, RMS " << d.rms
-                                                          << ", Hausdorff " << d.hausdorff);
+                                                         << ", Hausdorff " << d.hausdorff);
   CHECK(d.psnr >= 80.0);
 }
 
@@ -173,8 +173,10 @@ TEST_CASE("geometric sampling spreads samples more evenly than parametric", "[re
     INFO(name);
     const test::DomainFixture& f = test::domain_fixture(name);
     const SemiRegularHierarchy h = hierarchy_of(f.domain, 4);
-    const double parametric = triangle_quality(remesh_level(remesh_of(f, h, 0), h, 4)).edge_length_cv;
-    const double geometric = triangle_quality(remesh_level(remesh_of(f, h, 3), h, 4)).edge_length_cv;
+    const double parametric =
+        triangle_quality(remesh_level(remesh_of(f, h, 0), h, 4)).edge_length_cv;
+    const double geometric =
+        triangle_quality(remesh_level(remesh_of(f, h, 3), h, 4)).edge_length_cv;
     WARN(name << ": edge-length CV parametric " << parametric << ", geometric " << geometric);
     CHECK(geometric < parametric);
   }

@@ -82,9 +82,9 @@ TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal ene
 
 TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and without the update",
           "[wavelet][real]") {
-  const std::string name = GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off",
-                                    "elephant.off", "knot1.off", "mushroom.off",
-                                    "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off");
+  const std::string name =
+      GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
+               "mushroom.off", "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off");
   INFO(name);
   auto input = read_mesh(test::real_mesh(name));
   REQUIRE(input.is_ok());
