@@ -1,7 +1,8 @@
 # Helpers shared by every target of the project.
 #
 # semiwave_warnings(target): the project's warning set, errors under SEMIWAVE_WERROR.
-# semiwave_module(NAME dir DEPS ...): a static library from every .cpp directly in `dir`.
+# semiwave_module(NAME dir DEPS ...): a static library from every .cpp directly in `dir`;
+#   every dependency must already be a target.
 #   Each module is its own library so that one module's work in progress cannot break
 #   another's build, and so that the decoder side never links encoder-only dependencies.
 # semiwave_test(NAME dir DEPS ...): a Catch2 executable from every .cpp in `dir`, one ctest.
@@ -21,17 +22,18 @@ function(semiwave_module name dir)
   cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${dir}/*.cpp" "${dir}/*.c")
   if(NOT sources)
-    return()  # a stage not written yet; dependents check with if(TARGET ...)
+    message(FATAL_ERROR "module ${name}: no sources in ${dir}")
   endif()
-  set(deps)
+  # Modules are defined in dependency order: a dependency that is not a target yet would
+  # otherwise be taken for a plain library name and fail only at link time.
   foreach(dep ${ARG_DEPS})
-    if(TARGET ${dep} OR dep MATCHES "::")
-      list(APPEND deps ${dep})
+    if(NOT TARGET ${dep})
+      message(FATAL_ERROR "module ${name}: dependency ${dep} is not defined (yet)")
     endif()
   endforeach()
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${deps} PRIVATE ${ARG_PRIVATE_DEPS})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   semiwave_warnings(${name})
 endfunction()

@@ -20,14 +20,16 @@ semiwave_module(semiwave_base_domain encoder/base_domain
 semiwave_module(semiwave_remesh encoder/remesh
   DEPS semiwave_common semiwave_mesh semiwave_param semiwave_base_domain Eigen3::Eigen)
 semiwave_module(semiwave_metric encoder/metric DEPS semiwave_common PRIVATE_DEPS CGAL::CGAL)
-# Rate-distortion suite and its baselines (Draco, simplify + Draco, Draco LOD chain).
-find_package(meshoptimizer CONFIG REQUIRED)
-semiwave_module(semiwave_rd encoder/rd DEPS semiwave_common semiwave_metric draco::draco
-  PRIVATE_DEPS meshoptimizer::meshoptimizer OpenMeshCore OpenMeshTools)
 semiwave_module(semiwave_wavelet encoder/wavelet DEPS semiwave_common semiwave_decoder)
 semiwave_module(semiwave_stream encoder/stream
   DEPS semiwave_common semiwave_format semiwave_decoder semiwave_wavelet semiwave_mesh
        semiwave_base_domain semiwave_remesh draco::draco zstd::libzstd_shared)
+
+# Rate-distortion suite and its baselines (Draco, simplify + Draco, Draco LOD chain).
+find_package(meshoptimizer CONFIG REQUIRED)
+semiwave_module(semiwave_rd encoder/rd DEPS semiwave_common semiwave_metric semiwave_stream
+  semiwave_decoder draco::draco
+  PRIVATE_DEPS meshoptimizer::meshoptimizer OpenMeshCore OpenMeshTools)
 
 # Everything the encoder has, for the CLI and the tests.
 add_library(semiwave_encoder INTERFACE)

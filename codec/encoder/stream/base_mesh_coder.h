@@ -9,10 +9,9 @@
 
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
+#include "codec/encoder/stream/draco_encode.h"
 
 namespace semiwave::stream {
-
-enum class DracoMethod { kEdgebreaker, kSequential };
 
 // Defaults chosen by measurement on base meshes of a few hundred faces (spec/FORMAT.md,
 // section 9.2): edgebreaker, 14-bit positions, Draco speed 0 (best compression).
