@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "codec/common/semi_regular.h"
 #include "codec/common/wavelet.h"
@@ -17,30 +19,47 @@
 
 using namespace semiwave;
 
-TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal energy",
-          "[wavelet][real]") {
-  auto input = read_mesh(test::real_mesh("fandisk.off"));
+namespace {
+
+// A real mesh through the base domain and the parametric remesher: the hierarchy and the
+// finest level's positions.
+struct RealRemesh {
+  SemiRegularHierarchy hierarchy;
+  std::vector<Vec3> finest;
+};
+
+RealRemesh real_remesh(const std::string& name, int levels) {
+  auto input = read_mesh(test::real_mesh(name));
   REQUIRE(input.is_ok());
   auto domain = build_base_domain(input.value());
   REQUIRE(domain.is_ok());
   const BaseDomain& d = domain.value();
   const SurfaceLocator locator(d);
-  const int levels = 3;
   auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
                                        d.base.triangles, levels);
   REQUIRE(h.is_ok());
   auto r = remesh(d, locator, h.value(), identity_face_map(d.base.triangles.size()), {});
   REQUIRE(r.is_ok());
-  const std::vector<Vec3>& finest = r.value().positions;
+  return {std::move(h).value(), std::move(r).value().positions};
+}
+
+}  // namespace
+
+TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal energy",
+          "[wavelet][real]") {
+  const int levels = 3;
+  const RealRemesh real = real_remesh("fandisk.off", levels);
+  const SemiRegularHierarchy& hierarchy = real.hierarchy;
+  const std::vector<Vec3>& finest = real.finest;
   const double diag = bounding_box(finest).diagonal();
-  const std::vector<Vec3> base(finest.begin(), finest.begin() + h.value().vertex_count(0));
+  const std::vector<Vec3> base(finest.begin(), finest.begin() + hierarchy.vertex_count(0));
 
   for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
                              WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
     INFO(wavelet_transform_name(t));
-    auto dec = wavelet::analyze(t, WaveletUpdate::kNone, h.value(), finest);
+    auto dec = wavelet::analyze(t, WaveletUpdate::kNone, hierarchy, finest);
     REQUIRE(dec.is_ok());
-    auto back = wavelet::synthesize(t, WaveletUpdate::kNone, h.value(), dec.value().coarse[0],
+    auto back = wavelet::synthesize(t, WaveletUpdate::kNone, hierarchy, dec.value().coarse[0],
                                     dec.value().details);
     REQUIRE(back.is_ok());
     double worst = 0;
@@ -67,14 +86,14 @@ TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal ene
     q.tangent_ratio = 2;
     q.deadzone = 0.2;
     const auto steps = wavelet::derive_steps(q, diag, levels);
-    auto coded = wavelet::encode_closed_loop(h.value(), base, finest, t, WaveletUpdate::kNone,
+    auto coded = wavelet::encode_closed_loop(hierarchy, base, finest, t, WaveletUpdate::kNone,
                                              steps, q.deadzone);
     REQUIRE(coded.is_ok());
     const auto& rec = coded.value().reconstruction[levels];
     for (int j = 1; j <= levels; ++j) {
       const double bound = (0.5 + q.deadzone) * std::sqrt(steps[j].normal * steps[j].normal +
                                                           2 * steps[j].tangent * steps[j].tangent);
-      for (uint32_t v = h.value().vertex_count(j - 1); v < h.value().vertex_count(j); ++v)
+      for (uint32_t v = hierarchy.vertex_count(j - 1); v < hierarchy.vertex_count(j); ++v)
         REQUIRE(distance(rec[v], finest[v]) <= bound * (1 + 1e-9));
     }
   }
@@ -86,28 +105,18 @@ TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and withou
       GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
                "mushroom.off", "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off");
   INFO(name);
-  auto input = read_mesh(test::real_mesh(name));
-  REQUIRE(input.is_ok());
-  auto domain = build_base_domain(input.value());
-  REQUIRE(domain.is_ok());
-  const BaseDomain& d = domain.value();
-  const SurfaceLocator locator(d);
-  const int levels = 3;
-  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
-                                       d.base.triangles, levels);
-  REQUIRE(h.is_ok());
-  auto r = remesh(d, locator, h.value(), identity_face_map(d.base.triangles.size()), {});
-  REQUIRE(r.is_ok());
-  const std::vector<Vec3>& finest = r.value().positions;
+  const RealRemesh real = real_remesh(name, 3);
+  const SemiRegularHierarchy& hierarchy = real.hierarchy;
+  const std::vector<Vec3>& finest = real.finest;
   const double diag = bounding_box(finest).diagonal();
   for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
                              WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
     for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
       if (t == WaveletTransform::kButterflyNormal && u != WaveletUpdate::kNone) continue;
       INFO(wavelet_transform_name(t) << (u == WaveletUpdate::kNone ? "" : " + update"));
-      auto dec = wavelet::analyze(t, u, h.value(), finest);
+      auto dec = wavelet::analyze(t, u, hierarchy, finest);
       REQUIRE(dec.is_ok());
-      auto back = wavelet::synthesize(t, u, h.value(), dec.value().coarse[0], dec.value().details);
+      auto back = wavelet::synthesize(t, u, hierarchy, dec.value().coarse[0], dec.value().details);
       REQUIRE(back.is_ok());
       double worst = 0;
       for (size_t i = 0; i < finest.size(); ++i) {
