@@ -22,11 +22,13 @@ echo
 echo "== 3. the stream, chunk by chunk"
 "$sw" info "$out/$name.swv"
 echo
-echo "== 4. progressive decode: what a viewer has after each part of the stream"
+echo "== 4. progressive decode: every level, then what a viewer has mid-download"
+for level in 0 1 2 3 4; do
+  "$sw" decode "$out/$name.swv" "$out/${name}_level$level.ply" --level "$level"
+done
 size=$(stat -c %s "$out/$name.swv")
-for fraction in 10 25 50 100; do
-  bytes=$((size * fraction / 100))
-  "$sw" decode "$out/$name.swv" "$out/${name}_${fraction}pct.ply" --bytes "$bytes"
+for fraction in 40 70; do
+  "$sw" decode "$out/$name.swv" "$out/${name}_${fraction}pct.ply" --bytes $((size * fraction / 100))
 done
 echo
 echo "outputs in $out"
