@@ -161,7 +161,12 @@ int mesh_info(const InfoOptions& options) {
 }
 
 int run_info(const InfoOptions& options) {
-  return starts_with_stream_magic(options.path) ? stream_info(options) : mesh_info(options);
+  // A .swv file without the magic is a broken stream, not an unknown mesh format: the stream
+  // reader says so precisely.
+  const bool swv_name =
+      options.path.size() >= 4 && options.path.compare(options.path.size() - 4, 4, ".swv") == 0;
+  return starts_with_stream_magic(options.path) || swv_name ? stream_info(options)
+                                                            : mesh_info(options);
 }
 
 }  // namespace

@@ -129,9 +129,12 @@ int print_stream_info(const std::string& path, bool json) {
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << path << ": Semiwave stream";
-    if (j.contains("format_version")) std::cout << " " << j["format_version"].get<std::string>();
-    std::cout << ", " << bytes.size() << " bytes\n";
+    if (j.contains("format_version")) {
+      std::cout << path << ": Semiwave stream " << j["format_version"].get<std::string>() << ", "
+                << bytes.size() << " bytes\n";
+    } else {
+      std::cout << path << ": " << bytes.size() << " bytes, no readable stream header\n";
+    }
     if (j.contains("header")) {
       const auto& h = j["header"];
       std::cout << "  transform " << h["transform"].get<std::string>() << ", update "
