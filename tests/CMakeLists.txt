@@ -3,7 +3,7 @@ find_package(Catch2 2 CONFIG REQUIRED)
 # Shared by every test executable: Catch2's main, procedural meshes, real-mesh paths.
 file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
 add_library(semiwave_test_support STATIC ${support_sources})
-target_link_libraries(semiwave_test_support PUBLIC Catch2::Catch2 semiwave_common)
+target_link_libraries(semiwave_test_support PUBLIC Catch2::Catch2 semiwave_common semiwave_mesh)
 target_include_directories(semiwave_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 semiwave_warnings(semiwave_test_support)
 

@@ -1,19 +1,12 @@
-// Small procedural meshes for unit tests: exact, tiny, no files needed.
+// The procedural meshes of codec/encoder/mesh/procedural_meshes.h under the tests' namespace.
 #pragma once
 
-#include "codec/common/tri_mesh.h"
+#include "codec/encoder/mesh/procedural_meshes.h"
 
 namespace semiwave::test {
 
-// Icosahedron split 1-to-4 `subdivisions` times, vertices projected on the unit sphere.
-// Closed, genus 0, consistently oriented outward.
-TriMesh icosphere(int subdivisions);
-
-// Torus with `major` x `minor` quads split into triangles (radii 1 and 0.35). Genus 1.
-TriMesh torus(int major, int minor);
-
-// Planar (z = 0) grid of nx x ny squares on [0,1]^2, each split into two triangles,
-// with interior vertices optionally jittered by up to `jitter` of a cell. One boundary.
-TriMesh planar_grid(int nx, int ny, double jitter = 0.0, unsigned seed = 1);
+using semiwave::icosphere;
+using semiwave::planar_grid;
+using semiwave::torus;
 
 }  // namespace semiwave::test

@@ -24,6 +24,7 @@
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/procedural_meshes.h"
 #include "codec/encoder/metric/surface_distance.h"
 #include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/wavelet/analysis.h"
@@ -58,52 +59,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // --- procedural subjects -------------------------------------------------------------------
-
-TriMesh icosahedron() {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  TriMesh m;
-  m.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
-                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
-  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  return m;
-}
-
-TriMesh torus_base(int major, int minor) {
-  TriMesh m;
-  const double kPi = 3.14159265358979323846;
-  for (int i = 0; i < major; ++i) {
-    for (int j = 0; j < minor; ++j) {
-      const double u = 2 * kPi * i / major, v = 2 * kPi * j / minor;
-      m.positions.push_back({(1 + 0.35 * std::cos(v)) * std::cos(u),
-                             (1 + 0.35 * std::cos(v)) * std::sin(u), 0.35 * std::sin(v)});
-    }
-  }
-  auto id = [&](int i, int j) { return static_cast<uint32_t>((i % major) * minor + j % minor); };
-  for (int i = 0; i < major; ++i) {
-    for (int j = 0; j < minor; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  }
-  return m;
-}
-
-TriMesh grid_base(int n) {
-  TriMesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.positions.push_back({double(i) / n, double(j) / n, 0.0});
-  auto id = [&](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  }
-  return m;
-}
 
 Vec3 flat_point(const TriMesh& base, const DomainPoint& p) {
   const Triangle& t = base.triangles[p.face];
@@ -322,7 +277,7 @@ int run_bench(const BenchArgs& args) {
   };
 
   if (args.meshes.empty()) {
-    const TriMesh bases[3] = {icosahedron(), torus_base(8, 5), grid_base(4)};
+    const TriMesh bases[3] = {icosphere(0), torus(8, 5), planar_grid(4, 4)};
     const char* names[3] = {"sphere (icosahedron base)", "torus", "height field (boundary)"};
     for (int kind = 0; kind < 3; ++kind) {
       auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(bases[kind].positions.size()),

@@ -1,4 +1,4 @@
-#include "tests/support/procedural_meshes.h"
+#include "codec/encoder/mesh/procedural_meshes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <random>
 #include <utility>
 
-namespace semiwave::test {
+namespace semiwave {
 
 TriMesh icosphere(int subdivisions) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
@@ -90,4 +90,4 @@ TriMesh planar_grid(int nx, int ny, double jitter, unsigned seed) {
   return m;
 }
 
-}  // namespace semiwave::test
+}  // namespace semiwave
