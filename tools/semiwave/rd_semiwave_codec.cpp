@@ -6,12 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "codec/common/semi_regular.h"
 #include "codec/decoder/semiwave_decoder.hpp"
-#include "codec/encoder/base_domain/base_domain.h"
-#include "codec/encoder/base_domain/surface_locator.h"
-#include "codec/encoder/remesh/base_correspondence.h"
-#include "codec/encoder/remesh/remesh.h"
+#include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/stream/stream_writer.h"
 #include "codec/encoder/wavelet/quantize.h"
 
@@ -96,54 +92,31 @@ class SemiwaveCodec : public rd::RdCodec {
   SemiwaveRdOptions options_;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& o) {
-  // The same stages, in the same order, as stream::encode_mesh (`semiwave encode`).
+  // Exactly the stages of `semiwave encode` (stream::prepare_mesh).
+  stream::EncodeMeshOptions encode;
+  encode.base_faces = o.base_faces;
+  encode.weights = o.weights;
+  encode.geometric_levels = o.geometric_levels;
+  encode.stream = o.stream;
+  encode.base_coder = o.base_coder;
+  Result<stream::PreparedMesh> prepared = stream::prepare_mesh(input, encode);
+  if (!prepared.is_ok()) return prepared.status();
+  stream::PreparedMesh& p = prepared.value();
   PreparedSemiwave out;
-  auto t0 = std::chrono::steady_clock::now();
-  BaseDomainOptions domain_options;
-  domain_options.target_base_faces = o.base_faces;
-  domain_options.weights = o.weights;
-  Result<BaseDomain> domain = build_base_domain(input, domain_options);
-  if (!domain.is_ok()) return domain.status();
-  const BaseDomain& d = domain.value();
-  out.seconds.base_domain = seconds_since(t0);
-  out.seconds.tiling = d.seconds.tiling;
-  out.seconds.straightening = d.seconds.straightening;
-  out.seconds.parameterization = d.seconds.parameterization;
-
-  t0 = std::chrono::steady_clock::now();
-  Result<stream::CodedBaseMesh> coded = stream::encode_base_mesh(d.base, o.base_coder);
-  if (!coded.is_ok()) return coded.status();
-  // Draco moved each vertex by at most half a quantization cell per axis.
-  const double tolerance = 4.0 * bounding_box(d.base.positions).diagonal() /
-                           std::ldexp(1.0, o.base_coder.quantization_bits);
-  Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
-  if (!face_map.is_ok()) return face_map.status();
-  out.seconds.base_coding = seconds_since(t0);
-
-  t0 = std::chrono::steady_clock::now();
-  const TriMesh& base = coded.value().decoded;
-  auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
-                                               base.triangles, o.stream.levels);
-  if (!hierarchy.is_ok()) return hierarchy.status();
-  const SurfaceLocator locator(d);
-  RemeshOptions remesh_options;
-  remesh_options.geometric_levels = o.geometric_levels;
-  Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
-  if (!remeshed.is_ok()) return remeshed.status();
-  out.seconds.resampling = seconds_since(t0);
-
-  out.base_vertices = base.positions.size();
-  out.base_faces = base.triangles.size();
-  out.base = std::move(coded).value();
-  out.target = std::move(remeshed.value().positions);
-  out.bbox = bounding_box(input.positions);
+  out.seconds.base_domain = p.seconds.base_domain;
+  out.seconds.tiling = p.base_domain_stages.tiling;
+  out.seconds.straightening = p.base_domain_stages.straightening;
+  out.seconds.parameterization = p.base_domain_stages.parameterization;
+  out.seconds.base_coding = p.seconds.base_coding;
+  out.seconds.resampling = p.seconds.remesh;
+  out.base_vertices = p.stream_input.base.decoded.positions.size();
+  out.base_faces = p.stream_input.base.decoded.triangles.size();
+  out.base = std::move(p.stream_input.base);
+  out.target = std::move(p.stream_input.target);
+  out.bbox = p.stream_input.bbox;
   return out;
 }
 

@@ -23,14 +23,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& options,
-                                 const ProgressFunction& progress) {
+Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
+                                  const ProgressFunction& progress) {
   auto stage = [&](const char* name, int index) {
     if (progress) progress(name, index, kStages);
   };
-  MeshEncoding out;
-  out.input_vertices = input.positions.size();
-  out.input_faces = input.triangles.size();
+  PreparedMesh out;
 
   stage("base domain", 1);
   auto t0 = std::chrono::steady_clock::now();
@@ -41,6 +39,7 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   if (!domain.is_ok()) return domain.status();
   const BaseDomain& d = domain.value();
   out.seconds.base_domain = seconds_since(t0);
+  out.base_domain_stages = d.seconds;
 
   stage("base mesh (Draco)", 2);
   t0 = std::chrono::steady_clock::now();
@@ -68,12 +67,24 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   if (!remeshed.is_ok()) return remeshed.status();
   out.seconds.remesh = seconds_since(t0);
 
-  stage("wavelets + stream", 4);
-  StreamInput stream_input;
-  stream_input.base = std::move(coded).value();
-  stream_input.target = std::move(remeshed.value().positions);
-  stream_input.bbox = bounding_box(input.positions);
-  stream_input.options = options.stream;
+  out.stream_input.base = std::move(coded).value();
+  out.stream_input.target = std::move(remeshed.value().positions);
+  out.stream_input.bbox = bounding_box(input.positions);
+  out.stream_input.options = options.stream;
+  return out;
+}
+
+Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& options,
+                                 const ProgressFunction& progress) {
+  Result<PreparedMesh> prepared = prepare_mesh(input, options, progress);
+  if (!prepared.is_ok()) return prepared.status();
+  MeshEncoding out;
+  out.input_vertices = input.positions.size();
+  out.input_faces = input.triangles.size();
+  out.seconds = prepared.value().seconds;
+
+  if (progress) progress("wavelets + stream", 4, kStages);
+  StreamInput& stream_input = prepared.value().stream_input;
   if (options.psnr > 0)
     stream_input.options.quantization.step =
         wavelet::step_for_psnr(options.psnr, stream_input.options.quantization.deadzone);

@@ -9,6 +9,7 @@
 
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
+#include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/stream/stream_writer.h"
 
@@ -38,6 +39,16 @@ struct MeshEncoding {
 // Called at the start of each stage ("base domain", "remesh", ...) with its index and the
 // number of stages, for a progress display.
 using ProgressFunction = std::function<void(const char* stage, int index, int count)>;
+
+// The step-independent part of the encoder (base domain, Draco base mesh, remesh on the
+// Draco-decoded base), for encode_mesh and for sweeps that encode one mesh at many steps.
+struct PreparedMesh {
+  StreamInput stream_input;  // base, target, bbox filled; options = EncodeMeshOptions::stream
+  BaseDomain::Seconds base_domain_stages;  // the base domain's own split of its time
+  StageSeconds seconds;                    // base_domain, base_coding, remesh
+};
+Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
+                                  const ProgressFunction& progress = {});
 
 Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& options,
                                  const ProgressFunction& progress = {});
