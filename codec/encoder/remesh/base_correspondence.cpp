@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
+#include <unordered_map>
+#include <utility>
 
 namespace semiwave {
 
@@ -25,36 +28,102 @@ Result<BaseFaceMap> match_base_meshes(const TriMesh& domain_base, const TriMesh&
                       " faces, expected " + std::to_string(n) + " and " +
                       std::to_string(domain_base.triangles.size()));
   }
-  // Nearest domain vertex for each decoded vertex, through a sort on x (base meshes are small;
-  // this stays O(n log n + n k) for well-spread sites).
+  // Candidates of each decoded vertex: the domain vertices within `tolerance`, through a sort
+  // on x (base meshes are small; O(n log n + n k) for well-spread sites).
   std::vector<uint32_t> by_x(n);
   for (uint32_t i = 0; i < n; ++i) by_x[i] = i;
   std::sort(by_x.begin(), by_x.end(), [&](uint32_t a, uint32_t b) {
     return domain_base.positions[a].x < domain_base.positions[b].x;
   });
-  std::vector<uint32_t> to_domain_vertex(n);
-  std::vector<char> taken(n, 0);
+  std::vector<std::vector<std::pair<double, uint32_t>>> candidates(n);  // (distance^2, vertex)
   for (uint32_t i = 0; i < n; ++i) {
     const Vec3& p = decoded.positions[i];
     auto lo =
         std::lower_bound(by_x.begin(), by_x.end(), p.x - tolerance,
                          [&](uint32_t a, double x) { return domain_base.positions[a].x < x; });
-    uint32_t best = UINT32_MAX;
-    double best_d = tolerance * tolerance;
     for (auto it = lo; it != by_x.end() && domain_base.positions[*it].x <= p.x + tolerance; ++it) {
       const double d = squared_norm(domain_base.positions[*it] - p);
-      if (d <= best_d) {
-        best_d = d;
-        best = *it;
-      }
+      if (d <= tolerance * tolerance) candidates[i].push_back({d, *it});
     }
-    if (best == UINT32_MAX || taken[best]) {
+    std::sort(candidates[i].begin(), candidates[i].end());
+    if (candidates[i].empty()) {
       return Status(StatusCode::kInternal, "decoded base vertex " + std::to_string(i) +
-                                               " matches no unique base-domain vertex within " +
+                                               " has no base-domain vertex within " +
                                                std::to_string(tolerance));
     }
-    taken[best] = 1;
-    to_domain_vertex[i] = best;
+  }
+  // Sites closer than Draco's quantization cell leave a vertex two candidates: connectivity
+  // decides. Propagate: a vertex with one free candidate takes it; a decoded face with two
+  // matched corners names its third (the domain face on that oriented edge). Only when neither
+  // applies does the nearest free candidate of the least ambiguous vertex decide.
+  constexpr uint32_t kUnset = UINT32_MAX;
+  std::unordered_map<uint64_t, uint32_t> third_of_edge;  // domain (a -> b) -> c of face (a, b, c)
+  auto edge_key = [](uint32_t a, uint32_t b) { return (uint64_t{a} << 32) | b; };
+  for (const Triangle& t : domain_base.triangles) {
+    for (int k = 0; k < 3; ++k) third_of_edge[edge_key(t[k], t[(k + 1) % 3])] = t[(k + 2) % 3];
+  }
+  std::vector<uint32_t> to_domain_vertex(n, kUnset), owner(n, kUnset);
+  auto assign = [&](uint32_t i, uint32_t v) {
+    to_domain_vertex[i] = v;
+    owner[v] = i;
+  };
+  auto is_candidate = [&](uint32_t i, uint32_t v) {
+    for (const auto& c : candidates[i])
+      if (c.second == v) return true;
+    return false;
+  };
+  size_t matched = 0;
+  while (matched < n) {
+    bool progress = false;
+    for (uint32_t i = 0; i < n; ++i) {
+      if (to_domain_vertex[i] != kUnset) continue;
+      uint32_t free = kUnset, free_count = 0;
+      for (const auto& c : candidates[i]) {
+        if (owner[c.second] == kUnset && free_count++ == 0) free = c.second;
+      }
+      if (free_count == 0) {
+        return Status(StatusCode::kInternal, "decoded base vertex " + std::to_string(i) +
+                                                 " matches no unique base-domain vertex within " +
+                                                 std::to_string(tolerance));
+      }
+      if (free_count == 1) {
+        assign(i, free);
+        ++matched;
+        progress = true;
+      }
+    }
+    for (const Triangle& t : decoded.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = to_domain_vertex[t[k]], b = to_domain_vertex[t[(k + 1) % 3]];
+        const uint32_t c = t[(k + 2) % 3];
+        if (a == kUnset || b == kUnset || to_domain_vertex[c] != kUnset) continue;
+        const auto it = third_of_edge.find(edge_key(a, b));
+        if (it != third_of_edge.end() && owner[it->second] == kUnset &&
+            is_candidate(c, it->second)) {
+          assign(c, it->second);
+          ++matched;
+          progress = true;
+        }
+      }
+    }
+    if (progress || matched == n) continue;
+    // Fallback: the unmatched vertex whose nearest free candidate is relatively the clearest.
+    uint32_t pick = kUnset, pick_vertex = kUnset;
+    double pick_distance = std::numeric_limits<double>::infinity();
+    for (uint32_t i = 0; i < n; ++i) {
+      if (to_domain_vertex[i] != kUnset) continue;
+      for (const auto& c : candidates[i]) {
+        if (owner[c.second] != kUnset) continue;
+        if (c.first < pick_distance) {
+          pick_distance = c.first;
+          pick = i;
+          pick_vertex = c.second;
+        }
+        break;
+      }
+    }
+    assign(pick, pick_vertex);
+    ++matched;
   }
   std::map<std::array<uint32_t, 3>, uint32_t> domain_faces;  // key: rotated so the min is first
   auto rotate_min_first = [](Triangle t) {
