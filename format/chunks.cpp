@@ -46,7 +46,7 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
       return fail(FormatStatus::kMalformed, why, "header shorter than its fixed part");
   }
   if (h.flags != 0) return fail(FormatStatus::kMalformed, why, "reserved header flags set");
-  if (h.update > kUpdateEdgeEighth) {
+  if (h.update > kUpdateLoopVertex) {
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown lifting update " + std::to_string(h.update));
   }
@@ -56,6 +56,9 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
   if (h.transform > kTransformButterflyNormal) {
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown wavelet transform " + std::to_string(h.transform));
+  }
+  if (h.update == kUpdateLoopVertex && h.transform != kTransformLoop) {
+    return fail(FormatStatus::kMalformed, why, "the Loop vertex update needs the Loop transform");
   }
   if (h.coefficient_coding != kCodingZigzagVarintPlanarZstd) {
     return fail(FormatStatus::kUnsupportedFeature, why,

@@ -25,6 +25,7 @@ inline constexpr uint8_t kCodingZigzagVarintPlanarZstd = 0;
 // On-disk values of the lifting update step (frozen; same numbers as WaveletUpdate).
 inline constexpr uint8_t kUpdateNone = 0;
 inline constexpr uint8_t kUpdateEdgeEighth = 1;
+inline constexpr uint8_t kUpdateLoopVertex = 2;  // Loop's vertex rule: transform Loop only
 
 struct StreamHeader {
   uint32_t flags = 0;  // reserved, must be 0 in 1.x

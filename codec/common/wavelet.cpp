@@ -184,6 +184,34 @@ void add_butterfly(const LevelAdjacency& c, uint32_t h, StencilWriter* out) {
   add_wing(c, H::prev(t), a, -1.0 / 16.0, out);  // across (d, b)
 }
 
+// Loop's vertex rule lists (LevelStencil::vertex_weights) from the update lists, which hold
+// every new vertex on an edge incident to e in increasing o; a new vertex is on a boundary
+// edge iff its frame has no twin vertex.
+void build_vertex_rule(LevelStencil* s) {
+  s->vertex_weights.assign(s->coarse_count, 0.0);
+  s->vertex_offsets.assign(size_t{s->coarse_count} + 1, 0);
+  s->vertex_details.clear();
+  s->vertex_details.reserve(s->update_details.size());
+  for (uint32_t e = 0; e < s->coarse_count; ++e) {
+    const uint32_t first = s->update_offsets[e], last = s->update_offsets[e + 1];
+    uint32_t boundary = 0;
+    for (uint32_t i = first; i < last; ++i)
+      boundary += s->frame_vertices[s->update_details[i]][3] == LevelStencil::kNone;
+    if (boundary == 0 && last > first) {
+      s->vertex_weights[e] = loop_vertex_weight(last - first);
+      s->vertex_details.insert(s->vertex_details.end(), s->update_details.begin() + first,
+                               s->update_details.begin() + last);
+    } else if (boundary == 2) {
+      s->vertex_weights[e] = 0.25;
+      for (uint32_t i = first; i < last; ++i) {
+        const uint32_t o = s->update_details[i];
+        if (s->frame_vertices[o][3] == LevelStencil::kNone) s->vertex_details.push_back(o);
+      }
+    }
+    s->vertex_offsets[e + 1] = static_cast<uint32_t>(s->vertex_details.size());
+  }
+}
+
 }  // namespace
 
 const char* wavelet_transform_name(WaveletTransform transform) {
@@ -198,6 +226,34 @@ const char* wavelet_transform_name(WaveletTransform transform) {
       return "butterfly-normal";
   }
   return "unknown";
+}
+
+const char* wavelet_update_name(WaveletUpdate update) {
+  switch (update) {
+    case WaveletUpdate::kNone:
+      return "none";
+    case WaveletUpdate::kEdgeEighth:
+      return "edge-eighth";
+    case WaveletUpdate::kLoopVertex:
+      return "loop-vertex";
+  }
+  return "unknown";
+}
+
+bool is_valid_wavelet_pair(WaveletTransform transform, WaveletUpdate update) {
+  if (static_cast<int>(transform) > static_cast<int>(WaveletTransform::kButterflyNormal) ||
+      static_cast<int>(update) > static_cast<int>(WaveletUpdate::kLoopVertex)) {
+    return false;
+  }
+  if (update == WaveletUpdate::kNone) return true;
+  if (transform == WaveletTransform::kButterflyNormal) return false;
+  return update != WaveletUpdate::kLoopVertex || transform == WaveletTransform::kLoop;
+}
+
+double loop_vertex_weight(uint32_t valence) {
+  const double n = static_cast<double>(valence);
+  const double t = 0.375 + 0.25 * std::cos(2.0 * kPi / n);
+  return (8.0 * ((0.625 - t * t) / n)) / 5.0;
 }
 
 LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d) {
@@ -320,6 +376,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
     s.update_details[fill[parents[o][0]]++] = o;
     s.update_details[fill[parents[o][1]]++] = o;
   }
+  if (transform == WaveletTransform::kLoop) build_vertex_rule(&s);
   return s;
 }
 
@@ -356,13 +413,20 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
                       std::to_string(stencil.coarse_count) + " and " +
                       std::to_string(stencil.new_count()));
   }
-  if (update != WaveletUpdate::kNone && update != WaveletUpdate::kEdgeEighth) {
+  if (static_cast<int>(update) > static_cast<int>(WaveletUpdate::kLoopVertex)) {
     return Status(StatusCode::kInvalidArgument, "wavelet synthesis: unknown update rule " +
                                                     std::to_string(static_cast<int>(update)));
   }
-  if (update != WaveletUpdate::kNone && stencil.transform == WaveletTransform::kButterflyNormal) {
+  if (!is_valid_wavelet_pair(stencil.transform, update)) {
+    return Status(StatusCode::kInvalidArgument, std::string("wavelet synthesis: the ") +
+                                                    wavelet_transform_name(stencil.transform) +
+                                                    " transform takes no " +
+                                                    wavelet_update_name(update) + " update");
+  }
+  if (update == WaveletUpdate::kLoopVertex &&
+      stencil.vertex_weights.size() != stencil.coarse_count) {
     return Status(StatusCode::kInvalidArgument,
-                  "wavelet synthesis: the butterfly-normal transform takes no update step");
+                  "wavelet synthesis: stencil lacks the Loop vertex rule lists");
   }
   std::vector<LocalFrame> frames;
   compute_frames(stencil, coarse, &frames);
@@ -383,6 +447,16 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
   }
   for (uint32_t o = 0; o < stencil.new_count(); ++o)
     x[base + o] += predict_new_vertex(stencil, frames[o], x, o);
+  if (update == WaveletUpdate::kLoopVertex) {  // after the predict, which read the coarse c
+    for (uint32_t e = 0; e < base; ++e) {
+      const double w = stencil.vertex_weights[e];
+      if (w == 0.0) continue;
+      Vec3 sum;
+      for (uint32_t i = stencil.vertex_offsets[e]; i < stencil.vertex_offsets[e + 1]; ++i)
+        sum += x[base + stencil.vertex_details[i]] - coarse[e];
+      x[e] = coarse[e] + w * sum;
+    }
+  }
   return Status::ok();
 }
 

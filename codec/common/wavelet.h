@@ -11,6 +11,9 @@
 //                                                vertices o on coarse edges incident to e);
 //   4. predict: x_o = d_o + P(x_e)_o           (Loop / butterfly / linear stencil;
 //                                                butterfly-normal also uses F_o).
+//   5. vertex:  x_e = c_e + w_e * sum(x_o - c_e) (only with WaveletUpdate::kLoopVertex, after
+//                                                the predict from the NOT updated c: Loop's
+//                                                even rule; see LevelStencil::vertex_weights).
 // Analysis (encoder, codec/encoder/wavelet) runs the same steps backwards, so
 // synthesis(analysis(x)) == x up to rounding whatever the stencils, and synthesis is exact
 // for any coefficients. Frames use the coarse input only, so the decoder can derive them.
@@ -38,10 +41,26 @@ enum class WaveletTransform : uint8_t {
   kButterflyNormal = 3,
 };  // on disk
 
-enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1 };  // on disk
+// kEdgeEighth: V-DMC's 1/8 of each edge's detail to its endpoints, before the predict.
+// kLoopVertex: Loop's even (vertex) rule as a lifting step after the predict, so that zero
+// details give exactly Loop subdivision (Loop transform only).
+enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1, kLoopVertex = 2 };  // on disk
 
 // "linear", "loop", "butterfly", "butterfly-normal".
 const char* wavelet_transform_name(WaveletTransform transform);
+// "none", "edge-eighth", "loop-vertex".
+const char* wavelet_update_name(WaveletUpdate update);
+// Whether synthesize_level accepts the pair: butterfly-normal takes no update, the Loop
+// vertex rule only goes with the Loop transform.
+bool is_valid_wavelet_pair(WaveletTransform transform, WaveletUpdate update);
+
+// Weight w_n of Loop's vertex rule as a lifting step at an interior vertex with n incident
+// edges: w_n = 8 beta_n / 5 with Loop's beta_n = (5/8 - (3/8 + cos(2 pi / n) / 4)^2) / n,
+// computed as t = 0.375 + 0.25 * cos(2.0 * pi / n); (8.0 * ((0.625 - t * t) / n)) / 5.0.
+// (With o_i = 3/8 (v + v_i) + 1/8 (v_{i-1} + v_{i+1}), v + w_n sum (o_i - v) is Loop's
+// (1 - n beta) v + beta sum v_i.) 1 - n w_n is 0.1 at n = 3, 0.4 at n = 6, -> 0.375 + ...
+// at large n: always in (0, 1). Precondition: n >= 1.
+double loop_vertex_weight(uint32_t valence);
 
 // Orthonormal frame of one detail vector: local (x, y, z) = (normal, tangent, bitangent).
 struct LocalFrame {
@@ -78,6 +97,15 @@ struct LevelStencil {
   // Update of coarse vertex e: the new vertices (0-based) on its incident coarse edges, in
   // [update_offsets[e], update_offsets[e+1]).
   std::vector<uint32_t> update_offsets, update_details;
+  // Loop's vertex rule (WaveletUpdate::kLoopVertex), built for the Loop transform only (empty
+  // otherwise): coarse vertex e becomes c_e + vertex_weights[e] * sum of (x_o - c_e) over the
+  // new vertices o = vertex_details[i], i in [vertex_offsets[e], vertex_offsets[e+1]), in
+  // increasing o. An interior vertex (no incident boundary edge) takes all n new vertices of
+  // its incident edges with loop_vertex_weight(n); a vertex with exactly two incident boundary
+  // edges takes the two new vertices on them with 1/4 (Loop's boundary rule 3/4 v + 1/8 (v_prev
+  // + v_next)); any other vertex (several boundary fans) stays put: weight 0, empty range.
+  std::vector<double> vertex_weights;
+  std::vector<uint32_t> vertex_offsets, vertex_details;
 
   uint32_t new_count() const { return fine_count - coarse_count; }
 };
@@ -106,9 +134,10 @@ void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse
                     std::vector<LocalFrame>* frames);
 
 // Level j from level j-1: fine gets V_j positions (its first V_{j-1} are the coarse
-// positions minus the update, exactly the coarse ones without update). local_details has
+// positions moved by the update, exactly the coarse ones without update). local_details has
 // one (normal, tangent, bitangent) vector per new vertex. Fails (kInvalidArgument) on size
-// mismatches. Linear time; allocates only the frames (level-sized) and *fine.
+// mismatches and on a pair is_valid_wavelet_pair refuses. Linear time; allocates only the
+// frames (level-sized) and *fine.
 Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
                         const std::vector<Vec3>& coarse, const std::vector<Vec3>& local_details,
                         std::vector<Vec3>* fine);

@@ -65,7 +65,7 @@ typedef struct swv_decoder swv_decoder;
 typedef struct swv_header_info {
   uint32_t format_major, format_minor;
   uint32_t transform; /* 0 linear, 1 Loop, 2 butterfly */
-  uint32_t update;    /* 0 none, 1 edge-eighth lifting update */
+  uint32_t update;    /* 0 none, 1 edge-eighth, 2 Loop vertex rule (lifting update) */
   uint32_t levels;    /* J: the stream holds levels 0..J */
   uint32_t base_vertex_count, base_face_count;
   double bbox_min[3], bbox_max[3];

@@ -38,6 +38,30 @@ TEST_CASE("stream header round trip and size", "[chunks]") {
   CHECK(back.update == kUpdateEdgeEighth);
 }
 
+TEST_CASE("stream header: the Loop vertex update goes with the Loop transform only", "[chunks]") {
+  StreamHeader h = sample_header();
+  h.update = kUpdateLoopVertex;
+  StreamHeader out;
+  std::string why;
+  for (uint8_t t : {kTransformLinear, kTransformLoop, kTransformButterfly,
+                    kTransformButterflyNormal, uint8_t{4}}) {
+    h.transform = t;
+    const auto b = serialize_header(h);
+    const FormatStatus s = parse_header(b.data(), b.size(), &out, &why);
+    INFO("transform " << int{t} << ": " << why);
+    if (t == kTransformLoop) {
+      REQUIRE(s == FormatStatus::kOk);
+      CHECK(out.update == kUpdateLoopVertex);
+      CHECK(out.transform == kTransformLoop);
+    } else if (t == 4) {
+      CHECK(s == FormatStatus::kUnsupportedFeature);  // an unknown transform stays unknown
+    } else {
+      CHECK(s == FormatStatus::kMalformed);
+      if (t != kTransformButterflyNormal) CHECK(why.find("Loop") != std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and values",
           "[chunks]") {
   const auto good = serialize_header(sample_header());
@@ -53,8 +77,10 @@ TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and v
   CHECK(with(4, 4) == FormatStatus::kUnsupportedFeature);  // transform
   CHECK(with(4, 3) == FormatStatus::kMalformed);           // butterfly-normal with an update
   CHECK(with(6, 1) == FormatStatus::kUnsupportedFeature);  // coefficient coding
-  CHECK(with(7, 2) == FormatStatus::kUnsupportedFeature);  // lifting update
-  CHECK(with(5, 3) == FormatStatus::kMalformed);           // levels vs length
+  CHECK(with(7, 2) == FormatStatus::kMalformed);           // Loop vertex update with butterfly
+  CHECK(with(7, 3) == FormatStatus::kUnsupportedFeature);  // lifting update
+  CHECK(with(7, 0xff) == FormatStatus::kUnsupportedFeature);
+  CHECK(with(5, 3) == FormatStatus::kMalformed);  // levels vs length
   CHECK(with(5, kMaxLevels + 1) == FormatStatus::kMalformed);
   CHECK(with(8, 2) == FormatStatus::kMalformed);  // 2 base vertices
   for (size_t n = 0; n < good.size(); ++n) {

@@ -1,7 +1,11 @@
 // semiwave bench-wavelet [MESH...] [--levels J] [--steps a,b,c] [--tangent-ratio r,...]
-//                        [--deadzone t,...] [--base-faces N] [--no-update] [--json]
-// Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge update):
-// open-loop coefficient energy per level and its normal share; closed-loop coding at three steps
+//                        [--deadzone t,...] [--base-faces N] [--no-update]
+//                        [--transforms name,...] [--json]
+// Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge
+// update, and Loop with Loop's vertex rule):
+// open-loop coefficient energy per level and its normal share; with an update, how far the
+// open-loop base moves off the remesh's base vertices (max, / diag); closed-loop coding at three
+// steps
 // (fractions of the bbox diagonal): zeroth-order entropy of the quantized symbols (bits per
 // finest vertex), vertex RMS error and surface distance to the unquantized remesh; analysis
 // and synthesis throughput (finest-level vertices per second, whole pyramid, stencils
@@ -45,6 +49,7 @@ struct BenchArgs {
   size_t samples = 50000;
   bool json = false;
   bool no_update = false;
+  std::vector<std::string> transforms;  // empty: all
 };
 
 struct Subject {
@@ -108,7 +113,7 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   const int levels = h.levels();
   const double diag = bounding_box(finest).diagonal();
   nlohmann::json out = {{"transform", wavelet_transform_name(transform)},
-                        {"update", update == WaveletUpdate::kNone ? "none" : "edge-1/8"}};
+                        {"update", wavelet_update_name(update)}};
 
   // Throughput with stencils prebuilt (the decoder builds each once per level).
   auto t0 = std::chrono::steady_clock::now();
@@ -159,6 +164,12 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   }
   out["energy"] = energy;
   out["normal_share"] = total > 0 ? total_n / total : 0.0;
+  // The open-loop base (what the base coder gets with an update) against the remesh's base
+  // vertices: approximating updates move it off the surface (inverse Loop amplifies).
+  double base_offset = 0;
+  for (uint32_t v = 0; v < h.vertex_count(0); ++v)
+    base_offset = std::max(base_offset, distance(coarse[0][v], finest[v]));
+  out["base_offset_max"] = base_offset / diag;
 
   // Closed-loop coding at each step.
   std::vector<Vec3> base(coarse[0]);
@@ -191,8 +202,11 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
           }
         }
         const std::vector<Vec3>& rec = r.value().reconstruction[levels];
-        double se = 0;
-        for (size_t i = 0; i < finest.size(); ++i) se += squared_norm(rec[i] - finest[i]);
+        double se = 0, worst = 0;
+        for (size_t i = 0; i < finest.size(); ++i) {
+          se += squared_norm(rec[i] - finest[i]);
+          worst = std::max(worst, distance(rec[i], finest[i]));
+        }
         const double vertex_rms = std::sqrt(se / vertices) / diag;
         nlohmann::json entry = {{"step", step},
                                 {"tangent_ratio", ratio},
@@ -201,6 +215,7 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
                                 {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
                                 {"zero_fraction", static_cast<double>(zeros) / symbols},
                                 {"vertex_rms", vertex_rms},
+                                {"vertex_max", worst / diag},
                                 {"vertex_psnr", 20 * std::log10(1.0 / vertex_rms)}};
         if (ref) {
           const SurfaceDistance d = ref->measure(level_mesh(h, levels, rec));
@@ -220,8 +235,8 @@ void print_table(const nlohmann::json& subject) {
       "\n== %s: %s vertices, %s base faces, J = %d\n", subject["name"].get<std::string>().c_str(),
       std::to_string(subject["vertices"].get<size_t>()).c_str(),
       std::to_string(subject["base_faces"].get<size_t>()).c_str(), subject["levels"].get<int>());
-  std::printf("%-16s %-8s %7s  %-40s %9s %9s\n", "transform", "update", "n-share",
-              "energy per level (1..J, / diag^2)", "anal Mv/s", "synt Mv/s");
+  std::printf("%-16s %-11s %7s  %-40s %9s %9s %9s\n", "transform", "update", "n-share",
+              "energy per level (1..J, / diag^2)", "anal Mv/s", "synt Mv/s", "base off");
   for (const auto& t : subject["transforms"]) {
     std::string e;
     char buf[32];
@@ -229,21 +244,23 @@ void print_table(const nlohmann::json& subject) {
       std::snprintf(buf, sizeof buf, "%.1e ", l["energy"].get<double>());
       e += buf;
     }
-    std::printf("%-16s %-8s %7.3f  %-40s %9.2f %9.2f\n", t["transform"].get<std::string>().c_str(),
-                t["update"].get<std::string>().c_str(), t["normal_share"].get<double>(), e.c_str(),
-                t["analysis_vertices_per_second"].get<double>() / 1e6,
-                t["synthesis_vertices_per_second"].get<double>() / 1e6);
+    std::printf(
+        "%-16s %-11s %7.3f  %-40s %9.2f %9.2f %9.2e\n", t["transform"].get<std::string>().c_str(),
+        t["update"].get<std::string>().c_str(), t["normal_share"].get<double>(), e.c_str(),
+        t["analysis_vertices_per_second"].get<double>() / 1e6,
+        t["synthesis_vertices_per_second"].get<double>() / 1e6, t["base_offset_max"].get<double>());
   }
-  std::printf("%-16s %-8s %9s %5s %5s %9s %8s %10s %11s\n", "transform", "update", "step", "t/n",
-              "dz", "bits/vtx", "zeros", "vtx PSNR", "surf PSNR");
+  std::printf("%-16s %-11s %9s %5s %5s %9s %8s %10s %9s %11s\n", "transform", "update", "step",
+              "t/n", "dz", "bits/vtx", "zeros", "vtx PSNR", "vtx max", "surf PSNR");
   for (const auto& t : subject["transforms"]) {
     for (const auto& c : t["closed_loop"]) {
       if (c.contains("error")) continue;
-      std::printf("%-16s %-8s %9.2e %5.2f %5.2f %9.3f %8.3f %10.2f %11s\n",
+      std::printf("%-16s %-11s %9.2e %5.2f %5.2f %9.3f %8.3f %10.2f %9.2e %11s\n",
                   t["transform"].get<std::string>().c_str(), t["update"].get<std::string>().c_str(),
                   c["step"].get<double>(), c["tangent_ratio"].get<double>(),
                   c["deadzone"].get<double>(), c["bits_per_vertex"].get<double>(),
                   c["zero_fraction"].get<double>(), c["vertex_psnr"].get<double>(),
+                  c["vertex_max"].get<double>(),
                   c.contains("surface_psnr")
                       ? std::to_string(c["surface_psnr"].get<double>()).substr(0, 6).c_str()
                       : "-");
@@ -255,6 +272,12 @@ int run_bench(const BenchArgs& args) {
   if (args.levels < 1 || args.levels > 8) {
     return report_error(Status(StatusCode::kInvalidArgument, "--levels must be in 1..8"));
   }
+  for (const std::string& name : args.transforms) {
+    if (name != "linear" && name != "loop" && name != "butterfly" && name != "butterfly-normal") {
+      return report_error(
+          Status(StatusCode::kInvalidArgument, "--transforms: unknown transform '" + name + "'"));
+    }
+  }
   nlohmann::json subjects = nlohmann::json::array();
   auto bench_subject = [&](const std::string& name, const SemiRegularHierarchy& h,
                            const std::vector<Vec3>& finest, const SurfaceDistanceReference* ref) {
@@ -265,9 +288,15 @@ int run_bench(const BenchArgs& args) {
     nlohmann::json transforms = nlohmann::json::array();
     for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
                                WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
-      for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
+      if (!args.transforms.empty() &&
+          std::find(args.transforms.begin(), args.transforms.end(), wavelet_transform_name(t)) ==
+              args.transforms.end()) {
+        continue;
+      }
+      for (WaveletUpdate u :
+           {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth, WaveletUpdate::kLoopVertex}) {
         if (args.no_update && u != WaveletUpdate::kNone) continue;
-        if (u != WaveletUpdate::kNone && t == WaveletTransform::kButterflyNormal) continue;
+        if (!is_valid_wavelet_pair(t, u)) continue;
         transforms.push_back(bench_transform(args, h, finest, ref, t, u));
       }
     }
@@ -336,7 +365,10 @@ void setup_bench_wavelet(CLI::App& app) {
   sub->add_option("--base-faces", args->base_faces, "Target base faces (0: automatic)");
   sub->add_option("--samples", args->samples, "Surface-distance samples (default 50000)");
   sub->add_flag("--json", args->json, "JSON output");
-  sub->add_flag("--no-update", args->no_update, "Skip the transforms with the update step");
+  sub->add_flag("--no-update", args->no_update, "Skip the transforms with an update step");
+  sub->add_option("--transforms", args->transforms,
+                  "Only these transforms (linear, loop, butterfly, butterfly-normal)")
+      ->delimiter(',');
   sub->callback([args] { exit_code() = run_bench(*args); });
 }
 

@@ -1,5 +1,6 @@
 // `semiwave encode IN OUT.swv [--levels J] [--base-faces N] [--step S | --psnr P]
-//  [--transform loop|butterfly|linear] [--param shape-preserving|harmonic|mean-value] [--json]`:
+//  [--transform loop|butterfly|linear|butterfly-normal] [--update none|edge-eighth|loop-vertex]
+//  [--param shape-preserving|harmonic|mean-value] [--json]`:
 // the whole encoder (codec/encoder/stream/encode_mesh.h). A progress line on a terminal,
 // quiet otherwise; --json prints sizes and per-stage timings.
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "codec/common/wavelet.h"
 #include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
@@ -29,10 +31,10 @@ struct EncodeArgs {
   int base_faces = 0;
   double step = 0, psnr = 0;
   std::string transform = "butterfly-normal", param = "shape-preserving", update = "none";
-  int geometric = 0;
+  int geometric = stream::kDefaultGeometricLevels;
   unsigned chunk_vertices = 0;
   int zstd_level = stream::kDefaultZstdLevel;
-  int base_bits = stream::BaseMeshCoderOptions{}.quantization_bits;
+  int base_bits = 0;  // 0: stream::base_bits_for_step
   std::string base_method = "edgebreaker";
   bool json = false;
 };
@@ -50,7 +52,15 @@ int run_encode(const EncodeArgs& a) {
                        : a.transform == "butterfly"        ? WaveletTransform::kButterfly
                        : a.transform == "butterfly-normal" ? WaveletTransform::kButterflyNormal
                                                            : WaveletTransform::kLoop;
-  o.stream.update = a.update == "edge-eighth" ? WaveletUpdate::kEdgeEighth : WaveletUpdate::kNone;
+  o.stream.update = a.update == "edge-eighth"   ? WaveletUpdate::kEdgeEighth
+                    : a.update == "loop-vertex" ? WaveletUpdate::kLoopVertex
+                                                : WaveletUpdate::kNone;
+  if (!is_valid_wavelet_pair(o.stream.transform, o.stream.update)) {  // before the slow stages
+    return report_error(Status(StatusCode::kInvalidArgument,
+                               "--update " + a.update + " does not go with --transform " +
+                                   a.transform +
+                                   " (loop-vertex needs loop; butterfly-normal takes none)"));
+  }
   o.weights = a.param == "harmonic"     ? param::Weights::kHarmonic
               : a.param == "mean-value" ? param::Weights::kMeanValue
                                         : param::Weights::kShapePreserving;
@@ -93,6 +103,7 @@ int run_encode(const EncodeArgs& a) {
                         {"input_faces", e.input_faces},
                         {"base_vertices", e.decoded_base.positions.size()},
                         {"base_faces", e.decoded_base.triangles.size()},
+                        {"base_bits", e.base_bits},
                         {"levels", a.levels},
                         {"finest_faces", finest_faces},
                         {"transform", a.transform},
@@ -139,16 +150,20 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("--transform", a->transform, "wavelet transform")
       ->check(CLI::IsMember({"loop", "butterfly", "linear", "butterfly-normal"}));
   cmd->add_option("--update", a->update, "lifting update step")
-      ->check(CLI::IsMember({"none", "edge-eighth"}));
+      ->check(CLI::IsMember({"none", "edge-eighth", "loop-vertex"}));
   cmd->add_option("--param", a->param, "parameterization weights")
       ->check(CLI::IsMember({"shape-preserving", "harmonic", "mean-value"}));
-  cmd->add_option("--geometric", a->geometric, "levels sampled geometrically (remesh)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--geometric", a->geometric,
+                  "levels sampled geometrically (remesh; capped at --levels)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--chunk-vertices", a->chunk_vertices,
                   "split levels into chunks of at most this many new vertices (0: one per level)");
   cmd->add_option("--zstd-level", a->zstd_level, "zstd level")->check(CLI::Range(1, 22));
-  cmd->add_option("--base-bits", a->base_bits, "Draco position bits of the base mesh")
-      ->check(CLI::Range(8, 30));
+  cmd->add_option("--base-bits", a->base_bits,
+                  "Draco position bits of the base mesh (0: from the step, 8..16)")
+      ->check(CLI::Range(0, 30))
+      ->capture_default_str();
   cmd->add_option("--base-method", a->base_method, "Draco connectivity coder of the base mesh")
       ->check(CLI::IsMember({"edgebreaker", "sequential"}));
   cmd->add_flag("--json", a->json, "print sizes and per-stage timings as JSON");

@@ -64,7 +64,7 @@ int print_stream_info(const std::string& path, bool json) {
         nlohmann::json hj;
         hj["flags"] = h.flags;
         hj["transform"] = transform_name(h.transform);
-        hj["update"] = h.update == format::kUpdateEdgeEighth ? "edge-eighth" : "none";
+        hj["update"] = wavelet_update_name(static_cast<WaveletUpdate>(h.update));
         hj["levels"] = h.levels;
         hj["coefficient_coding"] = h.coefficient_coding;
         hj["base_vertices"] = h.base_vertex_count;

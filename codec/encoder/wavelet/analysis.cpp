@@ -13,9 +13,13 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
                       std::to_string(fine.size()) + " positions, expected " +
                       std::to_string(stencil.fine_count));
   }
-  if (update != WaveletUpdate::kNone && stencil.transform == WaveletTransform::kButterflyNormal) {
-    return Status(StatusCode::kInvalidArgument,
-                  "wavelet analysis: the butterfly-normal transform takes no update step");
+  if (!is_valid_wavelet_pair(stencil.transform, update) ||
+      (update == WaveletUpdate::kLoopVertex &&
+       stencil.vertex_weights.size() != stencil.coarse_count)) {
+    return Status(StatusCode::kInvalidArgument, std::string("wavelet analysis: the ") +
+                                                    wavelet_transform_name(stencil.transform) +
+                                                    " transform takes no " +
+                                                    wavelet_update_name(update) + " update");
   }
   const uint32_t base = stencil.coarse_count, count = stencil.new_count();
   coarse->assign(fine.begin(), fine.begin() + base);
@@ -26,6 +30,20 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
     compute_frames(stencil, *coarse, &frames);
     for (uint32_t o = 0; o < count; ++o)
       world[o] = fine[base + o] - predict_new_vertex(stencil, frames[o], fine.data(), o);
+  } else if (update == WaveletUpdate::kLoopVertex) {
+    // Undo x_e = (1 - k w) c_e + w sum x_o first (the predict used the coarse c), then predict
+    // from c. 1 / (1 - k w) is up to 10 (valence 3): the coarse levels amplify fine noise.
+    for (uint32_t e = 0; e < base; ++e) {
+      const double w = stencil.vertex_weights[e];
+      if (w == 0.0) continue;
+      const uint32_t first = stencil.vertex_offsets[e], last = stencil.vertex_offsets[e + 1];
+      Vec3 sum;
+      for (uint32_t i = first; i < last; ++i) sum += fine[base + stencil.vertex_details[i]];
+      (*coarse)[e] = (1.0 / (1.0 - static_cast<double>(last - first) * w)) * (fine[e] - w * sum);
+    }
+    compute_frames(stencil, *coarse, &frames);
+    for (uint32_t o = 0; o < count; ++o)
+      world[o] = fine[base + o] - predict_new_vertex(stencil, frames[o], coarse->data(), o);
   } else {
     const LocalFrame unused;
     for (uint32_t o = 0; o < count; ++o)

@@ -1,7 +1,9 @@
 // Wavelet analysis (encoder side): the exact inverse of synthesize_level in
 // codec/common/wavelet.h, step by step backwards:
 //   d_o = x_o - P(x_e);  c_e = x_e + U(d)_e (with update);  local_o = F_o(c)^T d_o,
-// frames F from the coarse result c, as the decoder will compute them. So
+// frames F from the coarse result c, as the decoder will compute them. With the Loop vertex
+// rule (kLoopVertex) the order flips: c_e = (x_e - w sum x_o) / (1 - k w) (boundary:
+// 2 x_e - 1/2 (x_o1 + x_o2)), then d_o = x_o - P(c)_o. So
 // synthesize_level(analyze_level(x)) == x up to a few ulps, whatever the stencils.
 #pragma once
 
@@ -22,7 +24,9 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
 
 // Full open-loop decomposition of the finest level (hierarchy.vertex_count(levels())
 // positions): coarse[j] for j = 0..J (coarse[J] = finest), details[j] for j = 1..J
-// (details[0] empty). Without update coarse[j] is the prefix of the finest positions.
+// (details[0] empty). Without update coarse[j] is the prefix of the finest positions; with
+// kLoopVertex it is a Loop control mesh whose limit approximates the finest level (off the
+// surface by amplified fine detail: 1 / (1 - k w) per level, up to 10 at valence 3).
 struct Decomposition {
   std::vector<std::vector<Vec3>> coarse;
   std::vector<std::vector<Vec3>> details;

@@ -34,9 +34,10 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     return Status(StatusCode::kInvalidArgument,
                   "closed loop: need steps for levels 1.." + std::to_string(levels));
   }
-  if (update != WaveletUpdate::kNone && transform == WaveletTransform::kButterflyNormal) {
+  if (!is_valid_wavelet_pair(transform, update)) {
     return Status(StatusCode::kInvalidArgument,
-                  "closed loop: the butterfly-normal transform takes no update step");
+                  std::string("closed loop: the ") + wavelet_transform_name(transform) +
+                      " transform takes no " + wavelet_update_name(update) + " update");
   }
   if (!(deadzone >= 0.0 && deadzone < 0.5)) {
     return Status(StatusCode::kInvalidArgument,
@@ -70,6 +71,10 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     if (update == WaveletUpdate::kNone) {
       for (uint32_t o = 0; o < count; ++o)
         world[o] = target[base + o] - predict_new_vertex(s, frames[o], coarse.data(), o);
+    } else if (update == WaveletUpdate::kLoopVertex) {
+      // The predict reads the decoder's c_hat, not updated: exact, no sweeps.
+      for (uint32_t o = 0; o < count; ++o)
+        world[o] = targets[j][base + o] - predict_new_vertex(s, frames[o], coarse.data(), o);
     } else {
       // Start from the open-loop details of level j, then solve
       // x_o = d_o + P(c_hat - U(d))_o by fixed-point sweeps (P U is a contraction: ~3/4).

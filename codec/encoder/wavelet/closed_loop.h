@@ -12,6 +12,16 @@
 // x_o = d_o + P(c_hat - U(d)) by three fixed-point sweeps on the decoder's c_hat before
 // quantization; the even vertices then still move by U(quantization error) at every finer
 // level, so the error grows (slowly) with J.
+// With WaveletUpdate::kLoopVertex (Loop only) the targets are the open-loop coarse levels
+// too, and d_o = target_o - P(c_hat)_o exactly (the predict reads the not-updated c_hat).
+// Errors e = reconstruction - target then follow, per level j, e_o = quantization error
+// (|e_o| <= q_j = (1/2 + deadzone) sqrt(dn^2 + 2 dt^2)) and, at an even vertex with rule
+// weight w over k new vertices, e_e <- (1 - k w) e_e + w sum e_o: a convex combination, so a
+// vertex born at level i ends with |e| <= r^(J-i) |e_i| + (1 - r^(J-i)) max_{i<l<=J} q_l,
+// r = 1 - k w its contraction (valence 3: 0.1, 6: 0.4, large: -> 0.625; boundary 1/2;
+// vertices the rule leaves alone: 1). So |e| <= max_{l>=i} q_l for every vertex born at
+// level i >= 1, and a base vertex's initial error (decoded base - analyze(...).coarse[0])
+// decays by r per level: give the base coder the open-loop coarse[0], not the remesh's.
 #pragma once
 
 #include <vector>

@@ -87,6 +87,39 @@ TEST_CASE("prediction stencils are affine: weights sum to one", "[wavelet]") {
   }
 }
 
+TEST_CASE("Loop vertex rule lists: interior vertices take their ring, boundary ones two",
+          "[wavelet]") {
+  const TriMesh base = test::planar_grid(3, 3);  // 4 x 4 vertices, 12 on the boundary
+  const SemiRegularHierarchy h = hierarchy_of(base, 2);
+  for (int j = 1; j <= 2; ++j) {
+    auto s = build_level_stencil(WaveletTransform::kLoop, h, j);
+    REQUIRE(s.is_ok());
+    const LevelStencil& st = s.value();
+    REQUIRE(st.vertex_weights.size() == st.coarse_count);
+    REQUIRE(st.vertex_offsets.size() == st.coarse_count + 1);
+    size_t boundary = 0;
+    for (uint32_t e = 0; e < st.coarse_count; ++e) {
+      const uint32_t first = st.vertex_offsets[e], last = st.vertex_offsets[e + 1];
+      const uint32_t edges = st.update_offsets[e + 1] - st.update_offsets[e];
+      for (uint32_t i = first; i + 1 < last; ++i)
+        CHECK(st.vertex_details[i] < st.vertex_details[i + 1]);  // increasing o
+      if (last - first == 2 && st.vertex_weights[e] == 0.25) {
+        ++boundary;
+        for (uint32_t i = first; i < last; ++i)
+          CHECK(st.frame_vertices[st.vertex_details[i]][3] == LevelStencil::kNone);
+      } else {
+        CHECK(last - first == edges);
+        CHECK(st.vertex_weights[e] == loop_vertex_weight(edges));
+      }
+    }
+    // Boundary vertices of level j-1: 12 * 2^(j-1).
+    CHECK(boundary == (size_t{12} << (j - 1)));
+  }
+  auto linear = build_level_stencil(WaveletTransform::kLinear, h, 1);
+  REQUIRE(linear.is_ok());
+  CHECK(linear.value().vertex_weights.empty());
+}
+
 TEST_CASE("butterfly reproduces planar geometry on a regular grid interior", "[wavelet]") {
   // On a flat uniform grid every interior regular stencil is exact (linear precision): the
   // prediction of an edge away from the border is the edge midpoint.

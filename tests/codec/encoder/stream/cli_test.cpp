@@ -112,3 +112,28 @@ TEST_CASE("semiwave encode then decode a real mesh", "[cli][dev]") {
       {"encode", test::real_mesh("fandisk.off"), swv, "--step", "0.001", "--psnr", "60"});
   CHECK(r.exit_code != 0);
 }
+
+TEST_CASE("semiwave encode --update loop-vertex: Loop only, info names it, decodes", "[cli][dev]") {
+  const std::string dir = test::temp_dir();
+  const std::string swv = dir + "/mushroom.swv", out = dir + "/mushroom.off";
+  auto r = test::run_cli({"encode", test::real_mesh("mushroom.off"), swv, "--levels", "2",
+                          "--transform", "loop", "--update", "loop-vertex"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  r = test::run_cli({"info", swv, "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["header"]["transform"] == "loop");
+  CHECK(j["header"]["update"] == "loop-vertex");
+  CHECK(j["valid"] == true);
+  r = test::run_cli({"decode", swv, out});
+  CHECK(r.exit_code == 0);
+  r = test::run_cli({"info", golden("ico_loop_vertex_j3")});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("update loop-vertex") != std::string::npos);
+  // The default transform (butterfly-normal) takes no update: refused before any work.
+  r = test::run_cli(
+      {"encode", test::real_mesh("mushroom.off"), swv, "--update", "loop-vertex", "--levels", "2"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("loop-vertex needs loop") != std::string::npos);
+}

@@ -35,6 +35,9 @@ std::vector<Golden> goldens() {
   butterfly.quantization.step = 1.0 / 512;
   butterfly.writer.max_vertices_per_chunk = 64;  // level 2 in parts
   g.push_back({"ico_butterfly_update_split_j2", butterfly});
+  StreamOptions loop_vertex = loop;  // Loop + Loop's vertex rule (update 2)
+  loop_vertex.update = WaveletUpdate::kLoopVertex;
+  g.push_back({"ico_loop_vertex_j3", loop_vertex});
   return g;
 }
 

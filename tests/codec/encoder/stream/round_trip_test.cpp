@@ -50,7 +50,9 @@ void check_decodes_exactly(const EncodedStream& e, size_t piece) {
 TEST_CASE("every level decodes bit for bit to the closed loop's prediction", "[stream]") {
   for (auto transform :
        {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
-    for (auto update : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
+    for (auto update :
+         {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth, WaveletUpdate::kLoopVertex}) {
+      if (!is_valid_wavelet_pair(transform, update)) continue;
       StreamOptions o;
       o.levels = 3;
       o.transform = transform;

@@ -1,4 +1,6 @@
 // The wavelets on a real remesh: fandisk through the base domain and the remesher (J = 3).
+#include "tests/codec/encoder/wavelet/real_remesh.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -8,42 +10,14 @@
 
 #include "codec/common/semi_regular.h"
 #include "codec/common/wavelet.h"
-#include "codec/encoder/base_domain/base_domain.h"
-#include "codec/encoder/base_domain/surface_locator.h"
-#include "codec/encoder/mesh/mesh_io.h"
-#include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/wavelet/analysis.h"
 #include "codec/encoder/wavelet/closed_loop.h"
 #include "codec/encoder/wavelet/quantize.h"
-#include "tests/support/test_data.h"
 
 using namespace semiwave;
 
-namespace {
-
-// A real mesh through the base domain and the parametric remesher: the hierarchy and the
-// finest level's positions.
-struct RealRemesh {
-  SemiRegularHierarchy hierarchy;
-  std::vector<Vec3> finest;
-};
-
-RealRemesh real_remesh(const std::string& name, int levels) {
-  auto input = read_mesh(test::real_mesh(name));
-  REQUIRE(input.is_ok());
-  auto domain = build_base_domain(input.value());
-  REQUIRE(domain.is_ok());
-  const BaseDomain& d = domain.value();
-  const SurfaceLocator locator(d);
-  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
-                                       d.base.triangles, levels);
-  REQUIRE(h.is_ok());
-  auto r = remesh(d, locator, h.value(), identity_face_map(d.base.triangles.size()), {});
-  REQUIRE(r.is_ok());
-  return {std::move(h).value(), std::move(r).value().positions};
-}
-
-}  // namespace
+using test::real_remesh;
+using test::RealRemesh;
 
 TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal energy",
           "[wavelet][real]") {
@@ -99,7 +73,7 @@ TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal ene
   }
 }
 
-TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and without the update",
+TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and without the updates",
           "[wavelet][real]") {
   const std::string name =
       GENERATE(as<std::string>{}, "bunny00.off", "fandisk.off", "elephant.off", "knot1.off",
@@ -111,9 +85,10 @@ TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and withou
   const double diag = bounding_box(finest).diagonal();
   for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
                              WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
-    for (WaveletUpdate u : {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth}) {
-      if (t == WaveletTransform::kButterflyNormal && u != WaveletUpdate::kNone) continue;
-      INFO(wavelet_transform_name(t) << (u == WaveletUpdate::kNone ? "" : " + update"));
+    for (WaveletUpdate u :
+         {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth, WaveletUpdate::kLoopVertex}) {
+      if (!is_valid_wavelet_pair(t, u)) continue;
+      INFO(wavelet_transform_name(t) << " + " << wavelet_update_name(u));
       auto dec = wavelet::analyze(t, u, hierarchy, finest);
       REQUIRE(dec.is_ok());
       auto back = wavelet::synthesize(t, u, hierarchy, dec.value().coarse[0], dec.value().details);

@@ -20,11 +20,10 @@ const WaveletTransform kTransforms[] = {WaveletTransform::kLinear, WaveletTransf
                                         WaveletTransform::kButterfly,
                                         WaveletTransform::kButterflyNormal};
 
-// butterfly-normal takes no update step.
-bool valid(WaveletTransform t, WaveletUpdate u) {
-  return u == WaveletUpdate::kNone || t != WaveletTransform::kButterflyNormal;
-}
-const WaveletUpdate kUpdates[] = {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth};
+// butterfly-normal takes no update step, the Loop vertex rule goes with Loop only.
+bool valid(WaveletTransform t, WaveletUpdate u) { return is_valid_wavelet_pair(t, u); }
+const WaveletUpdate kUpdates[] = {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth,
+                                  WaveletUpdate::kLoopVertex};
 
 double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   REQUIRE(a.size() == b.size());
