@@ -174,7 +174,7 @@ int run_bench(const BenchArgs& args) {
 
   SemiwaveRdOptions options;
   options.stream.levels = args.levels;
-  Result<PreparedSemiwave> prepared = prepare_semiwave(input, options);
+  Result<PreparedSemiwave> prepared = prepare_semiwave(input, options, args.step);
   if (!prepared.is_ok()) return report_error(prepared.status());
   Result<stream::EncodedStream> encoded = encode_prepared(prepared.value(), options, args.step);
   if (!encoded.is_ok()) return report_error(encoded.status());
@@ -193,6 +193,7 @@ int run_bench(const BenchArgs& args) {
   for (const auto& [name, seconds] : stages) j["encode_seconds"][name] = seconds;
   j["stream_bytes"] = encoded.value().bytes.size();
   j["base_faces"] = prepared.value().base_faces;
+  j["base_bits"] = prepared.value().base_bits;
 
   auto decoded = bench_decode(encoded.value(), std::max(1, args.repeat));
   if (!decoded.is_ok()) return report_error(decoded.status());

@@ -34,7 +34,8 @@ struct RdArgs {
   int levels = 4;
   int base_faces = 0;  // 0: the encoder's automatic choice
   int base_bits = 0;   // 0: the encoder's default
-  int geometric = 0;
+  int geometric = stream::kDefaultGeometricLevels;
+  double tangent_ratio = 0;  // 0: the encoder's recommended ratio
   std::vector<std::string> codecs = {"draco", "simplify", "lod", "semiwave"};
   std::vector<double> steps;  // empty: SemiwaveRdOptions' default sweep
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
@@ -84,6 +85,7 @@ int run_rd_command(const RdArgs& args) {
     semiwave.base_faces = args.base_faces;
     if (args.base_bits > 0) semiwave.base_coder.quantization_bits = args.base_bits;
     semiwave.geometric_levels = args.geometric;
+    semiwave.tangent_ratio = args.tangent_ratio;
     if (!args.steps.empty()) semiwave.steps = args.steps;
     owned.push_back(make_semiwave_codec(semiwave));
   }
@@ -178,9 +180,13 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--base-faces", args->base_faces, "Semiwave target base faces (0: automatic)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--base-bits", args->base_bits,
-                  "Semiwave: Draco position bits of the base mesh (0: encoder default)")
+                  "Semiwave: Draco position bits of the base mesh (0: from each step)")
       ->check(CLI::Range(0, 30));
   cmd->add_option("--geometric", args->geometric, "Semiwave: levels sampled geometrically")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--tangent-ratio", args->tangent_ratio,
+                  "Semiwave: tangential / normal step (0: the encoder's recommended ratio)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--draco-bits", args->draco_bits, "Draco alone: quantization bits")
       ->delimiter(',')

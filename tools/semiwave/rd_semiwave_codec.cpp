@@ -31,10 +31,17 @@ class SemiwaveCodec : public rd::RdCodec {
   std::string name() const override { return "semiwave"; }
 
   Status run(const TriMesh& input, const rd::StateSink& sink) const override {
-    // The stages before the quantizer do not depend on the step: run them once.
-    Result<PreparedSemiwave> prepared = prepare_semiwave(input, options_);
-    if (!prepared.is_ok()) return prepared.status();
+    // The base domain does not depend on the step: build it once. The base mesh's Draco bits
+    // (and so the remesh on the decoded base) do.
+    const auto t0 = std::chrono::steady_clock::now();
+    Result<BaseDomain> domain = stream::build_encoder_domain(input, encode_options(options_));
+    if (!domain.is_ok()) return domain.status();
+    const double domain_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (double step : options_.steps) {
+      Result<PreparedSemiwave> prepared = prepare_semiwave(input, domain.value(), options_, step);
+      if (!prepared.is_ok()) return prepared.status();
+      prepared.value().seconds.base_domain = domain_seconds;
       Result<stream::EncodedStream> encoded = encode_prepared(prepared.value(), options_, step);
       if (!encoded.is_ok()) return encoded.status();
       const Status reported = report_truncations(encoded.value(), step_name(step), sink);
@@ -94,19 +101,37 @@ class SemiwaveCodec : public rd::RdCodec {
 
 }  // namespace
 
-Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& o) {
-  // Exactly the stages of `semiwave encode` (stream::prepare_mesh).
+stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& o) {
+  // Exactly the knobs of `semiwave encode` (stream::prepare_mesh).
   stream::EncodeMeshOptions encode;
   encode.base_faces = o.base_faces;
   encode.weights = o.weights;
   encode.geometric_levels = o.geometric_levels;
   encode.stream = o.stream;
   encode.base_coder = o.base_coder;
-  Result<stream::PreparedMesh> prepared = stream::prepare_mesh(input, encode);
+  return encode;
+}
+
+Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& o,
+                                          double step) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result<BaseDomain> domain = stream::build_encoder_domain(input, encode_options(o));
+  if (!domain.is_ok()) return domain.status();
+  const double domain_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Result<PreparedSemiwave> prepared = prepare_semiwave(input, domain.value(), o, step);
+  if (prepared.is_ok()) prepared.value().seconds.base_domain = domain_seconds;
+  return prepared;
+}
+
+Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const BaseDomain& domain,
+                                          const SemiwaveRdOptions& o, double step) {
+  stream::EncodeMeshOptions encode = encode_options(o);
+  encode.stream.quantization = wavelet::recommended_quantization(step);
+  Result<stream::PreparedMesh> prepared = stream::prepare_mesh(input, domain, encode);
   if (!prepared.is_ok()) return prepared.status();
   stream::PreparedMesh& p = prepared.value();
   PreparedSemiwave out;
-  out.seconds.base_domain = p.seconds.base_domain;
   out.seconds.tiling = p.base_domain_stages.tiling;
   out.seconds.straightening = p.base_domain_stages.straightening;
   out.seconds.parameterization = p.base_domain_stages.parameterization;
@@ -114,6 +139,7 @@ Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRd
   out.seconds.resampling = p.seconds.remesh;
   out.base_vertices = p.stream_input.base.decoded.positions.size();
   out.base_faces = p.stream_input.base.decoded.triangles.size();
+  out.base_bits = p.base_bits;
   out.base = std::move(p.stream_input.base);
   out.target = std::move(p.stream_input.target);
   out.bbox = p.stream_input.bbox;
@@ -128,6 +154,8 @@ Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,
   stream_input.bbox = prepared.bbox;
   stream_input.options = options.stream;
   stream_input.options.quantization = wavelet::recommended_quantization(step);
+  if (options.tangent_ratio > 0)
+    stream_input.options.quantization.tangent_ratio = options.tangent_ratio;
   return stream::encode_stream(stream_input);
 }
 

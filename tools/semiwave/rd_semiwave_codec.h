@@ -7,9 +7,11 @@
 #include <memory>
 #include <vector>
 
+#include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/rd/rd_codec.h"
 #include "codec/encoder/stream/base_mesh_coder.h"
+#include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/stream/stream_writer.h"
 
 namespace semiwave::cli {
@@ -18,28 +20,40 @@ namespace semiwave::cli {
 struct SemiwaveRdOptions {
   int base_faces = 0;  // 0: automatic
   param::Weights weights = param::Weights::kShapePreserving;
-  int geometric_levels = 0;      // remesh: levels sampled geometrically before parametric ones
+  // remesh: levels sampled geometrically before parametric ones
+  int geometric_levels = stream::kDefaultGeometricLevels;
   stream::StreamOptions stream;  // levels, transform, update; quantization.step is replaced
-  stream::BaseMeshCoderOptions base_coder;
+  // quantization_bits 0: stream::base_bits_for_step of each step (as `semiwave encode`)
+  stream::BaseMeshCoderOptions base_coder = stream::EncodeMeshOptions::automatic_base_bits();
   // Normal-component steps relative to the bbox diagonal, one stream each.
+  double tangent_ratio = 0;  // > 0: overrides recommended_quantization's tangential ratio
   std::vector<double> steps = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
 };
 
+// The encoder options `semiwave encode` would use for these knobs.
+stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& options);
+
 std::unique_ptr<rd::RdCodec> make_semiwave_codec(const SemiwaveRdOptions& options = {});
 
-// The step-independent part of the encoder, for sweeps and benchmarks: everything up to the
-// quantizer, with the time of each stage (steady clock).
+// The encoder up to the quantizer for one step (the step picks the base mesh's Draco bits),
+// for sweeps and benchmarks, with the time of each stage (steady clock).
 struct PreparedSemiwave {
   stream::CodedBaseMesh base;  // Draco bytes and the decoded base the hierarchy is built on
   std::vector<Vec3> target;    // finest-level remesh positions, hierarchy order
   BoundingBox bbox;            // of the input
   size_t base_vertices = 0, base_faces = 0;
+  int base_bits = 0;  // Draco position bits of the base
   struct Seconds {
     double tiling = 0, straightening = 0, parameterization = 0;  // base domain's own split
     double base_domain = 0, base_coding = 0, resampling = 0;
   } seconds;
 };
-Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& options);
+Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const SemiwaveRdOptions& options,
+                                          double step);
+// The same on a base domain stream::build_encoder_domain made for `input` (sweeps build it
+// once; seconds.base_domain and its split are then the domain's own).
+Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const BaseDomain& domain,
+                                          const SemiwaveRdOptions& options, double step);
 
 // The stream for one step on a prepared mesh (closed loop, entropy coding, writing).
 Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,

@@ -1,5 +1,6 @@
 #include "codec/encoder/stream/encode_mesh.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -23,33 +24,53 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+int base_bits_for_step(double step) {
+  if (!(step > 0) || !std::isfinite(step)) return 16;
+  const int bits = static_cast<int>(std::ceil(std::log2(1.0 / step))) - 1;
+  return std::clamp(bits, 8, 16);
+}
+
+Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOptions& options) {
+  BaseDomainOptions domain_options;
+  domain_options.target_base_faces = options.base_faces;
+  domain_options.weights = options.weights;
+  return build_base_domain(input, domain_options);
+}
+
 Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
+                                  const ProgressFunction& progress) {
+  if (progress) progress("base domain", 1, kStages);
+  const auto t0 = std::chrono::steady_clock::now();
+  Result<BaseDomain> domain = build_encoder_domain(input, options);
+  if (!domain.is_ok()) return domain.status();
+  const double domain_seconds = seconds_since(t0);
+  Result<PreparedMesh> prepared = prepare_mesh(input, domain.value(), options, progress);
+  if (prepared.is_ok()) prepared.value().seconds.base_domain = domain_seconds;
+  return prepared;
+}
+
+Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
+                                  const EncodeMeshOptions& options,
                                   const ProgressFunction& progress) {
   auto stage = [&](const char* name, int index) {
     if (progress) progress(name, index, kStages);
   };
   PreparedMesh out;
-
-  stage("base domain", 1);
-  auto t0 = std::chrono::steady_clock::now();
-  BaseDomainOptions domain_options;
-  domain_options.target_base_faces = options.base_faces;
-  domain_options.weights = options.weights;
-  Result<BaseDomain> domain = build_base_domain(input, domain_options);
-  if (!domain.is_ok()) return domain.status();
-  const BaseDomain& d = domain.value();
-  out.seconds.base_domain = seconds_since(t0);
   out.base_domain_stages = d.seconds;
 
   stage("base mesh (Draco)", 2);
-  t0 = std::chrono::steady_clock::now();
-  Result<CodedBaseMesh> coded = encode_base_mesh(d.base, options.base_coder);
+  auto t0 = std::chrono::steady_clock::now();
+  BaseMeshCoderOptions coder = options.base_coder;
+  if (coder.quantization_bits == 0) {
+    coder.quantization_bits = base_bits_for_step(options.stream.quantization.step);
+  }
+  out.base_bits = coder.quantization_bits;
+  Result<CodedBaseMesh> coded = encode_base_mesh(d.base, coder);
   if (!coded.is_ok()) return coded.status();
   // Draco moves each coordinate by at most half a cell of (2^bits - 1) cells over the base's
   // largest extent, so each vertex by at most sqrt(3)/2 of a cell (< diagonal / (2^bits - 1)).
   const BoundingBox base_box = bounding_box(d.base.positions);
-  const double tolerance =
-      base_box.diagonal() / (std::ldexp(1.0, options.base_coder.quantization_bits) - 1.0);
+  const double tolerance = base_box.diagonal() / (std::ldexp(1.0, coder.quantization_bits) - 1.0);
   Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
   if (!face_map.is_ok()) return face_map.status();
   out.seconds.base_coding = seconds_since(t0);
@@ -62,7 +83,7 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions&
   if (!hierarchy.is_ok()) return hierarchy.status();
   const SurfaceLocator locator(d);
   RemeshOptions remesh_options;
-  remesh_options.geometric_levels = options.geometric_levels;
+  remesh_options.geometric_levels = std::min(options.geometric_levels, options.stream.levels);
   Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
   if (!remeshed.is_ok()) return remeshed.status();
   out.seconds.remesh = seconds_since(t0);
@@ -76,18 +97,22 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions&
 
 Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& options,
                                  const ProgressFunction& progress) {
-  Result<PreparedMesh> prepared = prepare_mesh(input, options, progress);
+  // The step decides the base mesh's Draco bits, so resolve a PSNR target first.
+  EncodeMeshOptions resolved = options;
+  if (options.psnr > 0) {
+    resolved.stream.quantization.step =
+        wavelet::step_for_psnr(options.psnr, options.stream.quantization.deadzone);
+  }
+  Result<PreparedMesh> prepared = prepare_mesh(input, resolved, progress);
   if (!prepared.is_ok()) return prepared.status();
   MeshEncoding out;
   out.input_vertices = input.positions.size();
   out.input_faces = input.triangles.size();
   out.seconds = prepared.value().seconds;
+  out.base_bits = prepared.value().base_bits;
 
   if (progress) progress("wavelets + stream", 4, kStages);
   StreamInput& stream_input = prepared.value().stream_input;
-  if (options.psnr > 0)
-    stream_input.options.quantization.step =
-        wavelet::step_for_psnr(options.psnr, stream_input.options.quantization.deadzone);
   Result<EncodedStream> encoded = encode_stream(stream_input);
   if (!encoded.is_ok()) return encoded.status();
   out.stream = std::move(encoded).value();

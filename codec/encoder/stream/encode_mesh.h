@@ -15,13 +15,34 @@
 
 namespace semiwave::stream {
 
+// Remesh levels sampled geometrically by default (the seed's mix: geometric first, then
+// parametric). Measured with `semiwave remesh -J 4 -G 0|3` (unquantized PSNR at level 4):
+// camel 61.5 -> 65.0 dB, ChineseDragon-10kv 69.0 -> 69.8, fandisk 75.6 -> 75.8, mushroom
+// 78.1 -> 78.5, bunny00 77 -> 78.2; it costs about 2x the remesh time (bunny00: 5 s in all).
+inline constexpr int kDefaultGeometricLevels = 3;
+
+// Draco position bits for the base mesh at normal step `step` (relative to the diagonal):
+// clamp(ceil(log2(1 / step)) - 1, 8, 16). Base vertices are a few hundred of the finest
+// level's vertices, so their error barely shows: `semiwave rd --base-bits 8|9|10|12` on camel
+// and ChineseDragon-10kv (J = 4, steps 1/250..1/1000) moved PSNR by at most 0.15 dB at every
+// level while 8 bits instead of 14 saves 250 bytes (0.2 bpv on a 10k-vertex mesh).
+int base_bits_for_step(double step);
+
 struct EncodeMeshOptions {
   int base_faces = 0;  // 0: automatic
   param::Weights weights = param::Weights::kShapePreserving;
-  int geometric_levels = 0;  // remesh: levels sampled geometrically before parametric ones
-  double psnr = 0;           // > 0: derive the step from this PSNR target (dB) instead
+  // remesh: levels sampled geometrically before parametric ones (capped at J)
+  int geometric_levels = kDefaultGeometricLevels;
+  double psnr = 0;  // > 0: derive the step from this PSNR target (dB) instead
   StreamOptions stream;
-  BaseMeshCoderOptions base_coder;
+  // quantization_bits 0 (the default here): base_bits_for_step(stream.quantization.step).
+  BaseMeshCoderOptions base_coder = automatic_base_bits();
+
+  static BaseMeshCoderOptions automatic_base_bits() {
+    BaseMeshCoderOptions o;
+    o.quantization_bits = 0;
+    return o;
+  }
 };
 
 struct StageSeconds {
@@ -32,6 +53,7 @@ struct StageSeconds {
 struct MeshEncoding {
   EncodedStream stream;
   TriMesh decoded_base;  // level 0 as every decoder has it
+  int base_bits = 0;     // Draco position bits of the base mesh
   size_t input_vertices = 0, input_faces = 0;
   StageSeconds seconds;
 };
@@ -40,14 +62,22 @@ struct MeshEncoding {
 // number of stages, for a progress display.
 using ProgressFunction = std::function<void(const char* stage, int index, int count)>;
 
-// The step-independent part of the encoder (base domain, Draco base mesh, remesh on the
-// Draco-decoded base), for encode_mesh and for sweeps that encode one mesh at many steps.
+// The stages before the quantizer (base domain, Draco base mesh, remesh on the Draco-decoded
+// base), for encode_mesh and for sweeps that encode one mesh at many steps. The base domain
+// depends on the input and base_faces/weights only; sweeps build it once.
+Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOptions& options);
+
 struct PreparedMesh {
   StreamInput stream_input;  // base, target, bbox filled; options = EncodeMeshOptions::stream
   BaseDomain::Seconds base_domain_stages;  // the base domain's own split of its time
   StageSeconds seconds;                    // base_domain, base_coding, remesh
+  int base_bits = 0;                       // Draco position bits the base was coded with
 };
 Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
+                                  const ProgressFunction& progress = {});
+// The same from a domain build_encoder_domain made for `input` (seconds.base_domain stays 0).
+Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& domain,
+                                  const EncodeMeshOptions& options,
                                   const ProgressFunction& progress = {});
 
 Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& options,
