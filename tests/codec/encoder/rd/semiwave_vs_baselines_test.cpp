@@ -1,7 +1,7 @@
 // Semiwave against the baselines, through `semiwave rd --json` (the Semiwave codec adapter lives
 // with the CLI, next to the encoder pipeline). Thresholds come from the measurements noted at
-// each check (tools/rd.sh, 22:50 UTC tree), minus a margin for metric noise (+-0.05 dB at 20k
-// samples, semiwave bench --metric) and encoder changes.
+// each check (the `semiwave rd` runs of the 2026-12-13 01:40 UTC tree), minus a margin for metric
+// noise (+-0.05 dB at 20k samples, semiwave bench --metric) and encoder changes.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <limits>
@@ -64,6 +64,77 @@ TEST_CASE("every Semiwave layer lowers the error and costs bytes", "[rd][semiwav
   }
 }
 
+namespace {
+
+// The complete Semiwave stream (all `levels`) with the most bytes at or under `budget`.
+const Point* largest_complete_under(const std::vector<Point>& points, int levels, double budget) {
+  const Point* best = nullptr;
+  for (const Point& p : points) {
+    if (p.codec == "semiwave" && p.level == levels && p.bytes <= budget &&
+        (best == nullptr || p.bytes > best->bytes)) {
+      best = &p;
+    }
+  }
+  return best;
+}
+
+const Point& draco8(const std::vector<Point>& points) {
+  const auto it =
+      std::find_if(points.begin(), points.end(), [](const Point& p) { return p.codec == "draco"; });
+  REQUIRE(it != points.end());
+  return *it;
+}
+
+}  // namespace
+
+// Issue #8: at Draco's 8-bit size, a complete Semiwave stream (J = 4, default encoder) is better.
+// The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 01:40
+// UTC tree: 3 geometric levels, base bits from the step):
+//   ChineseDragon-10kv step 1/1429: 14103 B, 67.50 dB vs Draco q8 14792 B, 65.40 dB (+2.1)
+//   fandisk step 1/625:              4785 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
+//   mushroom step 1/625:             1817 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9)
+// Camel is the dev mesh where this fails (64.1 dB at 7654 B vs 65.2 dB at 8161 B; J = 4 caps
+// its remesh at 65 dB).
+TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size beats its PSNR",
+          "[rd][semiwave]") {
+  struct Case {
+    const char* mesh;
+    const char* step;
+    double margin_db;
+  };
+  for (const Case& c : {Case{"ChineseDragon-10kv.off", "0.0007", 1.0},
+                        Case{"fandisk.off", "0.0016", 1.0}, Case{"mushroom.off", "0.0016", 0.4}}) {
+    const std::vector<Point> points =
+        run_rd({semiwave::test::real_mesh(c.mesh), "--codecs", "draco,semiwave", "--draco-bits",
+                "8", "--levels", "4", "--steps", c.step});
+    const Point& draco = draco8(points);
+    const Point* semiwave = largest_complete_under(points, 4, draco.bytes);
+    INFO(c.mesh << ": Draco q8 " << draco.bytes << " B " << draco.psnr << " dB");
+    REQUIRE(semiwave != nullptr);
+    INFO("semiwave " << semiwave->setting << " " << semiwave->bytes << " B " << semiwave->psnr
+                     << " dB");
+    CHECK(semiwave->psnr > draco.psnr + c.margin_db);
+  }
+}
+
+// Issue #8: at 2 bits per vertex no prefix of the best Semiwave stream is below the best
+// simplify + Draco file (OpenMesh quadric decimation to 1/64..1/8, Draco 8..12 bits).
+// Measured: ChineseDragon-10kv 50.58 dB (step 1/500, level 2, 2338 B) vs 49.65 dB (1/16, q10),
+// +0.9 dB. On the other small dev meshes it fails: camel -0.2 dB, fandisk -3.2 dB (CAD
+// creases: the decimated mesh puts edges on them, the uniform remesh does not), mushroom and
+// knot1 (2-3k vertices: the header and the base alone cost about 2 bpv).
+TEST_CASE("ChineseDragon-10kv: at 2 bpv Semiwave is not below the simplify+Draco frontier",
+          "[rd][semiwave]") {
+  const std::vector<Point> points =
+      run_rd({semiwave::test::real_mesh("ChineseDragon-10kv.off"), "--codecs", "simplify,semiwave",
+              "--fractions", "64,32,16,8", "--simplify-bits", "8,9,10,11,12", "--levels", "4",
+              "--steps", "0.002"});
+  const double semiwave = best_at(points, "semiwave", 2.0);
+  const double frontier = best_at(points, "simplify+draco", 2.0);
+  INFO("at 2 bpv: semiwave " << semiwave << " dB, simplify+draco frontier " << frontier << " dB");
+  CHECK(semiwave >= frontier + 0.3);
+}
+
 TEST_CASE("bunny00: Semiwave beats Draco 8-bit and holds the simplify+Draco frontier at 2 bpv",
           "[rd][semiwave]") {
   const std::vector<Point> points =
@@ -84,12 +155,12 @@ TEST_CASE("bunny00: Semiwave beats Draco 8-bit and holds the simplify+Draco fron
   REQUIRE(smallest != nullptr);
   INFO("semiwave " << smallest->setting << " " << smallest->bpv << " bpv " << smallest->psnr
                    << " dB vs Draco q8 " << draco8->bpv << " bpv " << draco8->psnr << " dB");
-  // Measured (butterfly-normal, tangent step 2x normal, deadzone 0.2): step 1/1024 complete at
-  // 1.11 bpv, 69.48 dB, against Draco q8 at 7.94 bpv, 65.94 dB.
+  // Measured (butterfly-normal, tangent step 2x normal, deadzone 0.2, 3 geometric levels):
+  // step 1/1024 complete at 1.06 bpv, 69.62 dB, against Draco q8 at 7.94 bpv, 65.94 dB.
   CHECK(smallest->psnr > draco8->psnr + 2.0);
 
-  // Measured at 2 bpv: Semiwave 73.50 dB (step 1/2048, complete at 1.70 bpv), frontier 66.79 dB
-  // (1/16 of the vertices, 13 bits; OpenMesh quadric decimation).
+  // Measured at 2 bpv: Semiwave 73.84 dB (step 1/2048, complete), frontier 66.79 dB (1/16 of
+  // the vertices; OpenMesh quadric decimation).
   const double semiwave = best_at(points, "semiwave", 2.0);
   const double frontier = best_at(points, "simplify+draco", 2.0);
   INFO("at 2 bpv: semiwave " << semiwave << " dB, simplify+draco frontier " << frontier << " dB");
