@@ -4,10 +4,12 @@
 // Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge
 // update, and Loop with Loop's vertex rule):
 // open-loop coefficient energy per level and its normal share; with an update, how far the
-// open-loop base moves off the remesh's base vertices (max, / diag); closed-loop coding at three
-// steps
-// (fractions of the bbox diagonal): zeroth-order entropy of the quantized symbols (bits per
-// finest vertex), vertex RMS error and surface distance to the unquantized remesh; analysis
+// open-loop coarse levels (the base: column "base off") move off the remesh's vertices (max,
+// / diag); closed-loop coding at three steps (fractions of the bbox diagonal): zeroth-order
+// entropy of the quantized symbols (bits per finest vertex), vertex RMS and max error and
+// surface distance to the unquantized remesh, the decoded coarse levels' offset from it (with
+// an update also coded from the remesh's own base vertices, rows "(prefix base)": what the
+// stream encoder gives the base coder today, the others use the open-loop base); analysis
 // and synthesis throughput (finest-level vertices per second, whole pyramid, stencils
 // prebuilt). Without MESH: procedural surfaces (sphere, torus, height field with boundary).
 // With MESH: base domain + remesh (parametric sampling) at J, as the encoder does.
@@ -107,6 +109,60 @@ TriMesh level_mesh(const SemiRegularHierarchy& h, int level, const std::vector<V
   return m;
 }
 
+// Closed-loop coding from `base`: entropy of the symbols, vertex and surface error of the
+// finest level ({"error": ...} if the closed loop refuses).
+nlohmann::json code_closed_loop(const SemiRegularHierarchy& h, const std::vector<Vec3>& finest,
+                                const std::vector<Vec3>& base, const SurfaceDistanceReference* ref,
+                                WaveletTransform transform, WaveletUpdate update,
+                                const std::vector<ComponentSteps>& steps, double deadzone) {
+  const int levels = h.levels();
+  const double diag = bounding_box(finest).diagonal();
+  const double vertices = static_cast<double>(finest.size());
+  auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, deadzone);
+  if (!r.is_ok()) return {{"error", r.status().to_string()}};
+  double bits = 0, normal_bits = 0;
+  size_t zeros = 0, symbols = 0;
+  for (int j = 1; j <= levels; ++j) {
+    const QuantizedLevel& l = r.value().levels[j];
+    const double bn = entropy_bits(l.normal);
+    normal_bits += bn;
+    bits += bn + entropy_bits(l.tangent) + entropy_bits(l.bitangent);
+    for (const auto* comp : {&l.normal, &l.tangent, &l.bitangent}) {
+      zeros += static_cast<size_t>(std::count(comp->begin(), comp->end(), 0));
+      symbols += comp->size();
+    }
+  }
+  const std::vector<Vec3>& rec = r.value().reconstruction[levels];
+  double se = 0, worst = 0;
+  for (size_t i = 0; i < finest.size(); ++i) {
+    se += squared_norm(rec[i] - finest[i]);
+    worst = std::max(worst, distance(rec[i], finest[i]));
+  }
+  const double vertex_rms = std::sqrt(se / vertices) / diag;
+  nlohmann::json entry = {{"bits_per_vertex", bits / vertices},
+                          {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
+                          {"zero_fraction", static_cast<double>(zeros) / symbols},
+                          {"vertex_rms", vertex_rms},
+                          {"vertex_max", worst / diag},
+                          {"vertex_psnr", 20 * std::log10(1.0 / vertex_rms)}};
+  if (ref) {
+    const SurfaceDistance d = ref->measure(level_mesh(h, levels, rec));
+    entry["surface_rms"] = d.rms;
+    entry["surface_psnr"] = d.psnr;
+  }
+  // What a viewer shows at the coarser levels: the decoded level j against the remesh's
+  // vertices (max, / diag; j = 0..J-1).
+  nlohmann::json previews = nlohmann::json::array();
+  for (int j = 0; j < levels; ++j) {
+    double offset = 0;
+    for (uint32_t v = 0; v < h.vertex_count(j); ++v)
+      offset = std::max(offset, distance(r.value().reconstruction[j][v], finest[v]));
+    previews.push_back(offset / diag);
+  }
+  entry["level_offset_max"] = previews;
+  return entry;
+}
+
 nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy& h,
                                const std::vector<Vec3>& finest, const SurfaceDistanceReference* ref,
                                WaveletTransform transform, WaveletUpdate update) {
@@ -166,15 +222,19 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   out["normal_share"] = total > 0 ? total_n / total : 0.0;
   // The open-loop base (what the base coder gets with an update) against the remesh's base
   // vertices: approximating updates move it off the surface (inverse Loop amplifies).
-  double base_offset = 0;
-  for (uint32_t v = 0; v < h.vertex_count(0); ++v)
-    base_offset = std::max(base_offset, distance(coarse[0][v], finest[v]));
-  out["base_offset_max"] = base_offset / diag;
+  nlohmann::json offsets = nlohmann::json::array();  // [j] for the coarse levels j = 0..J-1
+  for (int j = 0; j < levels; ++j) {
+    double offset = 0;
+    for (uint32_t v = 0; v < h.vertex_count(j); ++v)
+      offset = std::max(offset, distance(coarse[j][v], finest[v]));
+    offsets.push_back(offset / diag);
+  }
+  out["coarse_offset_max"] = offsets;
+  out["base_offset_max"] = offsets[0];
 
   // Closed-loop coding at each step.
-  std::vector<Vec3> base(coarse[0]);
-  if (update == WaveletUpdate::kNone)
-    base.assign(finest.begin(), finest.begin() + h.vertex_count(0));
+  const std::vector<Vec3> prefix(finest.begin(), finest.begin() + h.vertex_count(0));
+  const std::vector<Vec3>& base = update == WaveletUpdate::kNone ? prefix : coarse[0];
   nlohmann::json coded = nlohmann::json::array();
   for (double ratio : args.tangent_ratios)
     for (double deadzone : args.deadzones)
@@ -184,46 +244,21 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
         q.tangent_ratio = ratio;
         q.deadzone = deadzone;
         const auto steps = wavelet::derive_steps(q, diag, levels);
-        auto r = wavelet::encode_closed_loop(h, base, finest, transform, update, steps, deadzone);
-        if (!r.is_ok()) {
-          coded.push_back({{"step", step}, {"error", r.status().to_string()}});
+        nlohmann::json entry =
+            code_closed_loop(h, finest, base, ref, transform, update, steps, deadzone);
+        if (entry.contains("error")) {
+          coded.push_back({{"step", step}, {"error", entry["error"]}});
           continue;
         }
-        double bits = 0, normal_bits = 0;
-        size_t zeros = 0, symbols = 0;
-        for (int j = 1; j <= levels; ++j) {
-          const QuantizedLevel& l = r.value().levels[j];
-          const double bn = entropy_bits(l.normal);
-          normal_bits += bn;
-          bits += bn + entropy_bits(l.tangent) + entropy_bits(l.bitangent);
-          for (const auto* comp : {&l.normal, &l.tangent, &l.bitangent}) {
-            zeros += static_cast<size_t>(std::count(comp->begin(), comp->end(), 0));
-            symbols += comp->size();
-          }
-        }
-        const std::vector<Vec3>& rec = r.value().reconstruction[levels];
-        double se = 0, worst = 0;
-        for (size_t i = 0; i < finest.size(); ++i) {
-          se += squared_norm(rec[i] - finest[i]);
-          worst = std::max(worst, distance(rec[i], finest[i]));
-        }
-        const double vertex_rms = std::sqrt(se / vertices) / diag;
-        nlohmann::json entry = {{"step", step},
-                                {"tangent_ratio", ratio},
-                                {"deadzone", deadzone},
-                                {"bits_per_vertex", bits / vertices},
-                                {"normal_bits_share", bits > 0 ? normal_bits / bits : 0.0},
-                                {"zero_fraction", static_cast<double>(zeros) / symbols},
-                                {"vertex_rms", vertex_rms},
-                                {"vertex_max", worst / diag},
-                                {"vertex_psnr", 20 * std::log10(1.0 / vertex_rms)}};
-        if (ref) {
-          const SurfaceDistance d = ref->measure(level_mesh(h, levels, rec));
-          entry["surface_rms"] = d.rms;
-          entry["surface_psnr"] = d.psnr;
-          // kappa of quantize.h's PSNR model: rms = kappa * step * diag / sqrt(12).
-          entry["kappa"] = d.rms / (step / std::sqrt(12.0));
-        }
+        entry["step"] = step;
+        entry["tangent_ratio"] = ratio;
+        entry["deadzone"] = deadzone;
+        if (ref) entry["kappa"] = entry["surface_rms"].get<double>() / (step / std::sqrt(12.0));
+        // With an update: the same coding from the remesh's own base vertices, which is what
+        // the stream encoder gives the base coder today (codec/encoder/stream/encode_mesh.cpp).
+        if (update != WaveletUpdate::kNone)
+          entry["prefix_base"] =
+              code_closed_loop(h, finest, prefix, ref, transform, update, steps, deadzone);
         coded.push_back(entry);
       }
   out["closed_loop"] = coded;
@@ -264,6 +299,16 @@ void print_table(const nlohmann::json& subject) {
                   c.contains("surface_psnr")
                       ? std::to_string(c["surface_psnr"].get<double>()).substr(0, 6).c_str()
                       : "-");
+      if (c.contains("prefix_base") && !c["prefix_base"].contains("error")) {
+        const auto& p = c["prefix_base"];
+        std::printf("%-16s %-11s %9s %5s %5s %9.3f %8.3f %10.2f %9.2e %11s\n", "  (prefix base)",
+                    "", "", "", "", p["bits_per_vertex"].get<double>(),
+                    p["zero_fraction"].get<double>(), p["vertex_psnr"].get<double>(),
+                    p["vertex_max"].get<double>(),
+                    p.contains("surface_psnr")
+                        ? std::to_string(p["surface_psnr"].get<double>()).substr(0, 6).c_str()
+                        : "-");
+      }
     }
   }
 }

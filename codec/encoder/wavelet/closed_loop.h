@@ -21,7 +21,13 @@
 // r = 1 - k w its contraction (valence 3: 0.1, 6: 0.4, large: -> 0.625; boundary 1/2;
 // vertices the rule leaves alone: 1). So |e| <= max_{l>=i} q_l for every vertex born at
 // level i >= 1, and a base vertex's initial error (decoded base - analyze(...).coarse[0])
-// decays by r per level: give the base coder the open-loop coarse[0], not the remesh's.
+// decays by r per level. Which base to code: the open-loop coarse[0] gives the smallest final
+// error, but it is a Loop control mesh that inverse subdivision pushes off the surface by up
+// to 10x per level (valence 3): 34 bbox diagonals on bunny00 at J = 5 (bench-wavelet), so the
+// decoded coarse levels are useless previews. The remesh's own base vertices (what
+// stream::encode_mesh gives Draco) keep level j within 0.15, 0.05, 0.02, 0.004 diagonals
+// (bunny00, J = 5, levels 1..4), cost no more bits, and only leave base vertices up to
+// r^J |e_0| off at the finest level (1.5e-3 diagonal there).
 #pragma once
 
 #include <vector>
