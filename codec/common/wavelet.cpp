@@ -299,7 +299,8 @@ LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* 
 }
 
 Result<LevelStencil> build_level_stencil(WaveletTransform transform,
-                                         const SemiRegularHierarchy& hierarchy, int level) {
+                                         const SemiRegularHierarchy& hierarchy, int level,
+                                         WaveletUpdate update) {
   if (level < 1 || level > hierarchy.levels()) {
     return Status(StatusCode::kInvalidArgument, "wavelet stencil: level " + std::to_string(level) +
                                                     " outside 1.." +
@@ -308,6 +309,11 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
   if (static_cast<int>(transform) > static_cast<int>(WaveletTransform::kButterflyNormal)) {
     return Status(StatusCode::kInvalidArgument, "wavelet stencil: unknown transform " +
                                                     std::to_string(static_cast<int>(transform)));
+  }
+  if (!is_valid_wavelet_pair(transform, update)) {
+    return Status(StatusCode::kInvalidArgument,
+                  std::string("wavelet stencil: the ") + wavelet_transform_name(transform) +
+                      " transform takes no update " + std::to_string(static_cast<int>(update)));
   }
   LevelStencil s;
   s.transform = transform;
@@ -376,7 +382,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
     s.update_details[fill[parents[o][0]]++] = o;
     s.update_details[fill[parents[o][1]]++] = o;
   }
-  if (transform == WaveletTransform::kLoop) build_vertex_rule(&s);
+  if (update == WaveletUpdate::kLoopVertex) build_vertex_rule(&s);
   return s;
 }
 
@@ -426,7 +432,8 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
   if (update == WaveletUpdate::kLoopVertex &&
       stencil.vertex_weights.size() != stencil.coarse_count) {
     return Status(StatusCode::kInvalidArgument,
-                  "wavelet synthesis: stencil lacks the Loop vertex rule lists");
+                  "wavelet synthesis: stencil built without the Loop vertex rule (pass the "
+                  "update to build_level_stencil)");
   }
   std::vector<LocalFrame> frames;
   compute_frames(stencil, coarse, &frames);
@@ -464,7 +471,7 @@ Status synthesize_level(WaveletTransform transform, const SemiRegularHierarchy& 
                         int level, const std::vector<Vec3>& coarse,
                         const std::vector<Vec3>& local_details, std::vector<Vec3>* fine,
                         WaveletUpdate update) {
-  auto stencil = build_level_stencil(transform, hierarchy, level);
+  auto stencil = build_level_stencil(transform, hierarchy, level, update);
   if (!stencil.is_ok()) return stencil.status();
   return synthesize_level(stencil.value(), update, coarse, local_details, fine);
 }

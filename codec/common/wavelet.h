@@ -97,7 +97,7 @@ struct LevelStencil {
   // Update of coarse vertex e: the new vertices (0-based) on its incident coarse edges, in
   // [update_offsets[e], update_offsets[e+1]).
   std::vector<uint32_t> update_offsets, update_details;
-  // Loop's vertex rule (WaveletUpdate::kLoopVertex), built for the Loop transform only (empty
+  // Loop's vertex rule (WaveletUpdate::kLoopVertex), built only for that update (empty
   // otherwise): coarse vertex e becomes c_e + vertex_weights[e] * sum of (x_o - c_e) over the
   // new vertices o = vertex_details[i], i in [vertex_offsets[e], vertex_offsets[e+1]), in
   // increasing o. An interior vertex (no incident boundary edge) takes all n new vertices of
@@ -119,9 +119,13 @@ struct LevelStencil {
 //     4-point rule 9/16 (a + b) - 1/16 (a' + b') on boundary edges, and on an interior edge
 //     between two boundary vertices the 10-point stencil with missing wing vertices
 //     replaced by their parallelogram reflection.
-// Fails (kInvalidArgument) for a bad level; kInternal if the hierarchy is inconsistent.
+// With update kLoopVertex it also builds the vertex rule lists (vertex_weights ...), which
+// synthesis and analysis with that update need; other updates leave them empty (memory).
+// Fails (kInvalidArgument) for a bad level or a pair is_valid_wavelet_pair refuses; kInternal
+// if the hierarchy is inconsistent.
 Result<LevelStencil> build_level_stencil(WaveletTransform transform,
-                                         const SemiRegularHierarchy& hierarchy, int level);
+                                         const SemiRegularHierarchy& hierarchy, int level,
+                                         WaveletUpdate update = WaveletUpdate::kNone);
 
 // The prediction P(x_e)_o of new vertex o from the even positions `even` (V_{j-1} of them)
 // and, for kButterflyNormal, its frame. Shared by synthesis, analysis and the closed loop.

@@ -319,7 +319,8 @@ swv_status StreamDecoder::refine() {
   Status s = dequantize_level(quantized_, &local_details_);
   if (!s.is_ok()) return fail(SWV_ERROR_MALFORMED, label + ": " + s.message());
   Result<LevelStencil> stencil =
-      build_level_stencil(static_cast<WaveletTransform>(header_.transform), *hierarchy_, level);
+      build_level_stencil(static_cast<WaveletTransform>(header_.transform), *hierarchy_, level,
+                          static_cast<WaveletUpdate>(header_.update));
   if (!stencil.is_ok()) return fail(SWV_ERROR_INTERNAL, label + ": " + stencil.status().message());
   std::vector<Vec3> fine;
   s = synthesize_level(stencil.value(), static_cast<WaveletUpdate>(header_.update),

@@ -174,7 +174,8 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   // Throughput with stencils prebuilt (the decoder builds each once per level).
   auto t0 = std::chrono::steady_clock::now();
   std::vector<LevelStencil> stencils(levels + 1);
-  for (int j = 1; j <= levels; ++j) stencils[j] = build_level_stencil(transform, h, j).value();
+  for (int j = 1; j <= levels; ++j)
+    stencils[j] = build_level_stencil(transform, h, j, update).value();
   const double stencil_seconds = seconds_since(t0);
   std::vector<std::vector<Vec3>> coarse(levels + 1), details(levels + 1);
   double analysis_seconds = 1e30, synthesis_seconds = 1e30;

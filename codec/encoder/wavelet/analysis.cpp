@@ -76,7 +76,7 @@ Result<Decomposition> analyze(WaveletTransform transform, WaveletUpdate update,
   d.details.resize(levels + 1);
   d.coarse[levels] = finest;
   for (int j = levels; j >= 1; --j) {
-    auto stencil = build_level_stencil(transform, hierarchy, j);
+    auto stencil = build_level_stencil(transform, hierarchy, j, update);
     if (!stencil.is_ok()) return stencil.status();
     SEMIWAVE_RETURN_IF_ERROR(
         analyze_level(stencil.value(), update, d.coarse[j], &d.coarse[j - 1], &d.details[j]));
@@ -95,7 +95,7 @@ Result<std::vector<Vec3>> synthesize(WaveletTransform transform, WaveletUpdate u
   }
   std::vector<Vec3> current = base, next;
   for (int j = 1; j <= levels; ++j) {
-    auto stencil = build_level_stencil(transform, hierarchy, j);
+    auto stencil = build_level_stencil(transform, hierarchy, j, update);
     if (!stencil.is_ok()) return stencil.status();
     SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencil.value(), update, current, details[j], &next));
     current.swap(next);

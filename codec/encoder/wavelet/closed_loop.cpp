@@ -61,7 +61,7 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
   std::vector<LocalFrame> frames;
   std::vector<Vec3> world, even, local;
   for (int j = 1; j <= levels; ++j) {
-    auto stencil_or = build_level_stencil(transform, hierarchy, j);
+    auto stencil_or = build_level_stencil(transform, hierarchy, j, update);
     if (!stencil_or.is_ok()) return stencil_or.status();
     const LevelStencil& s = stencil_or.value();
     const std::vector<Vec3>& coarse = result.reconstruction[j - 1];

@@ -92,7 +92,7 @@ TEST_CASE("Loop vertex rule lists: interior vertices take their ring, boundary o
   const TriMesh base = test::planar_grid(3, 3);  // 4 x 4 vertices, 12 on the boundary
   const SemiRegularHierarchy h = hierarchy_of(base, 2);
   for (int j = 1; j <= 2; ++j) {
-    auto s = build_level_stencil(WaveletTransform::kLoop, h, j);
+    auto s = build_level_stencil(WaveletTransform::kLoop, h, j, WaveletUpdate::kLoopVertex);
     REQUIRE(s.is_ok());
     const LevelStencil& st = s.value();
     REQUIRE(st.vertex_weights.size() == st.coarse_count);
@@ -115,9 +115,17 @@ TEST_CASE("Loop vertex rule lists: interior vertices take their ring, boundary o
     // Boundary vertices of level j-1: 12 * 2^(j-1).
     CHECK(boundary == (size_t{12} << (j - 1)));
   }
-  auto linear = build_level_stencil(WaveletTransform::kLinear, h, 1);
-  REQUIRE(linear.is_ok());
-  CHECK(linear.value().vertex_weights.empty());
+  // Only built for that update (decoder memory); a stencil without them is refused.
+  auto loop = build_level_stencil(WaveletTransform::kLoop, h, 1);
+  REQUIRE(loop.is_ok());
+  CHECK(loop.value().vertex_weights.empty());
+  std::vector<Vec3> fine;
+  const std::vector<Vec3> zero(loop.value().new_count());
+  CHECK(synthesize_level(loop.value(), WaveletUpdate::kLoopVertex, base.positions, zero, &fine)
+            .code() == StatusCode::kInvalidArgument);
+  CHECK(build_level_stencil(WaveletTransform::kLinear, h, 1, WaveletUpdate::kLoopVertex)
+            .status()
+            .code() == StatusCode::kInvalidArgument);
 }
 
 TEST_CASE("butterfly reproduces planar geometry on a regular grid interior", "[wavelet]") {

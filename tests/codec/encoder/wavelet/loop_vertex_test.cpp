@@ -95,7 +95,7 @@ size_t check_zero_detail_is_loop_subdivision(const SemiRegularHierarchy& h,
   size_t boundary_vertices = 0;
   for (int j = 1; j <= h.levels(); ++j) {
     INFO("level " << j);
-    auto s = build_level_stencil(WaveletTransform::kLoop, h, j);
+    auto s = build_level_stencil(WaveletTransform::kLoop, h, j, WaveletUpdate::kLoopVertex);
     REQUIRE(s.is_ok());
     const std::vector<Vec3> zero(s.value().new_count());
     REQUIRE(synthesize_level(s.value(), WaveletUpdate::kLoopVertex, ours, zero, &next).is_ok());
@@ -155,6 +155,8 @@ TEST_CASE("Loop vertex update: only with the Loop transform", "[wavelet][loop]")
     CHECK_FALSE(is_valid_wavelet_pair(t, WaveletUpdate::kLoopVertex));
     CHECK(wavelet::analyze(t, WaveletUpdate::kLoopVertex, s.hierarchy, s.finest).status().code() ==
           StatusCode::kInvalidArgument);
+    CHECK(build_level_stencil(t, s.hierarchy, 1, WaveletUpdate::kLoopVertex).status().code() ==
+          StatusCode::kInvalidArgument);
     auto stencil = build_level_stencil(t, s.hierarchy, 1);
     REQUIRE(stencil.is_ok());
     CHECK(stencil.value().vertex_weights.empty());
@@ -212,7 +214,7 @@ LoopErrors check_closed_loop_bound(const SemiRegularHierarchy& h, const std::vec
                                        WaveletUpdate::kLoopVertex, steps, deadzone);
   REQUIRE(r.is_ok());
   const auto& rec = r.value().reconstruction;
-  auto stencil = build_level_stencil(WaveletTransform::kLoop, h, 1);
+  auto stencil = build_level_stencil(WaveletTransform::kLoop, h, 1, WaveletUpdate::kLoopVertex);
   REQUIRE(stencil.is_ok());
   const std::vector<double> rate = contractions(stencil.value());
   // Vertices born at level i >= 1: within the largest bound of levels i..J.

@@ -73,7 +73,7 @@ TEST_CASE("synthesis is exactly invertible for arbitrary coefficients", "[wavele
   for (WaveletTransform t : kTransforms) {
     for (WaveletUpdate u : kUpdates) {
       if (!valid(t, u)) continue;
-      auto stencil = build_level_stencil(t, s.hierarchy, 3);
+      auto stencil = build_level_stencil(t, s.hierarchy, 3, u);
       REQUIRE(stencil.is_ok());
       std::vector<Vec3> coarse(s.finest.begin(), s.finest.begin() + s.hierarchy.vertex_count(2));
       std::vector<Vec3> details(stencil.value().new_count());
