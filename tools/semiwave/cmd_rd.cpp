@@ -31,7 +31,7 @@ struct RdArgs {
   std::string simplifier = "openmesh";
   bool no_plot = false;
   bool no_semiwave = false;
-  int levels = 4;
+  int levels = stream::kAutomaticLevels;
   int base_faces = 0;  // 0: the encoder's automatic choice
   int base_bits = 0;   // 0: the encoder's default
   int geometric = stream::kDefaultGeometricLevels;
@@ -174,8 +174,9 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--codecs", args->codecs, "Codecs to run (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"draco", "simplify", "lod", "semiwave"}));
-  cmd->add_option("--levels", args->levels, "Semiwave refinement levels J")
-      ->check(CLI::Range(0, 8))
+  cmd->add_option("--levels", args->levels,
+                  "Semiwave refinement levels J (-1: the encoder's choice per mesh)")
+      ->check(CLI::Range(-1, 8))
       ->capture_default_str();
   cmd->add_option("--base-faces", args->base_faces, "Semiwave target base faces (0: automatic)")
       ->check(CLI::NonNegativeNumber);

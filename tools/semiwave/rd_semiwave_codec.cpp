@@ -140,6 +140,7 @@ Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const BaseDomain
   out.base_vertices = p.stream_input.base.decoded.positions.size();
   out.base_faces = p.stream_input.base.decoded.triangles.size();
   out.base_bits = p.base_bits;
+  out.levels = p.stream_input.options.levels;
   out.base = std::move(p.stream_input.base);
   out.target = std::move(p.stream_input.target);
   out.bbox = p.stream_input.bbox;
@@ -153,6 +154,7 @@ Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,
   stream_input.target = prepared.target;
   stream_input.bbox = prepared.bbox;
   stream_input.options = options.stream;
+  stream_input.options.levels = prepared.levels;
   stream_input.options.quantization = wavelet::recommended_quantization(step);
   if (options.tangent_ratio > 0)
     stream_input.options.quantization.tangent_ratio = options.tangent_ratio;

@@ -22,7 +22,9 @@ struct SemiwaveRdOptions {
   param::Weights weights = param::Weights::kShapePreserving;
   // remesh: levels sampled geometrically before parametric ones
   int geometric_levels = stream::kDefaultGeometricLevels;
-  stream::StreamOptions stream;  // levels, transform, update; quantization.step is replaced
+  // levels (kAutomaticLevels: stream::levels_for_mesh), transform, update; quantization.step
+  // is replaced by the sweep's
+  stream::StreamOptions stream = stream::EncodeMeshOptions::automatic_levels();
   // quantization_bits 0: stream::base_bits_for_step of each step (as `semiwave encode`)
   stream::BaseMeshCoderOptions base_coder = stream::EncodeMeshOptions::automatic_base_bits();
   // Normal-component steps relative to the bbox diagonal, one stream each.
@@ -43,6 +45,7 @@ struct PreparedSemiwave {
   BoundingBox bbox;            // of the input
   size_t base_vertices = 0, base_faces = 0;
   int base_bits = 0;  // Draco position bits of the base
+  int levels = 0;     // J, resolved
   struct Seconds {
     double tiling = 0, straightening = 0, parameterization = 0;  // base domain's own split
     double base_domain = 0, base_coding = 0, resampling = 0;

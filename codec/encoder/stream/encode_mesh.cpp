@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 
 #include "codec/common/semi_regular.h"
@@ -28,6 +29,14 @@ int base_bits_for_step(double step) {
   if (!(step > 0) || !std::isfinite(step)) return 16;
   const int bits = static_cast<int>(std::ceil(std::log2(1.0 / step))) - 1;
   return std::clamp(bits, 8, 16);
+}
+
+int levels_for_mesh(size_t input_faces, size_t base_faces) {
+  int levels = 3;
+  while (levels < 6 && (uint64_t{base_faces} << (2 * levels)) < 3 * uint64_t{input_faces}) {
+    ++levels;
+  }
+  return levels;
 }
 
 Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOptions& options) {
@@ -78,12 +87,16 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   stage("remesh", 3);
   t0 = std::chrono::steady_clock::now();
   const TriMesh& base = coded.value().decoded;
+  StreamOptions stream_options = options.stream;
+  if (stream_options.levels == kAutomaticLevels) {
+    stream_options.levels = levels_for_mesh(input.triangles.size(), base.triangles.size());
+  }
   auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
-                                               base.triangles, options.stream.levels);
+                                               base.triangles, stream_options.levels);
   if (!hierarchy.is_ok()) return hierarchy.status();
   const SurfaceLocator locator(d);
   RemeshOptions remesh_options;
-  remesh_options.geometric_levels = std::min(options.geometric_levels, options.stream.levels);
+  remesh_options.geometric_levels = std::min(options.geometric_levels, stream_options.levels);
   Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
   if (!remeshed.is_ok()) return remeshed.status();
   out.seconds.remesh = seconds_since(t0);
@@ -91,7 +104,7 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   out.stream_input.base = std::move(coded).value();
   out.stream_input.target = std::move(remeshed.value().positions);
   out.stream_input.bbox = bounding_box(input.positions);
-  out.stream_input.options = options.stream;
+  out.stream_input.options = stream_options;
   return out;
 }
 
@@ -110,6 +123,7 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   out.input_faces = input.triangles.size();
   out.seconds = prepared.value().seconds;
   out.base_bits = prepared.value().base_bits;
+  out.levels = prepared.value().stream_input.options.levels;
 
   if (progress) progress("wavelets + stream", 4, kStages);
   StreamInput& stream_input = prepared.value().stream_input;

@@ -28,16 +28,33 @@ inline constexpr int kDefaultGeometricLevels = 3;
 // level while 8 bits instead of 14 saves 250 bytes (0.2 bpv on a 10k-vertex mesh).
 int base_bits_for_step(double step);
 
+// EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.
+inline constexpr int kAutomaticLevels = -1;
+
+// Refinement levels for an input of `input_faces` faces over a base of `base_faces`: the
+// smallest J in [3, 6] whose finest level has at least 3x the input's faces, so the remesh can
+// hold the input's detail. Measured with tools/rd.sh at J = 4 and 5 (same steps): J = 5 adds
+// +5.0 dB at 4 bpv and +5.0 dB at 8 bpv on bunny00 (75k faces; 64k at J = 4) and +2.7 dB at
+// 8 bpv on camel, and changes nothing below 4 bpv (a J = 4 stream is a prefix of the J = 5 one).
+// The rule gives J = 5 for bunny00 and J = 4 for the other dev meshes; a larger J costs
+// encoding time (bunny00 at J = 5: about 3x J = 4) and decoder memory, not rate.
+int levels_for_mesh(size_t input_faces, size_t base_faces);
+
 struct EncodeMeshOptions {
   int base_faces = 0;  // 0: automatic
   param::Weights weights = param::Weights::kShapePreserving;
   // remesh: levels sampled geometrically before parametric ones (capped at J)
   int geometric_levels = kDefaultGeometricLevels;
   double psnr = 0;  // > 0: derive the step from this PSNR target (dB) instead
-  StreamOptions stream;
+  StreamOptions stream = automatic_levels();  // levels kAutomaticLevels: levels_for_mesh
   // quantization_bits 0 (the default here): base_bits_for_step(stream.quantization.step).
   BaseMeshCoderOptions base_coder = automatic_base_bits();
 
+  static StreamOptions automatic_levels() {
+    StreamOptions o;
+    o.levels = kAutomaticLevels;
+    return o;
+  }
   static BaseMeshCoderOptions automatic_base_bits() {
     BaseMeshCoderOptions o;
     o.quantization_bits = 0;
@@ -54,6 +71,7 @@ struct MeshEncoding {
   EncodedStream stream;
   TriMesh decoded_base;  // level 0 as every decoder has it
   int base_bits = 0;     // Draco position bits of the base mesh
+  int levels = 0;        // J (resolved when automatic)
   size_t input_vertices = 0, input_faces = 0;
   StageSeconds seconds;
 };
@@ -68,7 +86,8 @@ using ProgressFunction = std::function<void(const char* stage, int index, int co
 Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOptions& options);
 
 struct PreparedMesh {
-  StreamInput stream_input;  // base, target, bbox filled; options = EncodeMeshOptions::stream
+  // base, target, bbox filled; options = EncodeMeshOptions::stream with levels resolved
+  StreamInput stream_input;
   BaseDomain::Seconds base_domain_stages;  // the base domain's own split of its time
   StageSeconds seconds;                    // base_domain, base_coding, remesh
   int base_bits = 0;                       // Draco position bits the base was coded with
