@@ -23,7 +23,8 @@ echo "== 3. the stream, chunk by chunk"
 "$sw" info "$out/$name.swv"
 echo
 echo "== 4. progressive decode: every level, then what a viewer has mid-download"
-for level in 0 1 2 3 4; do
+levels=$("$sw" info "$out/$name.swv" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["header"]["levels"])')
+for level in $(seq 0 "$levels"); do
   "$sw" decode "$out/$name.swv" "$out/${name}_level$level.ply" --level "$level"
 done
 size=$(stat -c %s "$out/$name.swv")
