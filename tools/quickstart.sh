@@ -23,7 +23,7 @@ echo "== 3. the stream, chunk by chunk"
 "$sw" info "$out/$name.swv"
 echo
 echo "== 4. progressive decode: every level, then what a viewer has mid-download"
-levels=$("$sw" info "$out/$name.swv" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["header"]["levels"])')
+levels=$("$sw" info "$out/$name.swv" | sed -n 's/.*, levels \([0-9]*\),.*/\1/p' | head -n 1)
 for level in $(seq 0 "$levels"); do
   "$sw" decode "$out/$name.swv" "$out/${name}_level$level.ply" --level "$level"
 done
