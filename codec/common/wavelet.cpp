@@ -313,7 +313,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
   if (!is_valid_wavelet_pair(transform, update)) {
     return Status(StatusCode::kInvalidArgument,
                   std::string("wavelet stencil: the ") + wavelet_transform_name(transform) +
-                      " transform takes no update " + std::to_string(static_cast<int>(update)));
+                      " transform takes no " + wavelet_update_name(update) + " update");
   }
   LevelStencil s;
   s.transform = transform;

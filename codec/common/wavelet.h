@@ -58,8 +58,8 @@ bool is_valid_wavelet_pair(WaveletTransform transform, WaveletUpdate update);
 // edges: w_n = 8 beta_n / 5 with Loop's beta_n = (5/8 - (3/8 + cos(2 pi / n) / 4)^2) / n,
 // computed as t = 0.375 + 0.25 * cos(2.0 * pi / n); (8.0 * ((0.625 - t * t) / n)) / 5.0.
 // (With o_i = 3/8 (v + v_i) + 1/8 (v_{i-1} + v_{i+1}), v + w_n sum (o_i - v) is Loop's
-// (1 - n beta) v + beta sum v_i.) 1 - n w_n is 0.1 at n = 3, 0.4 at n = 6, -> 0.375 + ...
-// at large n: always in (0, 1). Precondition: n >= 1.
+// (1 - n beta) v + beta sum v_i.) 1 - n w_n = 8/5 t^2 is 0.1 at n = 3, 0.4 at n = 6 and
+// tends to 0.625: always in (0, 1), so the step is invertible. Precondition: n >= 1.
 double loop_vertex_weight(uint32_t valence);
 
 // Orthonormal frame of one detail vector: local (x, y, z) = (normal, tangent, bitangent).
