@@ -1,6 +1,7 @@
 // The C API of semiwave_decoder.h over StreamDecoder. No exception crosses the boundary:
 // std::bad_alloc becomes SWV_ERROR_OUT_OF_MEMORY, anything else SWV_ERROR_INTERNAL.
 #include <new>
+#include <vector>
 
 #include "codec/decoder/semiwave_decoder.h"
 #include "codec/decoder/stream_decoder.h"
@@ -14,19 +15,9 @@ struct swv_decoder {
 namespace {
 
 template <typename T>
-swv_status copy_mesh(const swv_decoder* d, int level, T* vertices, size_t vertex_capacity,
-                     uint32_t* indices, size_t index_capacity, size_t* vertex_count,
-                     size_t* triangle_count) {
-  if (d == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
-  if (level < 0 || level >= d->impl.levels_ready()) return SWV_ERROR_LEVEL_NOT_READY;
-  const auto& positions = d->impl.positions(level);
-  const auto& triangles = d->impl.triangles(level);
-  if (vertex_count) *vertex_count = positions.size();
-  if (triangle_count) *triangle_count = triangles.size();
-  if ((vertices && vertex_capacity < positions.size()) ||
-      (indices && index_capacity < 3 * triangles.size())) {
-    return SWV_ERROR_BUFFER_TOO_SMALL;
-  }
+swv_status copy_positions(const std::vector<semiwave::Vec3>& positions,
+                          const std::vector<semiwave::Triangle>& triangles, T* vertices,
+                          uint32_t* indices) {
   if (vertices) {
     for (const semiwave::Vec3& p : positions) {
       *vertices++ = static_cast<T>(p.x);
@@ -42,6 +33,62 @@ swv_status copy_mesh(const swv_decoder* d, int level, T* vertices, size_t vertex
     }
   }
   return SWV_OK;
+}
+
+// Sizes first (written even when the buffers are too small), then the copy.
+template <typename T>
+swv_status check_capacity(size_t vertices_needed, size_t triangles_needed, const T* vertices,
+                          size_t vertex_capacity, const uint32_t* indices, size_t index_capacity,
+                          size_t* vertex_count, size_t* triangle_count) {
+  if (vertex_count) *vertex_count = vertices_needed;
+  if (triangle_count) *triangle_count = triangles_needed;
+  if ((vertices && vertex_capacity < vertices_needed) ||
+      (indices && index_capacity < 3 * triangles_needed)) {
+    return SWV_ERROR_BUFFER_TOO_SMALL;
+  }
+  return SWV_OK;
+}
+
+template <typename T>
+swv_status copy_mesh(const swv_decoder* d, int level, T* vertices, size_t vertex_capacity,
+                     uint32_t* indices, size_t index_capacity, size_t* vertex_count,
+                     size_t* triangle_count) {
+  if (d == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (level < 0 || level >= d->impl.levels_ready()) return SWV_ERROR_LEVEL_NOT_READY;
+  const auto& positions = d->impl.positions(level);
+  const auto& triangles = d->impl.triangles(level);
+  const swv_status s = check_capacity(positions.size(), triangles.size(), vertices, vertex_capacity,
+                                      indices, index_capacity, vertex_count, triangle_count);
+  if (s != SWV_OK) return s;
+  return copy_positions(positions, triangles, vertices, indices);
+}
+
+template <typename T>
+swv_status copy_predicted_mesh(const swv_decoder* d, int level, T* vertices, size_t vertex_capacity,
+                               uint32_t* indices, size_t index_capacity, size_t* vertex_count,
+                               size_t* triangle_count) {
+  if (d == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  const auto& impl = d->impl;
+  if (impl.levels_ready() == 0 || level < 0 || level >= impl.level_count()) {
+    return SWV_ERROR_LEVEL_NOT_READY;
+  }
+  const auto& triangles = impl.triangles(level);
+  const swv_status s =
+      check_capacity(impl.vertex_count(level), triangles.size(), vertices, vertex_capacity, indices,
+                     index_capacity, vertex_count, triangle_count);
+  if (s != SWV_OK || vertices == nullptr) {
+    if (s == SWV_OK) copy_positions({}, triangles, vertices, indices);
+    return s;
+  }
+  try {
+    std::vector<semiwave::Vec3> positions;
+    if (!impl.predicted_positions(level, &positions).is_ok()) return SWV_ERROR_INTERNAL;
+    return copy_positions(positions, triangles, vertices, indices);
+  } catch (const std::bad_alloc&) {
+    return SWV_ERROR_OUT_OF_MEMORY;
+  } catch (...) {
+    return SWV_ERROR_INTERNAL;
+  }
 }
 
 }  // namespace
@@ -131,6 +178,22 @@ swv_status swv_decoder_mesh_double(const swv_decoder* decoder, int level, double
                                    size_t* vertex_count, size_t* triangle_count) {
   return copy_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity, vertex_count,
                    triangle_count);
+}
+
+swv_status swv_decoder_predicted_mesh(const swv_decoder* decoder, int level, float* vertices,
+                                      size_t vertex_capacity, uint32_t* indices,
+                                      size_t index_capacity, size_t* vertex_count,
+                                      size_t* triangle_count) {
+  return copy_predicted_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity,
+                             vertex_count, triangle_count);
+}
+
+swv_status swv_decoder_predicted_mesh_double(const swv_decoder* decoder, int level,
+                                             double* vertices, size_t vertex_capacity,
+                                             uint32_t* indices, size_t index_capacity,
+                                             size_t* vertex_count, size_t* triangle_count) {
+  return copy_predicted_mesh(decoder, level, vertices, vertex_capacity, indices, index_capacity,
+                             vertex_count, triangle_count);
 }
 
 swv_status swv_decoder_error(const swv_decoder* decoder) {

@@ -111,6 +111,23 @@ swv_status swv_decoder_mesh_double(const swv_decoder* decoder, int level, double
                                    size_t vertex_capacity, uint32_t* indices, size_t index_capacity,
                                    size_t* vertex_count, size_t* triangle_count);
 
+/* Any level 0..J as the decoder can show it now, for a viewer that wants full resolution
+ * before the fine layers arrive: a ready level exactly as swv_decoder_mesh returns it; a
+ * level beyond the ready ones predicted from the finest ready level by the stream's
+ * transform with every missing coefficient taken as zero (spec/FORMAT.md section 7). Same
+ * buffer contract as swv_decoder_mesh; the size query (NULL vertex buffer) does no work.
+ * Fails with SWV_ERROR_LEVEL_NOT_READY before the base mesh is in or for a level outside
+ * 0..J. The decoder's state is unchanged. Cost: synthesizing the missing levels, linear in
+ * the target level's size, on every call (keep the result rather than ask twice). */
+swv_status swv_decoder_predicted_mesh(const swv_decoder* decoder, int level, float* vertices,
+                                      size_t vertex_capacity, uint32_t* indices,
+                                      size_t index_capacity, size_t* vertex_count,
+                                      size_t* triangle_count);
+swv_status swv_decoder_predicted_mesh_double(const swv_decoder* decoder, int level,
+                                             double* vertices, size_t vertex_capacity,
+                                             uint32_t* indices, size_t index_capacity,
+                                             size_t* vertex_count, size_t* triangle_count);
+
 /* The sticky error (SWV_OK if none) and its message ("" if none): the message names the
  * chunk, e.g. "chunk #3 'LEVL' (level 2) at byte 1180: checksum mismatch". The pointer
  * stays valid until the decoder is destroyed. */

@@ -32,33 +32,42 @@ class Decoder {
   // Level `level` as flat xyz positions and 3 indices per triangle (cleared on failure).
   template <typename Real>
   swv_status mesh(int level, std::vector<Real>* positions, std::vector<uint32_t>* indices) const {
+    return get_mesh(false, level, positions, indices);
+  }
+  // Any level 0..J, the missing coefficients taken as zero (swv_decoder_predicted_mesh).
+  template <typename Real>
+  swv_status predicted_mesh(int level, std::vector<Real>* positions,
+                            std::vector<uint32_t>* indices) const {
+    return get_mesh(true, level, positions, indices);
+  }
+
+  const swv_decoder* get() const { return d_; }
+
+ private:
+  template <typename Real>
+  swv_status get_mesh(bool predicted, int level, std::vector<Real>* positions,
+                      std::vector<uint32_t>* indices) const {
     size_t v = 0, t = 0;
-    swv_status s = query(level, static_cast<Real*>(nullptr), &v, &t);
+    swv_status s = call(predicted, level, static_cast<Real*>(nullptr), 0, nullptr, 0, &v, &t);
     if (s != SWV_OK) return s;
     positions->resize(3 * v);
     indices->resize(3 * t);
-    s = fill(level, positions->data(), v, indices->data(), 3 * t);
+    s = call(predicted, level, positions->data(), v, indices->data(), 3 * t, nullptr, nullptr);
     if (s != SWV_OK) {
       positions->clear();
       indices->clear();
     }
     return s;
   }
-
-  const swv_decoder* get() const { return d_; }
-
- private:
-  swv_status query(int level, float*, size_t* v, size_t* t) const {
-    return swv_decoder_mesh(d_, level, nullptr, 0, nullptr, 0, v, t);
+  swv_status call(bool predicted, int level, float* p, size_t vc, uint32_t* i, size_t ic, size_t* v,
+                  size_t* t) const {
+    return predicted ? swv_decoder_predicted_mesh(d_, level, p, vc, i, ic, v, t)
+                     : swv_decoder_mesh(d_, level, p, vc, i, ic, v, t);
   }
-  swv_status query(int level, double*, size_t* v, size_t* t) const {
-    return swv_decoder_mesh_double(d_, level, nullptr, 0, nullptr, 0, v, t);
-  }
-  swv_status fill(int level, float* p, size_t v, uint32_t* i, size_t n) const {
-    return swv_decoder_mesh(d_, level, p, v, i, n, nullptr, nullptr);
-  }
-  swv_status fill(int level, double* p, size_t v, uint32_t* i, size_t n) const {
-    return swv_decoder_mesh_double(d_, level, p, v, i, n, nullptr, nullptr);
+  swv_status call(bool predicted, int level, double* p, size_t vc, uint32_t* i, size_t ic,
+                  size_t* v, size_t* t) const {
+    return predicted ? swv_decoder_predicted_mesh_double(d_, level, p, vc, i, ic, v, t)
+                     : swv_decoder_mesh_double(d_, level, p, vc, i, ic, v, t);
   }
 
   swv_decoder* d_;

@@ -45,6 +45,14 @@ class StreamDecoder {
   // Preconditions: level < levels_ready().
   const std::vector<Vec3>& positions(int level) const { return positions_[level]; }
   const std::vector<Triangle>& triangles(int level) const { return hierarchy_->triangles(level); }
+  // Vertex count of any level 0..J once the base mesh is in (levels_ready() > 0).
+  size_t vertex_count(int level) const { return hierarchy_->vertex_count(level); }
+
+  // Positions of level `level` (0..J) as the decoder can show them now: a ready level as
+  // decoded; a later one synthesized from the finest ready level with the missing
+  // coefficients taken as zero. Fails (kInvalidArgument) before the base mesh or for a level
+  // outside 0..J. The decoder's state is unchanged; cost linear in the level's size.
+  Status predicted_positions(int level, std::vector<Vec3>* out) const;
 
   swv_status error() const { return error_; }
   const std::string& error_message() const { return error_message_; }

@@ -36,6 +36,7 @@ struct RdArgs {
   int base_bits = 0;   // 0: the encoder's default
   int geometric = stream::kDefaultGeometricLevels;
   double tangent_ratio = 0;  // 0: the encoder's recommended ratio
+  bool no_predicted = false;
   std::vector<std::string> codecs = {"draco", "simplify", "lod", "semiwave"};
   std::vector<double> steps;  // empty: SemiwaveRdOptions' default sweep
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
@@ -86,6 +87,7 @@ int run_rd_command(const RdArgs& args) {
     if (args.base_bits > 0) semiwave.base_coder.quantization_bits = args.base_bits;
     semiwave.geometric_levels = args.geometric;
     semiwave.tangent_ratio = args.tangent_ratio;
+    semiwave.predicted = !args.no_predicted;
     if (!args.steps.empty()) semiwave.steps = args.steps;
     owned.push_back(make_semiwave_codec(semiwave));
   }
@@ -171,6 +173,8 @@ void setup_rd(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-plot", args->no_plot, "Do not write or render plots");
   cmd->add_flag("--no-semiwave", args->no_semiwave, "Baselines only");
+  cmd->add_flag("--no-predicted", args->no_predicted,
+                "Semiwave: do not also report each prefix's prediction of level J");
   cmd->add_option("--codecs", args->codecs, "Codecs to run (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"draco", "simplify", "lod", "semiwave"}));

@@ -44,7 +44,8 @@ class SemiwaveCodec : public rd::RdCodec {
       prepared.value().seconds.base_domain = domain_seconds;
       Result<stream::EncodedStream> encoded = encode_prepared(prepared.value(), options_, step);
       if (!encoded.is_ok()) return encoded.status();
-      const Status reported = report_truncations(encoded.value(), step_name(step), sink);
+      const Status reported =
+          report_truncations(encoded.value(), step_name(step), options_.predicted, sink);
       if (!reported.is_ok()) return reported;
     }
     return Status::ok();
@@ -53,13 +54,17 @@ class SemiwaveCodec : public rd::RdCodec {
  private:
   // Feeds the stream to the decoder library one level at a time, as a viewer receives it, and
   // reports the mesh it can show after each level's last byte.
+  // With `predicted`, each prefix short of level J is also reported as the finest level the
+  // decoder predicts from it (swv_decoder_predicted_mesh: missing coefficients taken as zero),
+  // as setting "<setting> predicted", after the setting's own states.
   static Status report_truncations(const stream::EncodedStream& encoded, const std::string& setting,
-                                   const rd::StateSink& sink) {
+                                   bool predicted, const rd::StateSink& sink) {
     const stream::StreamStatistics& stats = encoded.stats;
     Decoder decoder;
     size_t fed = 0;
     size_t end = stats.preamble_and_header_bytes;
     double decode_seconds = 0;
+    std::vector<rd::DecodedState> predictions;
     for (size_t level = 0; level < stats.level_bytes.size(); ++level) {
       end += stats.level_bytes[level];
       if (end > encoded.bytes.size()) {
@@ -83,17 +88,43 @@ class SemiwaveCodec : public rd::RdCodec {
       state.level = static_cast<int>(level);
       state.bytes = end;
       state.decode_seconds = decode_seconds;
-      state.mesh.positions.resize(xyz.size() / 3);
-      for (size_t v = 0; v < state.mesh.positions.size(); ++v) {
-        state.mesh.positions[v] = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
-      }
-      state.mesh.triangles.resize(indices.size() / 3);
-      for (size_t f = 0; f < state.mesh.triangles.size(); ++f) {
-        state.mesh.triangles[f] = {indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]};
+      state.mesh = to_mesh(xyz, indices);
+      const int finest = static_cast<int>(stats.level_bytes.size()) - 1;
+      if (predicted && static_cast<int>(level) < finest) {
+        const auto t1 = std::chrono::steady_clock::now();
+        s = decoder.predicted_mesh(finest, &xyz, &indices);
+        if (s != SWV_OK) {
+          return Status(StatusCode::kInternal, "predicted level " + std::to_string(finest) +
+                                                   " after level " + std::to_string(level) + ": " +
+                                                   swv_decoder_error_name(s));
+        }
+        rd::DecodedState p;
+        p.setting = setting + " predicted";
+        p.level = state.level;
+        p.bytes = state.bytes;
+        p.decode_seconds =
+            decode_seconds +
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        p.mesh = to_mesh(xyz, indices);
+        predictions.push_back(std::move(p));
       }
       sink(std::move(state));
     }
+    for (rd::DecodedState& p : predictions) sink(std::move(p));
     return Status::ok();
+  }
+
+  static TriMesh to_mesh(const std::vector<double>& xyz, const std::vector<uint32_t>& indices) {
+    TriMesh mesh;
+    mesh.positions.resize(xyz.size() / 3);
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+      mesh.positions[v] = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+    }
+    mesh.triangles.resize(indices.size() / 3);
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+      mesh.triangles[f] = {indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]};
+    }
+    return mesh;
   }
 
   SemiwaveRdOptions options_;

@@ -28,6 +28,8 @@ struct SemiwaveRdOptions {
   // quantization_bits 0: stream::base_bits_for_step of each step (as `semiwave encode`)
   stream::BaseMeshCoderOptions base_coder = stream::EncodeMeshOptions::automatic_base_bits();
   // Normal-component steps relative to the bbox diagonal, one stream each.
+  // Also report every prefix short of J as the decoder's prediction of level J from it.
+  bool predicted = true;
   double tangent_ratio = 0;  // > 0: overrides recommended_quantization's tangential ratio
   std::vector<double> steps = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
 };
