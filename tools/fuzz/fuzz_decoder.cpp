@@ -1,9 +1,9 @@
 // libFuzzer target over the decoder's whole input surface. Input = one mode byte, then the
 // stream bytes. Mode bit 7: feed in pieces of 1 + (mode & 0x3F) bytes (the incremental
 // paths); bit 6: first rewrite every chunk's CRC to match, so mutations get past the
-// checksum into the header, Draco, zstd and coefficient parsers. Then finish() and every
-// ready level is read back. Any crash, sanitizer report, leak or hang is a bug.
-// Seeds: the golden streams with a few mode bytes (tools/fuzz.sh).
+// checksum into the header, Draco, zstd and coefficient parsers. Then finish(), every
+// ready level is read back, and the finest level is predicted from them. Any crash, sanitizer
+// report, leak or hang is a bug. Seeds: the golden streams with a few mode bytes (tools/fuzz.sh).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -56,6 +56,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       __builtin_trap();
     for (uint32_t i : idx) {
       if (i >= v) __builtin_trap();  // the decoder promises valid indices
+    }
+  }
+  // The finest level predicted from the ready ones (missing coefficients taken as zero).
+  const int levels = swv_decoder_level_count(d);
+  if (ready > 0 && levels > 0) {
+    size_t v = 0, t = 0;
+    if (swv_decoder_predicted_mesh(d, levels - 1, nullptr, 0, nullptr, 0, &v, &t) != SWV_OK)
+      __builtin_trap();
+    std::vector<double> xyz(3 * v);
+    std::vector<uint32_t> idx(3 * t);
+    const swv_status s = swv_decoder_predicted_mesh_double(d, levels - 1, xyz.data(), v, idx.data(),
+                                                           idx.size(), nullptr, nullptr);
+    if (s != SWV_OK && s != SWV_ERROR_OUT_OF_MEMORY) __builtin_trap();
+    for (uint32_t i : idx) {
+      if (s == SWV_OK && i >= v) __builtin_trap();
     }
   }
   swv_decoder_destroy(d);

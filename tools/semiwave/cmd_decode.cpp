@@ -20,6 +20,7 @@ struct DecodeArgs {
   int level = -1;  // -1: the finest available
   long long bytes = -1;
   bool best_effort = false;
+  bool predict = false;  // levels beyond the ready ones: predicted, missing coefficients = 0
   bool json = false;
 };
 
@@ -55,8 +56,9 @@ int run_decode(const DecodeArgs& a) {
                                                 std::to_string(bytes.size()) +
                                                 " bytes (the base mesh ends later)"));
   }
-  int level = a.level < 0 ? ready - 1 : a.level;
-  if (level >= ready) {
+  const int available = a.predict ? total : ready;
+  int level = a.level < 0 ? available - 1 : a.level;
+  if (level >= available) {
     return report_error(
         Status(StatusCode::kInvalidArgument,
                "level " + std::to_string(level) + " is not available: " + std::to_string(ready) +
@@ -66,7 +68,8 @@ int run_decode(const DecodeArgs& a) {
   TriMesh mesh;
   std::vector<double> xyz;
   std::vector<uint32_t> idx;
-  if (d.mesh(level, &xyz, &idx) != SWV_OK) {
+  const bool predicted = level >= ready;
+  if ((predicted ? d.predicted_mesh(level, &xyz, &idx) : d.mesh(level, &xyz, &idx)) != SWV_OK) {
     return report_error(Status(StatusCode::kInternal, "decoder refused a ready level"));
   }
   mesh.positions.resize(xyz.size() / 3);
@@ -88,6 +91,7 @@ int run_decode(const DecodeArgs& a) {
                         {"output", a.out},
                         {"bytes_read", bytes.size()},
                         {"level", level},
+                        {"predicted", predicted},
                         {"levels_ready", ready},
                         {"levels_in_stream", total},
                         {"complete", d.complete()},
@@ -96,7 +100,8 @@ int run_decode(const DecodeArgs& a) {
     if (!warning.empty()) j["error"] = warning;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "decoded level " << level << " of levels 0.." << total - 1 << " ("
+    std::cout << (predicted ? "predicted level " : "decoded level ") << level << " of levels 0.."
+              << total - 1 << (predicted ? " from level " + std::to_string(ready - 1) : "") << " ("
               << mesh.positions.size() << " vertices, " << mesh.triangles.size()
               << " triangles) from " << bytes.size() << " bytes" << (prefix ? " (prefix)" : "")
               << " -> " << a.out << "\n";
@@ -120,6 +125,9 @@ void setup_decode(CLI::App& app) {
   cmd->add_flag("--best-effort", a->best_effort,
                 "on a corrupt or truncated stream, write the finest level before the error "
                 "(warning on stderr, exit 0) instead of failing");
+  cmd->add_flag("--predict", a->predict,
+                "levels not yet complete are predicted from the finest complete one (missing "
+                "coefficients taken as zero); the default level becomes the stream's finest");
   cmd->add_flag("--json", a->json, "print a JSON summary");
   cmd->callback([a] { exit_code() = run_decode(*a); });
 }

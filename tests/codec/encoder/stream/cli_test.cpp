@@ -47,6 +47,17 @@ TEST_CASE("semiwave decode: whole stream, prefix, corrupt stream, best effort", 
   r = test::run_cli({"decode", golden("ico_loop_j3"), out, "--bytes", "700", "--level", "3"});
   CHECK(r.exit_code != 0);
   CHECK(r.err.find("not available") != std::string::npos);
+  // With --predict the same prefix gives level 3 (predicted from the complete levels).
+  r = test::run_cli(
+      {"decode", golden("ico_loop_j3"), out, "--bytes", "700", "--predict", "--json"});
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["level"] == 3);
+  CHECK(j["predicted"] == true);
+  CHECK(j["triangles"] == 1280);
+  mesh = read_mesh(out);
+  REQUIRE(mesh.is_ok());
+  CHECK(mesh.value().triangles.size() == 1280);
 
   std::string bytes = test::read_file(golden("ico_loop_j3"));
   bytes[bytes.size() - 40] ^= 0x01;  // inside level 3's chunk
