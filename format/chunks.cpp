@@ -60,7 +60,7 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
   if (h.update == kUpdateLoopVertex && h.transform != kTransformLoop) {
     return fail(FormatStatus::kMalformed, why, "the Loop vertex update needs the Loop transform");
   }
-  if (h.coefficient_coding != kCodingZigzagVarintPlanarZstd) {
+  if (h.coefficient_coding > kCodingPerPartLayout) {
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown coefficient coding " + std::to_string(h.coefficient_coding));
   }

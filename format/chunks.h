@@ -20,8 +20,9 @@ inline constexpr uint8_t kTransformLinear = 0;
 inline constexpr uint8_t kTransformLoop = 1;
 inline constexpr uint8_t kTransformButterfly = 2;
 inline constexpr uint8_t kTransformButterflyNormal = 3;  // takes no update step
-// On-disk values of the coefficient coding (frozen).
-inline constexpr uint8_t kCodingZigzagVarintPlanarZstd = 0;
+// On-disk values of the coefficient coding (frozen; format/coefficient_layout.h).
+inline constexpr uint8_t kCodingZigzagVarintPlanarZstd = 0;  // planar varints in every part
+inline constexpr uint8_t kCodingPerPartLayout = 1;  // a layout byte per part: planar or zero runs
 // On-disk values of the lifting update step (frozen; same numbers as WaveletUpdate).
 inline constexpr uint8_t kUpdateNone = 0;
 inline constexpr uint8_t kUpdateEdgeEighth = 1;

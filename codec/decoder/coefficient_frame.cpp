@@ -8,9 +8,9 @@
 
 namespace semiwave::decoder {
 
-Status decode_coefficient_frame(ZSTD_DCtx* context, const uint8_t* frame, size_t size,
-                                size_t vertex_count, std::vector<uint8_t>* scratch,
-                                int32_t* const components[3]) {
+Status decode_coefficient_frame(ZSTD_DCtx* context, uint8_t coding, const uint8_t* frame,
+                                size_t size, size_t vertex_count, std::vector<uint8_t>* scratch,
+                                int32_t* const components[3], uint8_t* layout) {
   const unsigned long long content = ZSTD_getFrameContentSize(frame, size);
   if (content == ZSTD_CONTENTSIZE_ERROR) {
     return Status(StatusCode::kMalformedInput, "not a zstd frame");
@@ -18,7 +18,8 @@ Status decode_coefficient_frame(ZSTD_DCtx* context, const uint8_t* frame, size_t
   if (content == ZSTD_CONTENTSIZE_UNKNOWN) {
     return Status(StatusCode::kMalformedInput, "zstd frame does not declare its content size");
   }
-  if (content > format::max_packed_size(vertex_count) || content < 3 * vertex_count) {
+  const format::ContentSizeBounds bounds = format::part_content_size_bounds(coding, vertex_count);
+  if (content > bounds.max || content < bounds.min) {
     return Status(StatusCode::kMalformedInput, "zstd content size " + std::to_string(content) +
                                                    " impossible for " +
                                                    std::to_string(vertex_count) + " vertices");
@@ -35,8 +36,10 @@ Status decode_coefficient_frame(ZSTD_DCtx* context, const uint8_t* frame, size_t
   if (got != content) {
     return Status(StatusCode::kMalformedInput, "zstd frame shorter than its declared size");
   }
-  if (!format::unpack_coefficients(scratch->data(), got, vertex_count, components)) {
-    return Status(StatusCode::kMalformedInput, "coefficient varints invalid or of wrong count");
+  std::string why;
+  if (!format::unpack_part_content(coding, scratch->data(), got, vertex_count, components, layout,
+                                   &why)) {
+    return Status(StatusCode::kMalformedInput, why);
   }
   return Status::ok();
 }

@@ -301,9 +301,9 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
   int32_t* const out[3] = {quantized_.normal.data() + h.first_vertex,
                            quantized_.tangent.data() + h.first_vertex,
                            quantized_.bitangent.data() + h.first_vertex};
-  const Status s = decode_coefficient_frame(zstd_, chunk.payload + format::kLevelChunkHeaderSize,
-                                            chunk.length - format::kLevelChunkHeaderSize,
-                                            h.vertex_count, &scratch_, out);
+  const Status s = decode_coefficient_frame(
+      zstd_, header_.coefficient_coding, chunk.payload + format::kLevelChunkHeaderSize,
+      chunk.length - format::kLevelChunkHeaderSize, h.vertex_count, &scratch_, out);
   if (!s.is_ok()) return fail(SWV_ERROR_COEFFICIENTS, label + ": " + s.message());
   ++next_part_;
   next_vertex_ += h.vertex_count;

@@ -72,11 +72,15 @@ TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and v
     b[offset] = value;
     return parse_header(b.data(), b.size(), &out, &why);
   };
-  CHECK(with(0, 1) == FormatStatus::kMalformed);           // flags
-  CHECK(with(3, 0x80) == FormatStatus::kMalformed);        // flags, top byte
-  CHECK(with(4, 4) == FormatStatus::kUnsupportedFeature);  // transform
-  CHECK(with(4, 3) == FormatStatus::kMalformed);           // butterfly-normal with an update
-  CHECK(with(6, 1) == FormatStatus::kUnsupportedFeature);  // coefficient coding
+  CHECK(with(0, 1) == FormatStatus::kMalformed);              // flags
+  CHECK(with(3, 0x80) == FormatStatus::kMalformed);           // flags, top byte
+  CHECK(with(4, 4) == FormatStatus::kUnsupportedFeature);     // transform
+  CHECK(with(4, 3) == FormatStatus::kMalformed);              // butterfly-normal with an update
+  CHECK(with(6, kCodingPerPartLayout) == FormatStatus::kOk);  // coefficient coding 1
+  CHECK(out.coefficient_coding == kCodingPerPartLayout);
+  CHECK(with(6, 2) == FormatStatus::kUnsupportedFeature);  // coefficient coding
+  CHECK(why.find("coefficient coding 2") != std::string::npos);
+  CHECK(with(6, 0xff) == FormatStatus::kUnsupportedFeature);
   CHECK(with(7, 2) == FormatStatus::kMalformed);           // Loop vertex update with butterfly
   CHECK(with(7, 3) == FormatStatus::kUnsupportedFeature);  // lifting update
   CHECK(with(7, 0xff) == FormatStatus::kUnsupportedFeature);

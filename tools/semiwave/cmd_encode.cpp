@@ -1,6 +1,6 @@
 // `semiwave encode IN OUT.swv [--levels J] [--base-faces N] [--step S | --psnr P]
 //  [--transform loop|butterfly|linear|butterfly-normal] [--update none|edge-eighth|loop-vertex]
-//  [--param shape-preserving|harmonic|mean-value] [--json]`:
+//  [--param shape-preserving|harmonic|mean-value] [--coefficient-coding 0|1] [--json]`:
 // the whole encoder (codec/encoder/stream/encode_mesh.h). A progress line on a terminal,
 // quiet otherwise; --json prints sizes and per-stage timings.
 #include <unistd.h>
@@ -34,6 +34,7 @@ struct EncodeArgs {
   int geometric = stream::kDefaultGeometricLevels;
   unsigned chunk_vertices = 0;
   int zstd_level = stream::kDefaultZstdLevel;
+  int coefficient_coding = stream::WriterOptions{}.coefficient_coding;
   int base_bits = 0;  // 0: stream::base_bits_for_step
   std::string base_method = "edgebreaker";
   bool json = false;
@@ -66,6 +67,7 @@ int run_encode(const EncodeArgs& a) {
                                         : param::Weights::kShapePreserving;
   o.stream.writer.max_vertices_per_chunk = a.chunk_vertices;
   o.stream.writer.zstd_level = a.zstd_level;
+  o.stream.writer.coefficient_coding = static_cast<uint8_t>(a.coefficient_coding);
   o.base_coder.quantization_bits = a.base_bits;
   o.base_coder.method = a.base_method == "sequential" ? stream::DracoMethod::kSequential
                                                       : stream::DracoMethod::kEdgebreaker;
@@ -94,7 +96,8 @@ int run_encode(const EncodeArgs& a) {
                         {"vertices", e.stream.reconstruction[j].size()},
                         {"faces", e.decoded_base.triangles.size() << (2 * j)},
                         {"chunk_bytes", st.level_bytes[j]},
-                        {"packed_bytes", st.level_packed_bytes[j]}});
+                        {"packed_bytes", st.level_packed_bytes[j]},
+                        {"zero_run_parts", st.level_zero_run_parts[j]}});
     }
     const StageSeconds& s = e.seconds;
     nlohmann::json j = {{"input", a.in},
@@ -108,6 +111,7 @@ int run_encode(const EncodeArgs& a) {
                         {"finest_faces", finest_faces},
                         {"transform", a.transform},
                         {"update", a.update},
+                        {"coefficient_coding", a.coefficient_coding},
                         {"bytes", e.stream.bytes.size()},
                         {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
                         {"header_bytes", st.preamble_and_header_bytes},
@@ -160,6 +164,11 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("--chunk-vertices", a->chunk_vertices,
                   "split levels into chunks of at most this many new vertices (0: one per level)");
   cmd->add_option("--zstd-level", a->zstd_level, "zstd level")->check(CLI::Range(1, 22));
+  cmd->add_option("--coefficient-coding", a->coefficient_coding,
+                  "0: planar varints in every part; 1: per part the smaller of planar and "
+                  "zero runs")
+      ->check(CLI::Range(0, 1))
+      ->capture_default_str();
   cmd->add_option("--base-bits", a->base_bits,
                   "Draco position bits of the base mesh (0: from the step, 8..16)")
       ->check(CLI::Range(0, 30))

@@ -1,5 +1,7 @@
 #include "tools/semiwave/stream_info.h"
 
+#include <zstd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include "codec/common/wavelet.h"
 #include "codec/decoder/semiwave_decoder.hpp"
 #include "format/chunks.h"
+#include "format/coefficient_layout.h"
 #include "format/container.h"
 #include "tools/semiwave/command.h"
 
@@ -21,6 +24,34 @@ const char* transform_name(uint8_t t) {
   return t <= format::kTransformButterflyNormal
              ? wavelet_transform_name(static_cast<WaveletTransform>(t))
              : "unknown";
+}
+
+const char* coding_name(uint8_t coding) {
+  switch (coding) {
+    case format::kCodingZigzagVarintPlanarZstd:
+      return "planar";
+    case format::kCodingPerPartLayout:
+      return "per-part layout";
+    default:
+      return "unknown";
+  }
+}
+
+// The layout byte of a coding-1 part: the first byte of its zstd content, decompressed
+// alone (the frame may be corrupt: -1 then).
+int first_content_byte(const uint8_t* frame, size_t size) {
+  ZSTD_DStream* z = ZSTD_createDStream();
+  if (z == nullptr) return -1;
+  uint8_t byte = 0;
+  ZSTD_inBuffer in = {frame, size, 0};
+  ZSTD_outBuffer out = {&byte, 1, 0};
+  while (out.pos == 0 && in.pos < in.size) {
+    const size_t before = in.pos;
+    const size_t r = ZSTD_decompressStream(z, &out, &in);
+    if (ZSTD_isError(r) || (out.pos == 0 && (r == 0 || in.pos == before))) break;
+  }
+  ZSTD_freeDStream(z);
+  return out.pos == 1 ? byte : -1;
 }
 
 }  // namespace
@@ -41,6 +72,7 @@ int print_stream_info(const std::string& path, bool json) {
   // Chunks by framing alone, so a description survives a chunk the decoder rejects.
   nlohmann::json chunks = nlohmann::json::array();
   size_t pos = format::kPreambleSize;
+  int coding = -1;  // from HEAD, once read
   while (ps == format::FormatStatus::kOk && pos < bytes.size()) {
     format::ChunkView c;
     const format::FormatStatus s =
@@ -67,6 +99,8 @@ int print_stream_info(const std::string& path, bool json) {
         hj["update"] = wavelet_update_name(static_cast<WaveletUpdate>(h.update));
         hj["levels"] = h.levels;
         hj["coefficient_coding"] = h.coefficient_coding;
+        hj["coefficient_coding_name"] = coding_name(h.coefficient_coding);
+        coding = h.coefficient_coding;
         hj["base_vertices"] = h.base_vertex_count;
         hj["base_faces"] = h.base_face_count;
         hj["finest_faces"] = format::level_face_count(h.base_face_count, h.levels);
@@ -86,6 +120,13 @@ int print_stream_info(const std::string& path, bool json) {
         cj["parts"] = h.part_count;
         cj["first_vertex"] = h.first_vertex;
         cj["vertices"] = h.vertex_count;
+        if (coding == format::kCodingZigzagVarintPlanarZstd) cj["layout"] = "planar";
+        if (coding == format::kCodingPerPartLayout) {
+          const int layout = first_content_byte(c.payload + format::kLevelChunkHeaderSize,
+                                                c.length - format::kLevelChunkHeaderSize);
+          cj["layout"] =
+              layout < 0 ? "unreadable" : format::part_layout_name(static_cast<uint8_t>(layout));
+        }
       }
     }
     chunks.push_back(cj);
@@ -141,6 +182,8 @@ int print_stream_info(const std::string& path, bool json) {
                 << h["update"].get<std::string>() << ", levels " << h["levels"] << ", base "
                 << h["base_vertices"] << " vertices / " << h["base_faces"] << " faces, finest "
                 << h["finest_faces"] << " faces\n";
+      std::cout << "  coefficient coding " << h["coefficient_coding"] << " ("
+                << h["coefficient_coding_name"].get<std::string>() << ")\n";
       std::cout << "  bbox min " << h["bbox_min"].dump() << " max " << h["bbox_max"].dump() << "\n";
       for (size_t k = 0; k < h["steps"].size(); ++k) {
         std::printf("  level %zu steps: normal %.6g, tangent %.6g\n", k + 1,
@@ -159,7 +202,9 @@ int print_stream_info(const std::string& path, bool json) {
       std::cout << ", " << c["chunk_bytes"] << " bytes";
       if (c.contains("level")) {
         std::cout << " (level " << c["level"] << ", part " << c["part"] << "/" << c["parts"] << ", "
-                  << c["vertices"] << " vertices)";
+                  << c["vertices"] << " vertices";
+        if (c.contains("layout")) std::cout << ", " << c["layout"].get<std::string>();
+        std::cout << ")";
       }
       if (!c["crc_ok"].get<bool>()) std::cout << " CRC MISMATCH";
       std::cout << "\n";

@@ -35,6 +35,10 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
     return Status(StatusCode::kInvalidArgument,
                   "zstd level must be in 1.." + std::to_string(ZSTD_maxCLevel()));
   }
+  if (options.coefficient_coding > format::kCodingPerPartLayout) {
+    return Status(StatusCode::kInvalidArgument,
+                  "unknown coefficient coding " + std::to_string(options.coefficient_coding));
+  }
   if (levels.size() != static_cast<size_t>(header.levels) + 1 ||
       header.steps.size() != header.levels) {
     return Status(StatusCode::kInvalidArgument, "stream writer: levels and header disagree");
@@ -44,10 +48,13 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
   st = StreamStatistics{};
   st.level_bytes.assign(levels.size(), 0);
   st.level_packed_bytes.assign(levels.size(), 0);
+  st.level_zero_run_parts.assign(levels.size(), 0);
 
   format::ByteWriter out;
   format::write_preamble(out);
-  const std::vector<uint8_t> head = format::serialize_header(header);
+  format::StreamHeader written = header;
+  written.coefficient_coding = options.coefficient_coding;
+  const std::vector<uint8_t> head = format::serialize_header(written);
   format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
   st.preamble_and_header_bytes = out.size();
   format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
@@ -58,7 +65,7 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
   ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.zstd_level);
   ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_contentSizeFlag, 1);
   ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 0);  // the chunk CRC covers it
-  std::vector<uint8_t> packed, payload;
+  std::vector<uint8_t> packed, payload, frame, best;
   for (size_t j = 1; j < levels.size(); ++j) {
     const QuantizedLevel& q = levels[j];
     if (q.tangent.size() != q.size() || q.bitangent.size() != q.size() || q.size() == 0) {
@@ -76,9 +83,6 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
       const size_t first = p * per_part, count = std::min(per_part, n - first);
       const int32_t* components[3] = {q.normal.data() + first, q.tangent.data() + first,
                                       q.bitangent.data() + first};
-      packed.clear();
-      format::pack_coefficients(components, count, &packed);
-      st.level_packed_bytes[j] += packed.size();
       format::ByteWriter chunk;
       format::LevelChunkHeader h;
       h.level = static_cast<uint8_t>(j);
@@ -88,14 +92,30 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
       h.vertex_count = static_cast<uint32_t>(count);
       format::write_level_chunk_header(chunk, h);
       payload = std::move(chunk.bytes());
-      const size_t bound = ZSTD_compressBound(packed.size());
-      payload.resize(format::kLevelChunkHeaderSize + bound);
-      const size_t z = ZSTD_compress2(cctx.get(), payload.data() + format::kLevelChunkHeaderSize,
-                                      bound, packed.data(), packed.size());
-      if (ZSTD_isError(z)) {
-        return Status(StatusCode::kInternal, std::string("zstd: ") + ZSTD_getErrorName(z));
+      // Coding 1: both layouts, the smaller frame kept (planar on a tie, so a dense part
+      // costs only the layout byte more than in coding 0).
+      const bool both = options.coefficient_coding == format::kCodingPerPartLayout;
+      best.clear();
+      size_t best_packed = 0;
+      for (uint8_t layout : {format::kLayoutPlanar, format::kLayoutZeroRuns}) {
+        if (layout == format::kLayoutZeroRuns && !both) break;
+        packed.clear();
+        format::pack_part_content(options.coefficient_coding, layout, components, count, &packed);
+        frame.resize(ZSTD_compressBound(packed.size()));
+        const size_t z =
+            ZSTD_compress2(cctx.get(), frame.data(), frame.size(), packed.data(), packed.size());
+        if (ZSTD_isError(z)) {
+          return Status(StatusCode::kInternal, std::string("zstd: ") + ZSTD_getErrorName(z));
+        }
+        frame.resize(z);
+        if (best.empty() || frame.size() < best.size()) {
+          std::swap(best, frame);
+          best_packed = packed.size();
+          if (layout == format::kLayoutZeroRuns) ++st.level_zero_run_parts[j];
+        }
       }
-      payload.resize(format::kLevelChunkHeaderSize + z);
+      st.level_packed_bytes[j] += best_packed;
+      payload.insert(payload.end(), best.begin(), best.end());
       format::write_chunk(out, format::kChunkLevel, payload.data(), payload.size());
     }
     st.level_bytes[j] = out.size() - start;

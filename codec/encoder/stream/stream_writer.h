@@ -16,11 +16,15 @@
 
 namespace semiwave::stream {
 
-// Default zstd level: chosen by measurement (spec/FORMAT.md section 5.3).
+// Default zstd level: chosen by measurement (spec/FORMAT.md section 9.3).
 inline constexpr int kDefaultZstdLevel = 22;
 
 struct WriterOptions {
   int zstd_level = kDefaultZstdLevel;  // 1..22
+  // HEAD.coefficient_coding (spec/FORMAT.md 5): 0 planar varints in every part; 1 (default,
+  // measured 5-11% smaller, section 9.5) a layout byte per part, the writer compressing both
+  // the planar and the zero-run layout and keeping the smaller (planar on a tie).
+  uint8_t coefficient_coding = format::kCodingPerPartLayout;
   // 0: one LEVL chunk per level; otherwise a level is split into parts of at most this many
   // new vertices (contiguous ranges), so a viewer can refine by region as bytes arrive.
   uint32_t max_vertices_per_chunk = 0;
@@ -49,7 +53,8 @@ struct StreamStatistics {
   size_t preamble_and_header_bytes = 0;
   std::vector<size_t>
       level_bytes;  // [0] the BASE chunk, [j] level j's LEVL chunks (framing included)
-  std::vector<size_t> level_packed_bytes;  // [j] coefficient bytes before zstd ([0] = 0)
+  std::vector<size_t> level_packed_bytes;    // [j] coefficient bytes before zstd ([0] = 0)
+  std::vector<size_t> level_zero_run_parts;  // [j] parts of level j in the zero-run layout
   size_t end_bytes = 0;
   double closed_loop_seconds = 0, entropy_seconds = 0;
 };
@@ -67,7 +72,8 @@ Result<EncodedStream> encode_stream(const StreamInput& input);
 
 // The byte writer alone: preamble, HEAD, BASE, LEVL chunks of levels 1..J, DONE.
 // Preconditions: header.levels == levels.size() - 1, levels[j].size() is level j's new
-// vertex count, header.steps[j-1] equals levels[j].steps. Fills *stats if given.
+// vertex count, header.steps[j-1] equals levels[j].steps. The HEAD written carries
+// options.coefficient_coding (header.coefficient_coding is ignored). Fills *stats if given.
 Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
                                           const std::vector<uint8_t>& draco_bytes,
                                           const std::vector<QuantizedLevel>& levels,

@@ -1,8 +1,11 @@
 // Streams that are well framed (valid CRCs) but wrong inside: every field the decoder reads
 // is checked, with an error naming the chunk; limits refuse before allocating.
+#include <zstd.h>
+
 #include <catch2/catch.hpp>
 
 #include "format/chunks.h"
+#include "format/coefficient_layout.h"
 #include "format/container.h"
 #include "tests/codec/decoder/decoder_test_util.h"
 
@@ -47,6 +50,28 @@ Outcome decode(const std::vector<uint8_t>& bytes, const swv_limits* limits = nul
   swv_status s = d.feed(bytes);
   if (s == SWV_OK) s = d.finish();
   return {s, d.error_message(), d.levels_ready()};
+}
+
+std::vector<uint8_t> zstd_content(const std::vector<uint8_t>& level_payload) {
+  const uint8_t* frame = level_payload.data() + format::kLevelChunkHeaderSize;
+  const size_t size = level_payload.size() - format::kLevelChunkHeaderSize;
+  const unsigned long long n = ZSTD_getFrameContentSize(frame, size);
+  REQUIRE(n < (1u << 24));
+  std::vector<uint8_t> content(n);
+  REQUIRE(ZSTD_decompress(content.data(), content.size(), frame, size) == n);
+  return content;
+}
+
+// The LEVL payload with its zstd frame replaced by one holding `content`.
+std::vector<uint8_t> with_content(const std::vector<uint8_t>& level_payload,
+                                  const std::vector<uint8_t>& content) {
+  std::vector<uint8_t> p(level_payload.begin(),
+                         level_payload.begin() + format::kLevelChunkHeaderSize);
+  std::vector<uint8_t> frame(ZSTD_compressBound(content.size()));
+  const size_t z = ZSTD_compress(frame.data(), frame.size(), content.data(), content.size(), 3);
+  REQUIRE(!ZSTD_isError(z));
+  p.insert(p.end(), frame.begin(), frame.begin() + z);
+  return p;
 }
 
 }  // namespace
@@ -143,6 +168,65 @@ TEST_CASE("Draco and zstd failures are clean errors", "[errors]") {
   c[2].payload[0] = 1;
   o = decode(join(c));
   CHECK(o.status == SWV_ERROR_MALFORMED);  // vertex range does not match level 1
+}
+
+TEST_CASE("coefficient coding 1: layout bytes and contents are checked", "[errors][coding]") {
+  const auto chunks = split_chunks(golden_stream("ico_layouts_j3"));
+  REQUIRE(chunks[0].payload[6] == format::kCodingPerPartLayout);
+  CHECK(decode(join(chunks)).status == SWV_OK);
+  // The first part of each layout, as the writer chose them.
+  size_t planar = 0, runs = 0;
+  for (size_t i = 2; i + 1 < chunks.size(); ++i) {
+    const uint8_t layout = zstd_content(chunks[i].payload)[0];
+    if (layout == format::kLayoutPlanar && planar == 0) planar = i;
+    if (layout == format::kLayoutZeroRuns && runs == 0) runs = i;
+  }
+  REQUIRE(planar != 0);
+  REQUIRE(runs != 0);
+  for (size_t i : {planar, runs}) {
+    INFO("chunk " << i);
+    const std::vector<uint8_t> good = zstd_content(chunks[i].payload);
+    auto c = chunks;
+    c[i].payload = with_content(chunks[i].payload, good);  // re-compressed: same coefficients
+    CHECK(decode(join(c)).status == SWV_OK);
+    for (uint8_t layout : {uint8_t{2}, uint8_t{0x80}, uint8_t{0xFF}}) {
+      auto bad = good;
+      bad[0] = layout;
+      c[i].payload = with_content(chunks[i].payload, bad);
+      const Outcome o = decode(join(c));
+      CHECK(o.status == SWV_ERROR_COEFFICIENTS);
+      CHECK(o.message.find("unknown part layout " + std::to_string(layout)) != std::string::npos);
+      CHECK(o.message.find("chunk #" + std::to_string(i) + " 'LEVL'") != std::string::npos);
+    }
+    auto shorter = good;
+    shorter.pop_back();
+    c[i].payload = with_content(chunks[i].payload, shorter);
+    CHECK(decode(join(c)).status == SWV_ERROR_COEFFICIENTS);
+    auto longer = good;
+    longer.push_back(0);
+    c[i].payload = with_content(chunks[i].payload, longer);
+    CHECK(decode(join(c)).status == SWV_ERROR_COEFFICIENTS);
+    // The other layout's reading of the same bytes is refused too.
+    auto other = good;
+    other[0] ^= 1;
+    c[i].payload = with_content(chunks[i].payload, other);
+    CHECK(decode(join(c)).status == SWV_ERROR_COEFFICIENTS);
+  }
+  // Declared content sizes outside [4, 18 n + 4] are refused before decompressing.
+  const uint32_t n = format::load_u32(chunks[runs].payload.data() + 12);
+  for (size_t size : {size_t{3}, size_t{18} * n + 5}) {
+    auto c = chunks;
+    c[runs].payload = with_content(chunks[runs].payload, std::vector<uint8_t>(size, 0));
+    const Outcome o = decode(join(c));
+    CHECK(o.status == SWV_ERROR_COEFFICIENTS);
+    CHECK(o.message.find("impossible for " + std::to_string(n) + " vertices") != std::string::npos);
+  }
+  // A coding the decoder does not know is an unsupported feature, named in the header.
+  auto c = chunks;
+  c[0].payload[6] = 2;
+  const Outcome o = decode(join(c));
+  CHECK(o.status == SWV_ERROR_UNSUPPORTED_FEATURE);
+  CHECK(o.message.find("unknown coefficient coding 2") != std::string::npos);
 }
 
 TEST_CASE("level parts must tile the level's new vertices in order", "[errors]") {

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "codec/encoder/stream/procedural.h"
+#include "codec/encoder/wavelet/quantize.h"
+#include "format/chunks.h"
 #include "tests/codec/decoder/golden/golden_hash.h"
 #include "tests/support/test_data.h"
 
@@ -27,17 +29,27 @@ std::vector<Golden> goldens() {
   StreamOptions loop;
   loop.levels = 3;
   loop.transform = WaveletTransform::kLoop;
+  loop.writer.coefficient_coding = format::kCodingZigzagVarintPlanarZstd;  // pinned as coding 0
   g.push_back({"ico_loop_j3", loop});
   StreamOptions butterfly;
   butterfly.levels = 2;
   butterfly.transform = WaveletTransform::kButterfly;
   butterfly.update = WaveletUpdate::kEdgeEighth;
   butterfly.quantization.step = 1.0 / 512;
+  butterfly.writer.coefficient_coding = format::kCodingZigzagVarintPlanarZstd;
   butterfly.writer.max_vertices_per_chunk = 64;  // level 2 in parts
   g.push_back({"ico_butterfly_update_split_j2", butterfly});
   StreamOptions loop_vertex = loop;  // Loop + Loop's vertex rule (update 2)
   loop_vertex.update = WaveletUpdate::kLoopVertex;
   g.push_back({"ico_loop_vertex_j3", loop_vertex});
+  // Coding 1 (per-part layout) with the encoder's default transform and quantization, split
+  // so that both layouts occur: dense parts stay planar, sparse ones take zero runs.
+  StreamOptions per_part;
+  per_part.levels = 3;
+  per_part.quantization = wavelet::recommended_quantization(1.0 / 256);
+  per_part.writer.coefficient_coding = format::kCodingPerPartLayout;
+  per_part.writer.max_vertices_per_chunk = 160;
+  g.push_back({"ico_layouts_j3", per_part});
   return g;
 }
 
@@ -60,6 +72,16 @@ TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
     auto e = encode_stream(input.value());
     REQUIRE(e.is_ok());
     const std::vector<uint8_t>& bytes = e.value().bytes;
+    if (g.options.writer.coefficient_coding == format::kCodingPerPartLayout) {
+      const size_t per_part = g.options.writer.max_vertices_per_chunk;
+      size_t zero_run_parts = 0, parts = 0;
+      for (size_t j = 1; j < e.value().stats.level_zero_run_parts.size(); ++j) {
+        zero_run_parts += e.value().stats.level_zero_run_parts[j];
+        parts += (e.value().levels[j].size() + per_part - 1) / per_part;
+      }
+      CHECK(zero_run_parts > 0);  // the golden pins both layouts
+      CHECK(zero_run_parts < parts);
+    }
     const std::string path = dir + g.name + ".swv";
     if (update) {
       test::write_file(path, std::string(bytes.begin(), bytes.end()));
