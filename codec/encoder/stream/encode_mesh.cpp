@@ -33,7 +33,7 @@ int base_bits_for_step(double step) {
 
 int levels_for_mesh(size_t input_faces, size_t base_faces) {
   int levels = 3;
-  while (levels < 6 && (uint64_t{base_faces} << (2 * levels)) < 3 * uint64_t{input_faces}) {
+  while (levels < 5 && (uint64_t{base_faces} << (2 * levels)) < 4 * uint64_t{input_faces}) {
     ++levels;
   }
   return levels;

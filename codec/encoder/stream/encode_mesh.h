@@ -32,12 +32,13 @@ int base_bits_for_step(double step);
 inline constexpr int kAutomaticLevels = -1;
 
 // Refinement levels for an input of `input_faces` faces over a base of `base_faces`: the
-// smallest J in [3, 6] whose finest level has at least 3x the input's faces, so the remesh can
+// smallest J in [3, 5] whose finest level has at least 4x the input's faces, so the remesh can
 // hold the input's detail. Measured with tools/rd.sh at J = 4 and 5 (same steps): J = 5 adds
-// +5.0 dB at 4 bpv and +5.0 dB at 8 bpv on bunny00 (75k faces; 64k at J = 4) and +2.7 dB at
-// 8 bpv on camel, and changes nothing below 4 bpv (a J = 4 stream is a prefix of the J = 5 one).
-// The rule gives J = 5 for bunny00 and J = 4 for the other dev meshes; a larger J costs
-// encoding time (bunny00 at J = 5: about 3x J = 4) and decoder memory, not rate.
+// +5.0 dB at 4 and 8 bpv on bunny00 (75k faces; 64k at J = 4) and +2.7 dB at 8 bpv on camel
+// (20k faces), and changes nothing below 4 bpv (a J = 4 stream is a prefix of the J = 5 one).
+// The rule gives J = 5 for bunny00, camel and ChineseDragon-10kv, J = 4 for the smaller dev
+// meshes. A larger J costs encoding time and decoder memory, not rate; J = 6 (1M faces from a
+// 250-face base) is left to --levels.
 int levels_for_mesh(size_t input_faces, size_t base_faces);
 
 struct EncodeMeshOptions {
