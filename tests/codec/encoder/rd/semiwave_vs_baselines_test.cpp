@@ -52,14 +52,28 @@ double best_at(const std::vector<Point>& points, const std::string& family, doub
 TEST_CASE("every Semiwave layer lowers the error and costs bytes", "[rd][semiwave]") {
   // cow, J = 3: RMS 0.0159, 0.0100, 0.0075, 0.0060 (step 1/1000); fandisk J = 3 likewise.
   for (const std::string mesh : {"cow.off", "fandisk.off"}) {
-    const std::vector<Point> points = run_rd({semiwave::test::real_mesh(mesh), "--codecs",
-                                              "semiwave", "--levels", "3", "--steps", "0.001"});
-    REQUIRE(points.size() == 4);  // base + 3 levels
-    for (size_t i = 1; i < points.size(); ++i) {
-      INFO(mesh << " level " << points[i].level);
-      CHECK(points[i].level == points[i - 1].level + 1);
-      CHECK(points[i].bytes > points[i - 1].bytes);
-      CHECK(points[i].rms < points[i - 1].rms);
+    const std::vector<Point> all = run_rd({semiwave::test::real_mesh(mesh), "--codecs", "semiwave",
+                                           "--levels", "3", "--steps", "0.001"});
+    std::vector<Point> levels, predicted;
+    for (const Point& p : all) {
+      const bool is_prediction = p.setting.find(" predicted") != std::string::npos;
+      (is_prediction ? predicted : levels).push_back(p);
+    }
+    REQUIRE(levels.size() == 4);     // base + 3 levels
+    REQUIRE(predicted.size() == 3);  // level 3 predicted after the base, level 1, level 2
+    for (size_t i = 1; i < levels.size(); ++i) {
+      INFO(mesh << " level " << levels[i].level);
+      CHECK(levels[i].level == levels[i - 1].level + 1);
+      CHECK(levels[i].bytes > levels[i - 1].bytes);
+      CHECK(levels[i].rms < levels[i - 1].rms);
+    }
+    // A prediction reads the same bytes as its prefix and is closer to the input than the
+    // prefix's own level (measured: 5% to 24% lower RMS on cow and fandisk).
+    for (size_t k = 0; k < predicted.size(); ++k) {
+      INFO(mesh << " level " << k << " predicted");
+      CHECK(predicted[k].level == static_cast<int>(k));
+      CHECK(predicted[k].bytes == levels[k].bytes);
+      CHECK(predicted[k].rms < levels[k].rms);
     }
   }
 }
