@@ -158,6 +158,18 @@ Result<BaseFaceMap> match_base_meshes(const TriMesh& domain_base, const TriMesh&
   return map;
 }
 
+BaseFaceMap compose_face_maps(const BaseFaceMap& first, const BaseFaceMap& second) {
+  BaseFaceMap out;
+  out.domain_face.resize(first.domain_face.size());
+  out.corner.resize(first.corner.size());
+  for (size_t f = 0; f < first.domain_face.size(); ++f) {
+    const uint32_t middle = first.domain_face[f];
+    out.domain_face[f] = second.domain_face[middle];
+    for (int k = 0; k < 3; ++k) out.corner[f][k] = second.corner[middle][first.corner[f][k]];
+  }
+  return out;
+}
+
 DomainPoint to_domain(const BaseFaceMap& map, const DomainPoint& p) {
   const double b[3] = {1.0 - p.u - p.v, p.u, p.v};
   double d[3] = {0.0, 0.0, 0.0};

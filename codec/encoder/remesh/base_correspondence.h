@@ -30,6 +30,10 @@ BaseFaceMap identity_face_map(size_t face_count);
 Result<BaseFaceMap> match_base_meshes(const TriMesh& domain_base, const TriMesh& decoded,
                                       double tolerance);
 
+// The map through `second` of what `first` maps to: `first` from mesh C to mesh B, `second`
+// from B to the domain A; the result from C to A.
+BaseFaceMap compose_face_maps(const BaseFaceMap& first, const BaseFaceMap& second);
+
 // `p` (a point of face p.face of the other mesh) in the coordinates of its domain face.
 DomainPoint to_domain(const BaseFaceMap& map, const DomainPoint& p);
 

@@ -12,6 +12,7 @@
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/remesh/base_correspondence.h"
 #include "codec/encoder/remesh/remesh.h"
+#include "codec/encoder/wavelet/analysis.h"
 #include "codec/encoder/wavelet/quantize.h"
 
 namespace semiwave::stream {
@@ -86,21 +87,55 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
 
   stage("remesh", 3);
   t0 = std::chrono::steady_clock::now();
-  const TriMesh& base = coded.value().decoded;
   StreamOptions stream_options = options.stream;
   if (stream_options.levels == kAutomaticLevels) {
-    stream_options.levels = levels_for_mesh(input.triangles.size(), base.triangles.size());
+    stream_options.levels =
+        levels_for_mesh(input.triangles.size(), coded.value().decoded.triangles.size());
   }
-  auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
-                                               base.triangles, stream_options.levels);
-  if (!hierarchy.is_ok()) return hierarchy.status();
   const SurfaceLocator locator(d);
   RemeshOptions remesh_options;
   remesh_options.geometric_levels = std::min(options.geometric_levels, stream_options.levels);
-  Result<Remesh> remeshed = remesh(d, locator, hierarchy.value(), face_map.value(), remesh_options);
+  // The remesh over a decoded base (its order is the hierarchy's) that stands for the domain
+  // through `map`.
+  auto remesh_over = [&](const TriMesh& base, const BaseFaceMap& map) -> Result<Remesh> {
+    auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
+                                                 base.triangles, stream_options.levels);
+    if (!hierarchy.is_ok()) return hierarchy.status();
+    return remesh(d, locator, hierarchy.value(), map, remesh_options);
+  };
+  Result<Remesh> remeshed = remesh_over(coded.value().decoded, face_map.value());
   if (!remeshed.is_ok()) return remeshed.status();
   out.seconds.remesh = seconds_since(t0);
 
+  if (stream_options.update == WaveletUpdate::kEdgeEighth) {
+    // The closed loop with this update starts from the open-loop analysis's coarsest level
+    // (closed_loop.h): that is the base Draco must code, not the sites (coded from the sites,
+    // bunny00's decoded mesh ended 0.15 diagonals outside the input). Draco reorders it
+    // again, so the remesh is redone over the new order (the same surface points).
+    t0 = std::chrono::steady_clock::now();
+    const TriMesh& first = coded.value().decoded;
+    auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(first.positions.size()),
+                                                 first.triangles, stream_options.levels);
+    if (!hierarchy.is_ok()) return hierarchy.status();
+    auto lowpass = wavelet::analyze(stream_options.transform, stream_options.update,
+                                    hierarchy.value(), remeshed.value().positions);
+    if (!lowpass.is_ok()) return lowpass.status();
+    const TriMesh open_loop_base{std::move(lowpass.value().coarse[0]), first.triangles};
+    Result<CodedBaseMesh> recoded = encode_base_mesh(open_loop_base, coder);
+    if (!recoded.is_ok()) return recoded.status();
+    const double open_loop_tolerance = bounding_box(open_loop_base.positions).diagonal() /
+                                       (std::ldexp(1.0, coder.quantization_bits) - 1.0);
+    Result<BaseFaceMap> to_first =
+        match_base_meshes(open_loop_base, recoded.value().decoded, open_loop_tolerance);
+    if (!to_first.is_ok()) return to_first.status();
+    out.seconds.base_coding += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    remeshed =
+        remesh_over(recoded.value().decoded, compose_face_maps(to_first.value(), face_map.value()));
+    if (!remeshed.is_ok()) return remeshed.status();
+    coded = std::move(recoded);
+    out.seconds.remesh += seconds_since(t0);
+  }
   out.stream_input.base = std::move(coded).value();
   out.stream_input.target = std::move(remeshed.value().positions);
   out.stream_input.bbox = bounding_box(input.positions);
