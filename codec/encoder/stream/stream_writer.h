@@ -21,9 +21,10 @@ inline constexpr int kDefaultZstdLevel = 22;
 
 struct WriterOptions {
   int zstd_level = kDefaultZstdLevel;  // 1..22
-  // HEAD.coefficient_coding (spec/FORMAT.md 5): 0 planar varints in every part; 1 (default,
-  // measured 5-11% smaller, section 9.5) a layout byte per part, the writer compressing both
-  // the planar and the zero-run layout and keeping the smaller (planar on a tie).
+  // HEAD.coefficient_coding (spec/FORMAT.md 5): 0 planar varints in every part; 1 (default:
+  // 0.3-13 % fewer LEVL bytes on the dev meshes, section 9.5) a layout byte per part, the
+  // writer compressing both the planar and the zero-run layout and keeping the smaller
+  // (planar on a tie).
   uint8_t coefficient_coding = format::kCodingPerPartLayout;
   // 0: one LEVL chunk per level; otherwise a level is split into parts of at most this many
   // new vertices (contiguous ranges), so a viewer can refine by region as bytes arrive.
