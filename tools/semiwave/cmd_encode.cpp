@@ -27,7 +27,7 @@ using stream::StageSeconds;
 
 struct EncodeArgs {
   std::string in, out;
-  int levels = 4;
+  int levels = stream::kAutomaticLevels;
   int base_faces = 0;
   double step = 0, psnr = 0;
   std::string transform = "butterfly-normal", param = "shape-preserving", update = "none";
@@ -88,7 +88,7 @@ int run_encode(const EncodeArgs& a) {
   if (!r.is_ok()) return report_error(r.status());
   const MeshEncoding& e = r.value();
   const auto& st = e.stream.stats;
-  const size_t finest_faces = e.decoded_base.triangles.size() << (2 * a.levels);
+  const size_t finest_faces = e.decoded_base.triangles.size() << (2 * e.levels);
   if (a.json) {
     nlohmann::json levels = nlohmann::json::array();
     for (size_t j = 0; j < st.level_bytes.size(); ++j) {
@@ -107,7 +107,7 @@ int run_encode(const EncodeArgs& a) {
                         {"base_vertices", e.decoded_base.positions.size()},
                         {"base_faces", e.decoded_base.triangles.size()},
                         {"base_bits", e.base_bits},
-                        {"levels", a.levels},
+                        {"levels", e.levels},
                         {"finest_faces", finest_faces},
                         {"transform", a.transform},
                         {"update", a.update},
@@ -128,7 +128,7 @@ int run_encode(const EncodeArgs& a) {
   } else {
     std::cout << a.in << " -> " << a.out << ": " << e.stream.bytes.size() << " bytes ("
               << 8.0 * e.stream.bytes.size() / e.input_vertices << " bits per input vertex), base "
-              << e.decoded_base.triangles.size() << " faces, " << a.levels << " levels, finest "
+              << e.decoded_base.triangles.size() << " faces, " << e.levels << " levels, finest "
               << finest_faces << " faces\n";
   }
   return 0;
@@ -142,7 +142,10 @@ void setup_encode(CLI::App& app) {
       "subdivision wavelets, Draco base mesh, zstd coefficient layers");
   cmd->add_option("IN", a->in, "input mesh (.obj .off .ply .stl)")->required();
   cmd->add_option("OUT", a->out, "output stream (.swv)")->required();
-  cmd->add_option("--levels", a->levels, "refinement levels J (0..12)")->check(CLI::Range(0, 12));
+  cmd->add_option("--levels", a->levels,
+                  "refinement levels J (0..12; -1: from the input's and the base's face counts)")
+      ->check(CLI::Range(-1, 12))
+      ->capture_default_str();
   cmd->add_option("--base-faces", a->base_faces, "target base mesh faces (0: automatic)")
       ->check(CLI::NonNegativeNumber);
   auto* step =
