@@ -91,8 +91,8 @@ struct Planes {
   }
 
  private:
-  const int32_t* ptrs_in[3];
-  int32_t* ptrs_out[3];
+  const int32_t* ptrs_in[3] = {};
+  int32_t* ptrs_out[3] = {};
 };
 
 // n coefficients per plane, each nonzero with probability `density`, magnitudes of all sizes.

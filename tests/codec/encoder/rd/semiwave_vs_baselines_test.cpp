@@ -69,7 +69,7 @@ TEST_CASE("every Semiwave layer lowers the error and costs bytes", "[rd][semiwav
     }
     // A prediction reads the same bytes as its prefix and is closer to the input than the
     // prefix's own level (measured: 5% to 24% lower RMS on cow and fandisk).
-    for (size_t k = 0; k < predicted.size(); ++k) {
+    for (size_t k = 0; k < predicted.size() && k < levels.size(); ++k) {
       INFO(mesh << " level " << k << " predicted");
       CHECK(predicted[k].level == static_cast<int>(k));
       CHECK(predicted[k].bytes == levels[k].bytes);
