@@ -31,7 +31,8 @@ struct SemiwaveRdOptions {
   // Also report every prefix short of J as the decoder's prediction of level J from it.
   bool predicted = true;
   double tangent_ratio = 0;  // > 0: overrides recommended_quantization's tangential ratio
-  std::vector<double> steps = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
+  std::vector<double> steps = {1.0 / 256,  1.0 / 512,  1.0 / 1024,
+                               1.0 / 2048, 1.0 / 4096, 1.0 / 8192};
 };
 
 // The encoder options `semiwave encode` would use for these knobs.

@@ -154,10 +154,17 @@ Result<std::string> write_plot(const std::string& stem, const std::string& mesh_
         std::sort(ps.begin(), ps.end(),
                   [](const RdPoint& a, const RdPoint& b) { return a.level < b.level; });
         if (is_subject) {
+          // "<setting> predicted" sorts right after "<setting>": same colour, dashed.
+          const bool prediction =
+              setting.size() > 10 && setting.compare(setting.size() - 10, 10, " predicted") == 0;
+          if (prediction && semiwave_index > 0) --semiwave_index;
           const std::string colour =
               std::string("'") + semiwave_colours[semiwave_index++ % std::size(semiwave_colours)] +
               "'";
-          block(ps, codec + " " + setting, "with linespoints lw 2.5 pt 7 ps 0.7 lc rgb " + colour);
+          block(ps, codec + " " + setting,
+                std::string(prediction ? "with linespoints lw 1.5 dt 2 pt 6 ps 0.6 lc rgb "
+                                       : "with linespoints lw 2.5 pt 7 ps 0.7 lc rgb ") +
+                    colour);
         } else {
           block(ps, codec + " (" + std::to_string(settings.size()) + " chains)",
                 std::string("with linespoints lw 1 pt 6 ps 0.4 dt 2 lc rgb ") + family_colour +
