@@ -103,10 +103,10 @@ const Point& draco8(const std::vector<Point>& points) {
 
 // Issue #8: at Draco's 8-bit size, a complete Semiwave stream (J = 4, default encoder) is better.
 // The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 01:40
-// UTC tree: 3 geometric levels, base bits from the step):
-//   ChineseDragon-10kv step 1/1429: 14103 B, 67.50 dB vs Draco q8 14792 B, 65.40 dB (+2.1)
-//   fandisk step 1/625:              4785 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
-//   mushroom step 1/625:             1817 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9)
+// UTC tree: 3 geometric levels, base bits from the step, coefficient coding 1):
+//   ChineseDragon-10kv step 1/1429: 14086 B, 67.50 dB vs Draco q8 14792 B, 65.40 dB (+2.1)
+//   fandisk step 1/625:              4364 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
+//   mushroom step 1/625:             1709 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9)
 // Camel is the dev mesh where this fails (64.1 dB at 7654 B vs 65.2 dB at 8161 B; J = 4 caps
 // its remesh at 65 dB).
 TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size beats its PSNR",
@@ -131,22 +131,34 @@ TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size bea
   }
 }
 
-// Issue #8: at 2 bits per vertex no prefix of the best Semiwave stream is below the best
-// simplify + Draco file (OpenMesh quadric decimation to 1/64..1/8, Draco 8..12 bits).
-// Measured: ChineseDragon-10kv 50.58 dB (step 1/500, level 2, 2338 B) vs 49.65 dB (1/16, q10),
-// +0.9 dB. On the other small dev meshes it fails: camel -0.2 dB, fandisk -3.2 dB (CAD
-// creases: the decimated mesh puts edges on them, the uniform remesh does not), mushroom and
-// knot1 (2-3k vertices: the header and the base alone cost about 2 bpv).
-TEST_CASE("ChineseDragon-10kv: at 2 bpv Semiwave is not below the simplify+Draco frontier",
+// Issue #8: at 2 bits per vertex the best Semiwave prefix (as decoded, or as the decoder's
+// prediction of level J from it) is not below the best simplify + Draco file (OpenMesh quadric
+// decimation to 1/64..1/8, Draco 8..12 bits). Measured (20k samples, 01:30 UTC tree):
+//   ChineseDragon-10kv, J = 4, step 1/500: 52.14 dB vs 49.65 dB (1/16, q10), +2.5
+//   camel, default J (5), step 1/256: 57.91 dB (level 4 predicted to 5, 1.95 bpv) vs 56.87 dB
+//     (1/16, q11), +1.0; at J = 4 (steps 1/333, 1/500) it is -0.1 dB.
+// It fails on fandisk (-3.8 dB: the decimated mesh puts edges on the CAD creases, the uniform
+// remesh does not), mushroom and knot1 (2-3k vertices: the header and the base alone cost about
+// 2 bpv).
+TEST_CASE("small meshes: at 2 bpv Semiwave is not below the simplify+Draco frontier",
           "[rd][semiwave]") {
-  const std::vector<Point> points =
-      run_rd({semiwave::test::real_mesh("ChineseDragon-10kv.off"), "--codecs", "simplify,semiwave",
-              "--fractions", "64,32,16,8", "--simplify-bits", "8,9,10,11,12", "--levels", "4",
-              "--steps", "0.002"});
-  const double semiwave = best_at(points, "semiwave", 2.0);
-  const double frontier = best_at(points, "simplify+draco", 2.0);
-  INFO("at 2 bpv: semiwave " << semiwave << " dB, simplify+draco frontier " << frontier << " dB");
-  CHECK(semiwave >= frontier + 0.3);
+  struct Case {
+    const char* mesh;
+    const char* levels;
+    const char* step;
+    double margin_db;
+  };
+  for (const Case& c : {Case{"ChineseDragon-10kv.off", "4", "0.002", 1.0},
+                        Case{"camel.off", "-1", "0.00390625", 0.3}}) {
+    const std::vector<Point> points = run_rd(
+        {semiwave::test::real_mesh(c.mesh), "--codecs", "simplify,semiwave", "--fractions",
+         "64,32,16,8", "--simplify-bits", "8,9,10,11,12", "--levels", c.levels, "--steps", c.step});
+    const double semiwave = best_at(points, "semiwave", 2.0);
+    const double frontier = best_at(points, "simplify+draco", 2.0);
+    INFO(c.mesh << " at 2 bpv: semiwave " << semiwave << " dB, simplify+draco frontier " << frontier
+                << " dB");
+    CHECK(semiwave >= frontier + c.margin_db);
+  }
 }
 
 TEST_CASE("bunny00: Semiwave beats Draco 8-bit and holds the simplify+Draco frontier at 2 bpv",
