@@ -1,6 +1,6 @@
 // Semiwave against the baselines, through `semiwave rd --json` (the Semiwave codec adapter lives
 // with the CLI, next to the encoder pipeline). Thresholds come from the measurements noted at
-// each check (the `semiwave rd` runs of the 2026-12-13 01:40 UTC tree), minus a margin for metric
+// each check (the `semiwave rd` runs of the tree of 2026-12-13), minus a margin for metric
 // noise (+-0.05 dB at 20k samples, semiwave bench --metric) and encoder changes.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -102,8 +102,8 @@ const Point& draco8(const std::vector<Point>& points) {
 }  // namespace
 
 // Issue #8: at Draco's 8-bit size, a complete Semiwave stream (J = 4, default encoder) is better.
-// The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 01:40
-// UTC tree: 3 geometric levels, base bits from the step, coefficient coding 1):
+// The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 3
+// geometric levels, base bits from the step, coefficient coding 1):
 //   ChineseDragon-10kv step 1/1429: 14086 B, 67.50 dB vs Draco q8 14792 B, 65.40 dB (+2.1)
 //   fandisk step 1/625:              4364 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
 //   mushroom step 1/625:             1709 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9)
@@ -133,7 +133,7 @@ TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size bea
 
 // Issue #8: at 2 bits per vertex the best Semiwave prefix (as decoded, or as the decoder's
 // prediction of level J from it) is not below the best simplify + Draco file (OpenMesh quadric
-// decimation to 1/64..1/8, Draco 8..12 bits). Measured (20k samples, 01:30 UTC tree):
+// decimation to 1/64..1/8, Draco 8..12 bits). Measured (20k samples, tree of 2026-12-13):
 //   ChineseDragon-10kv, J = 4, step 1/500: 52.14 dB vs 49.65 dB (1/16, q10), +2.5
 //   camel, default J (5), step 1/256: 57.91 dB (level 4 predicted to 5, 1.95 bpv) vs 56.87 dB
 //     (1/16, q11), +1.0; at J = 4 (steps 1/333, 1/500) it is -0.1 dB.
