@@ -50,10 +50,17 @@ FormatStatus parse_header(const uint8_t* payload, size_t length, StreamHeader* o
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown lifting update " + std::to_string(h.update));
   }
-  if (h.update != kUpdateNone && h.transform == kTransformButterflyNormal) {
-    return fail(FormatStatus::kMalformed, why, "the butterfly-normal transform takes no update");
+  if (h.update != kUpdateNone &&
+      (h.transform == kTransformButterflyNormal || h.transform == kTransformLoopCrease ||
+       h.transform == kTransformButterflyNormalCrease)) {
+    return fail(FormatStatus::kMalformed, why,
+                "the " +
+                    std::string(h.transform == kTransformButterflyNormal ? "butterfly-normal"
+                                : h.transform == kTransformLoopCrease    ? "Loop-crease"
+                                                                      : "butterfly-normal-crease") +
+                    " transform takes no update");
   }
-  if (h.transform > kTransformButterflyNormal) {
+  if (h.transform > kTransformButterflyNormalCrease) {
     return fail(FormatStatus::kUnsupportedFeature, why,
                 "unknown wavelet transform " + std::to_string(h.transform));
   }

@@ -19,7 +19,9 @@ inline constexpr int kMaxLevels = 12;  // 4^12 * F0 faces is far past any sane l
 inline constexpr uint8_t kTransformLinear = 0;
 inline constexpr uint8_t kTransformLoop = 1;
 inline constexpr uint8_t kTransformButterfly = 2;
-inline constexpr uint8_t kTransformButterflyNormal = 3;  // takes no update step
+inline constexpr uint8_t kTransformButterflyNormal = 3;        // takes no update step
+inline constexpr uint8_t kTransformLoopCrease = 4;             // takes no update step
+inline constexpr uint8_t kTransformButterflyNormalCrease = 5;  // takes no update step
 // On-disk values of the coefficient coding (frozen; format/coefficient_layout.h).
 inline constexpr uint8_t kCodingZigzagVarintPlanarZstd = 0;  // planar varints in every part
 inline constexpr uint8_t kCodingPerPartLayout = 1;  // a layout byte per part: planar or zero runs

@@ -224,8 +224,17 @@ const char* wavelet_transform_name(WaveletTransform transform) {
       return "butterfly";
     case WaveletTransform::kButterflyNormal:
       return "butterfly-normal";
+    case WaveletTransform::kLoopCrease:
+      return "loop-crease";
+    case WaveletTransform::kButterflyNormalCrease:
+      return "butterfly-normal-crease";
   }
   return "unknown";
+}
+
+bool has_crease_rules(WaveletTransform transform) {
+  return transform == WaveletTransform::kLoopCrease ||
+         transform == WaveletTransform::kButterflyNormalCrease;
 }
 
 const char* wavelet_update_name(WaveletUpdate update) {
@@ -241,12 +250,12 @@ const char* wavelet_update_name(WaveletUpdate update) {
 }
 
 bool is_valid_wavelet_pair(WaveletTransform transform, WaveletUpdate update) {
-  if (static_cast<int>(transform) > static_cast<int>(WaveletTransform::kButterflyNormal) ||
+  if (static_cast<int>(transform) > static_cast<int>(kLastWaveletTransform) ||
       static_cast<int>(update) > static_cast<int>(WaveletUpdate::kLoopVertex)) {
     return false;
   }
   if (update == WaveletUpdate::kNone) return true;
-  if (transform == WaveletTransform::kButterflyNormal) return false;
+  if (transform == WaveletTransform::kButterflyNormal || has_crease_rules(transform)) return false;
   return update != WaveletUpdate::kLoopVertex || transform == WaveletTransform::kLoop;
 }
 
@@ -256,10 +265,18 @@ double loop_vertex_weight(uint32_t valence) {
   return (8.0 * ((0.625 - t * t) / n)) / 5.0;
 }
 
+// The unit normals of faces (x, y, c) and (y, x, d) as local_frame and is_crease_edge use them.
+Vec3 first_face_normal(const Vec3& x, const Vec3& y, const Vec3& c) {
+  return normalized(cross(y - x, c - x));
+}
+Vec3 second_face_normal(const Vec3& x, const Vec3& y, const Vec3& d) {
+  return normalized(cross(x - y, d - y));
+}
+
 LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d) {
   const Vec3 edge = y - x;
-  const Vec3 n1 = normalized(cross(edge, c - x));
-  const Vec3 n2 = d ? normalized(cross(x - y, *d - y)) : Vec3{};
+  const Vec3 n1 = first_face_normal(x, y, c);
+  const Vec3 n2 = d ? second_face_normal(x, y, *d) : Vec3{};
   Vec3 n = n1 + n2;
   const double len = norm(n);
   bool have_normal = true;
@@ -298,6 +315,10 @@ LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* 
   return f;
 }
 
+bool is_crease_edge(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3& d) {
+  return dot(first_face_normal(x, y, c), second_face_normal(x, y, d)) < kCreaseCosine;
+}
+
 Result<LevelStencil> build_level_stencil(WaveletTransform transform,
                                          const SemiRegularHierarchy& hierarchy, int level,
                                          WaveletUpdate update) {
@@ -306,7 +327,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
                                                     " outside 1.." +
                                                     std::to_string(hierarchy.levels()));
   }
-  if (static_cast<int>(transform) > static_cast<int>(WaveletTransform::kButterflyNormal)) {
+  if (static_cast<int>(transform) > static_cast<int>(kLastWaveletTransform)) {
     return Status(StatusCode::kInvalidArgument, "wavelet stencil: unknown transform " +
                                                     std::to_string(static_cast<int>(transform)));
   }
@@ -326,10 +347,10 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
 
   s.predict_offsets.reserve(count + 1);
   s.predict_offsets.push_back(0);
-  const size_t per_vertex =
-      transform == WaveletTransform::kButterfly || transform == WaveletTransform::kButterflyNormal
-          ? 10
-          : 4;
+  const bool butterfly = transform == WaveletTransform::kButterfly ||
+                         transform == WaveletTransform::kButterflyNormal ||
+                         transform == WaveletTransform::kButterflyNormalCrease;
+  const size_t per_vertex = butterfly ? 10 : 4;
   s.predict_vertices.reserve(size_t{count} * per_vertex);
   s.predict_weights.reserve(size_t{count} * per_vertex);
   s.frame_vertices.resize(count);
@@ -351,6 +372,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
         out.add(b, 0.5);
         break;
       case WaveletTransform::kLoop:
+      case WaveletTransform::kLoopCrease:  // crease edges: predict_new_vertex takes the midpoint
         if (t == kInvalid) {
           out.add(a, 0.5);
           out.add(b, 0.5);
@@ -363,6 +385,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
         break;
       case WaveletTransform::kButterfly:
       case WaveletTransform::kButterflyNormal:
+      case WaveletTransform::kButterflyNormalCrease:
         add_butterfly(c, h, &out);
         break;
     }
@@ -386,25 +409,38 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
   return s;
 }
 
-Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, const Vec3* even,
-                        uint32_t o) {
+Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, bool crease,
+                        const Vec3* even, uint32_t o) {
+  const auto& fv = stencil.frame_vertices[o];
+  const bool creased = crease && has_crease_rules(stencil.transform);
+  if (creased) return 0.5 * (even[fv[0]] + even[fv[1]]);
   Vec3 p;
   for (uint32_t i = stencil.predict_offsets[o]; i < stencil.predict_offsets[o + 1]; ++i)
     p += stencil.predict_weights[i] * even[stencil.predict_vertices[i]];
-  if (stencil.transform != WaveletTransform::kButterflyNormal) return p;
-  const auto& fv = stencil.frame_vertices[o];
+  if (stencil.transform != WaveletTransform::kButterflyNormal &&
+      stencil.transform != WaveletTransform::kButterflyNormalCrease) {
+    return p;
+  }
   const Vec3 mid = 0.5 * (even[fv[0]] + even[fv[1]]);
   return mid + dot(p - mid, frame.normal) * frame.normal;
 }
 
 void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse,
-                    std::vector<LocalFrame>* frames) {
+                    std::vector<LocalFrame>* frames, std::vector<uint8_t>* crease) {
   const uint32_t count = stencil.new_count();
   frames->resize(count);
   for (uint32_t o = 0; o < count; ++o) {
     const auto& fv = stencil.frame_vertices[o];
     const Vec3* d = fv[3] == LevelStencil::kNone ? nullptr : &coarse[fv[3]];
     (*frames)[o] = local_frame(coarse[fv[0]], coarse[fv[1]], coarse[fv[2]], d);
+  }
+  if (!crease) return;
+  crease->assign(count, 0);
+  if (!has_crease_rules(stencil.transform)) return;
+  for (uint32_t o = 0; o < count; ++o) {
+    const auto& fv = stencil.frame_vertices[o];
+    if (fv[3] == LevelStencil::kNone) continue;
+    (*crease)[o] = is_crease_edge(coarse[fv[0]], coarse[fv[1]], coarse[fv[2]], coarse[fv[3]]);
   }
 }
 
@@ -436,7 +472,8 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
                   "update to build_level_stencil)");
   }
   std::vector<LocalFrame> frames;
-  compute_frames(stencil, coarse, &frames);
+  std::vector<uint8_t> crease;
+  compute_frames(stencil, coarse, &frames, &crease);
   fine->resize(stencil.fine_count);
   Vec3* x = fine->data();
   const uint32_t base = stencil.coarse_count;
@@ -453,7 +490,7 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
     }
   }
   for (uint32_t o = 0; o < stencil.new_count(); ++o)
-    x[base + o] += predict_new_vertex(stencil, frames[o], x, o);
+    x[base + o] += predict_new_vertex(stencil, frames[o], crease[o] != 0, x, o);
   if (update == WaveletUpdate::kLoopVertex) {  // after the predict, which read the coarse c
     for (uint32_t e = 0; e < base; ++e) {
       const double w = stencil.vertex_weights[e];

@@ -10,7 +10,9 @@
 //                                                U(d)_e = 1/8 * sum of d_o over the new
 //                                                vertices o on coarse edges incident to e);
 //   4. predict: x_o = d_o + P(x_e)_o           (Loop / butterfly / linear stencil;
-//                                                butterfly-normal also uses F_o).
+//                                                butterfly-normal also uses F_o; the crease
+//                                                transforms take 1/2 (a + b) on crease edges,
+//                                                tagged on the coarse level like F_o).
 //   5. vertex:  x_e = c_e + w_e * sum(x_o - c_e) (only with WaveletUpdate::kLoopVertex, after
 //                                                the predict from the NOT updated c: Loop's
 //                                                even rule; see LevelStencil::vertex_weights).
@@ -34,24 +36,35 @@ namespace semiwave {
 // new vertex) of the butterfly prediction's offset from it: butterfly's better normal
 // prediction, linear's tangential one (remeshes sample a piecewise-linear parameterization,
 // so the midpoint is the better tangential guess). No update with it (see synthesize_level).
+// kLoopCrease / kButterflyNormalCrease (Hoppe et al. 1994's sharp edges): as kLoop /
+// kButterflyNormal, except that a new vertex on a crease edge (is_crease_edge, tested on the
+// coarse positions like the frames, so the decoder derives the tags and no bit is spent) is
+// predicted by the boundary rule 1/2 (a + b). Neither takes an update: with one, the open-loop
+// analysis would need the tags of the coarse level it is computing (a fixed point of the tags
+// does not converge on the dev remeshes, spec/FORMAT.md 9.6).
 enum class WaveletTransform : uint8_t {
   kLinear = 0,
   kLoop = 1,
   kButterfly = 2,
   kButterflyNormal = 3,
+  kLoopCrease = 4,
+  kButterflyNormalCrease = 5,
 };  // on disk
+inline constexpr WaveletTransform kLastWaveletTransform = WaveletTransform::kButterflyNormalCrease;
 
 // kEdgeEighth: V-DMC's 1/8 of each edge's detail to its endpoints, before the predict.
 // kLoopVertex: Loop's even (vertex) rule as a lifting step after the predict, so that zero
 // details give exactly Loop subdivision (Loop transform only).
 enum class WaveletUpdate : uint8_t { kNone = 0, kEdgeEighth = 1, kLoopVertex = 2 };  // on disk
 
-// "linear", "loop", "butterfly", "butterfly-normal".
+// "linear", "loop", "butterfly", "butterfly-normal", "loop-crease", "butterfly-normal-crease".
 const char* wavelet_transform_name(WaveletTransform transform);
+// Whether the transform tags crease edges (4 and 5).
+bool has_crease_rules(WaveletTransform transform);
 // "none", "edge-eighth", "loop-vertex".
 const char* wavelet_update_name(WaveletUpdate update);
-// Whether synthesize_level accepts the pair: butterfly-normal takes no update, the Loop
-// vertex rule only goes with the Loop transform.
+// Whether synthesize_level accepts the pair: butterfly-normal and the crease transforms take
+// no update, the Loop vertex rule only goes with the Loop transform.
 bool is_valid_wavelet_pair(WaveletTransform transform, WaveletUpdate update);
 
 // Weight w_n of Loop's vertex rule as a lifting step at an interior vertex with n incident
@@ -78,6 +91,15 @@ inline Vec3 to_local(const LocalFrame& f, const Vec3& world) {
 // of the two unit face normals; tangent = x -> y made orthogonal to it; bitangent = n x t.
 // Degenerate input falls back deterministically (one face's normal; then a coordinate axis).
 LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d);
+
+// Crease threshold: cos(45 degrees) as the double nearest sqrt(1/2) (frozen, spec/FORMAT.md 6;
+// 30 and 60 degrees measured in section 9.6).
+inline constexpr double kCreaseCosine = 0.7071067811865476;
+
+// Whether interior coarse edge x -> y between faces (x, y, c) and (y, x, d) is a crease: with
+// n1, n2 the unit face normals exactly as local_frame computes them,
+// dot(n1, n2) < kCreaseCosine (a degenerate face, normal 0, makes a crease).
+bool is_crease_edge(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3& d);
 
 // Connectivity-only data to go from level j-1 to level j: built once per level, reused for
 // every synthesis/analysis of that level (cost and memory linear in level j's size).
@@ -127,15 +149,18 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
                                          const SemiRegularHierarchy& hierarchy, int level,
                                          WaveletUpdate update = WaveletUpdate::kNone);
 
-// The prediction P(x_e)_o of new vertex o from the even positions `even` (V_{j-1} of them)
-// and, for kButterflyNormal, its frame. Shared by synthesis, analysis and the closed loop.
-Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, const Vec3* even,
-                        uint32_t o);
+// The prediction P(x_e)_o of new vertex o from the even positions `even` (V_{j-1} of them),
+// for the butterfly-normal transforms its frame, for the crease transforms its crease tag
+// (compute_frames; ignored by the others). Shared by synthesis, analysis and the closed loop.
+Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, bool crease,
+                        const Vec3* even, uint32_t o);
 
-// Frames of every new vertex of the stencil's level from the coarse positions.
-// Precondition: coarse.size() == stencil.coarse_count. Linear time; resizes *frames only.
+// Frames of every new vertex of the stencil's level from the coarse positions and, if
+// `crease` is given, the crease tag of its parent edge (1 = is_crease_edge; always 0 for a
+// transform without crease rules or on a boundary edge). Precondition: coarse.size() ==
+// stencil.coarse_count. Linear time; resizes *frames and *crease only.
 void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse,
-                    std::vector<LocalFrame>* frames);
+                    std::vector<LocalFrame>* frames, std::vector<uint8_t>* crease = nullptr);
 
 // Level j from level j-1: fine gets V_j positions (its first V_{j-1} are the coarse
 // positions moved by the update, exactly the coarse ones without update). local_details has

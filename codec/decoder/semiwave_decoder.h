@@ -64,7 +64,8 @@ typedef struct swv_decoder swv_decoder;
 /* Header fields, available once the header chunk is in (see swv_decoder_header_info). */
 typedef struct swv_header_info {
   uint32_t format_major, format_minor;
-  uint32_t transform; /* 0 linear, 1 Loop, 2 butterfly */
+  uint32_t transform; /* 0 linear, 1 Loop, 2 butterfly, 3 butterfly-normal, 4 Loop-crease,
+                         5 butterfly-normal-crease */
   uint32_t update;    /* 0 none, 1 edge-eighth, 2 Loop vertex rule (lifting update) */
   uint32_t levels;    /* J: the stream holds levels 0..J */
   uint32_t base_vertex_count, base_face_count;

@@ -43,8 +43,9 @@ TEST_CASE("stream header: the Loop vertex update goes with the Loop transform on
   h.update = kUpdateLoopVertex;
   StreamHeader out;
   std::string why;
-  for (uint8_t t : {kTransformLinear, kTransformLoop, kTransformButterfly,
-                    kTransformButterflyNormal, uint8_t{4}}) {
+  for (uint8_t t :
+       {kTransformLinear, kTransformLoop, kTransformButterfly, kTransformButterflyNormal,
+        kTransformLoopCrease, kTransformButterflyNormalCrease, uint8_t{6}}) {
     h.transform = t;
     const auto b = serialize_header(h);
     const FormatStatus s = parse_header(b.data(), b.size(), &out, &why);
@@ -52,14 +53,41 @@ TEST_CASE("stream header: the Loop vertex update goes with the Loop transform on
     if (t == kTransformLoop) {
       REQUIRE(s == FormatStatus::kOk);
       CHECK(out.update == kUpdateLoopVertex);
-      CHECK(out.transform == kTransformLoop);
-    } else if (t == 4) {
+      CHECK(out.transform == t);
+    } else if (t == 6) {
       CHECK(s == FormatStatus::kUnsupportedFeature);  // an unknown transform stays unknown
     } else {
       CHECK(s == FormatStatus::kMalformed);
-      if (t != kTransformButterflyNormal) CHECK(why.find("Loop") != std::string::npos);
+      if (t != kTransformButterflyNormal && t != kTransformButterflyNormalCrease) {
+        CHECK(why.find("Loop") != std::string::npos);
+      }
     }
   }
+}
+
+TEST_CASE("stream header: the crease transforms 4 and 5 take no update", "[chunks]") {
+  StreamHeader h = sample_header();
+  StreamHeader out;
+  std::string why;
+  auto parse = [&](uint8_t transform, uint8_t update) {
+    h.transform = transform;
+    h.update = update;
+    const auto b = serialize_header(h);
+    return parse_header(b.data(), b.size(), &out, &why);
+  };
+  for (uint8_t t : {kTransformLoopCrease, kTransformButterflyNormalCrease}) {
+    INFO("transform " << int{t});
+    REQUIRE(parse(t, kUpdateNone) == FormatStatus::kOk);
+    CHECK(out.transform == t);
+    CHECK(out.update == kUpdateNone);
+    for (uint8_t u : {kUpdateEdgeEighth, kUpdateLoopVertex}) {
+      CHECK(parse(t, u) == FormatStatus::kMalformed);
+      CHECK(why.find("crease transform takes no update") != std::string::npos);
+    }
+    CHECK(parse(t, 3) == FormatStatus::kUnsupportedFeature);  // unknown update stays unknown
+  }
+  CHECK(parse(6, kUpdateNone) == FormatStatus::kUnsupportedFeature);
+  CHECK(why.find("unknown wavelet transform 6") != std::string::npos);
 }
 
 TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and values",
@@ -72,10 +100,12 @@ TEST_CASE("stream header rejects reserved bits, unknown enums, bad lengths and v
     b[offset] = value;
     return parse_header(b.data(), b.size(), &out, &why);
   };
-  CHECK(with(0, 1) == FormatStatus::kMalformed);              // flags
-  CHECK(with(3, 0x80) == FormatStatus::kMalformed);           // flags, top byte
-  CHECK(with(4, 4) == FormatStatus::kUnsupportedFeature);     // transform
-  CHECK(with(4, 3) == FormatStatus::kMalformed);              // butterfly-normal with an update
+  CHECK(with(0, 1) == FormatStatus::kMalformed);           // flags
+  CHECK(with(3, 0x80) == FormatStatus::kMalformed);        // flags, top byte
+  CHECK(with(4, 6) == FormatStatus::kUnsupportedFeature);  // transform
+  CHECK(with(4, 5) == FormatStatus::kMalformed);           // butterfly-normal-crease with an update
+  CHECK(with(4, 4) == FormatStatus::kMalformed);           // Loop-crease with an update
+  CHECK(with(4, 3) == FormatStatus::kMalformed);           // butterfly-normal with an update
   CHECK(with(6, kCodingPerPartLayout) == FormatStatus::kOk);  // coefficient coding 1
   CHECK(out.coefficient_coding == kCodingPerPartLayout);
   CHECK(with(6, 2) == FormatStatus::kUnsupportedFeature);  // coefficient coding

@@ -1,8 +1,9 @@
 // semiwave bench-wavelet [MESH...] [--levels J] [--steps a,b,c] [--tangent-ratio r,...]
 //                        [--deadzone t,...] [--base-faces N] [--no-update]
 //                        [--transforms name,...] [--json]
-// Per transform (linear, Loop, butterfly, butterfly-normal; without and with the 1/8 edge
-// update, and Loop with Loop's vertex rule):
+// Per transform (linear, Loop, butterfly, butterfly-normal, loop-crease,
+// butterfly-normal-crease; without and with the 1/8 edge update, and Loop / Loop-crease with
+// Loop's vertex rule):
 // open-loop coefficient energy per level and its normal share; with an update, how far the
 // open-loop coarse levels (the base: column "base off") move off the remesh's vertices (max,
 // / diag); closed-loop coding at three steps (fractions of the bbox diagonal): zeroth-order
@@ -319,7 +320,8 @@ int run_bench(const BenchArgs& args) {
     return report_error(Status(StatusCode::kInvalidArgument, "--levels must be in 1..8"));
   }
   for (const std::string& name : args.transforms) {
-    if (name != "linear" && name != "loop" && name != "butterfly" && name != "butterfly-normal") {
+    if (name != "linear" && name != "loop" && name != "butterfly" && name != "butterfly-normal" &&
+        name != "loop-crease" && name != "butterfly-normal-crease") {
       return report_error(
           Status(StatusCode::kInvalidArgument, "--transforms: unknown transform '" + name + "'"));
     }
@@ -332,8 +334,10 @@ int run_bench(const BenchArgs& args) {
                         {"vertices", finest.size()},
                         {"base_faces", h.base_face_count()}};
     nlohmann::json transforms = nlohmann::json::array();
-    for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
-                               WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
+    for (WaveletTransform t :
+         {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly,
+          WaveletTransform::kButterflyNormal, WaveletTransform::kLoopCrease,
+          WaveletTransform::kButterflyNormalCrease}) {
       if (!args.transforms.empty() &&
           std::find(args.transforms.begin(), args.transforms.end(), wavelet_transform_name(t)) ==
               args.transforms.end()) {
@@ -413,7 +417,8 @@ void setup_bench_wavelet(CLI::App& app) {
   sub->add_flag("--json", args->json, "JSON output");
   sub->add_flag("--no-update", args->no_update, "Skip the transforms with an update step");
   sub->add_option("--transforms", args->transforms,
-                  "Only these transforms (linear, loop, butterfly, butterfly-normal)")
+                  "Only these transforms (linear, loop, butterfly, butterfly-normal, loop-crease, "
+                  "butterfly-normal-crease)")
       ->delimiter(',');
   sub->callback([args] { exit_code() = run_bench(*args); });
 }

@@ -1,5 +1,6 @@
 // `semiwave encode IN OUT.swv [--levels J] [--base-faces N] [--step S | --psnr P]
-//  [--transform loop|butterfly|linear|butterfly-normal] [--update none|edge-eighth|loop-vertex]
+//  [--transform loop|butterfly|linear|butterfly-normal|loop-crease|butterfly-normal-crease]
+//  [--update none|edge-eighth|loop-vertex]
 //  [--param shape-preserving|harmonic|mean-value] [--coefficient-coding 0|1] [--json]`:
 // the whole encoder (codec/encoder/stream/encode_mesh.h). A progress line on a terminal,
 // quiet otherwise; --json prints sizes and per-stage timings.
@@ -52,7 +53,10 @@ int run_encode(const EncodeArgs& a) {
   o.stream.transform = a.transform == "linear"             ? WaveletTransform::kLinear
                        : a.transform == "butterfly"        ? WaveletTransform::kButterfly
                        : a.transform == "butterfly-normal" ? WaveletTransform::kButterflyNormal
-                                                           : WaveletTransform::kLoop;
+                       : a.transform == "loop-crease"      ? WaveletTransform::kLoopCrease
+                       : a.transform == "butterfly-normal-crease"
+                           ? WaveletTransform::kButterflyNormalCrease
+                           : WaveletTransform::kLoop;
   o.stream.update = a.update == "edge-eighth"   ? WaveletUpdate::kEdgeEighth
                     : a.update == "loop-vertex" ? WaveletUpdate::kLoopVertex
                                                 : WaveletUpdate::kNone;
@@ -60,7 +64,8 @@ int run_encode(const EncodeArgs& a) {
     return report_error(Status(StatusCode::kInvalidArgument,
                                "--update " + a.update + " does not go with --transform " +
                                    a.transform +
-                                   " (loop-vertex needs loop; butterfly-normal takes none)"));
+                                   " (loop-vertex needs loop; butterfly-normal and the crease "
+                                   "transforms take none)"));
   }
   o.weights = a.param == "harmonic"     ? param::Weights::kHarmonic
               : a.param == "mean-value" ? param::Weights::kMeanValue
@@ -155,7 +160,8 @@ void setup_encode(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->excludes(step);
   cmd->add_option("--transform", a->transform, "wavelet transform")
-      ->check(CLI::IsMember({"loop", "butterfly", "linear", "butterfly-normal"}));
+      ->check(CLI::IsMember({"loop", "butterfly", "linear", "butterfly-normal", "loop-crease",
+                             "butterfly-normal-crease"}));
   cmd->add_option("--update", a->update, "lifting update step")
       ->check(CLI::IsMember({"none", "edge-eighth", "loop-vertex"}));
   cmd->add_option("--param", a->param, "parameterization weights")

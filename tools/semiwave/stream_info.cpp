@@ -21,7 +21,7 @@ namespace semiwave::cli {
 namespace {
 
 const char* transform_name(uint8_t t) {
-  return t <= format::kTransformButterflyNormal
+  return t <= format::kTransformButterflyNormalCrease
              ? wavelet_transform_name(static_cast<WaveletTransform>(t))
              : "unknown";
 }

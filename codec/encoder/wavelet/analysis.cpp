@@ -28,15 +28,19 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
   const uint32_t base = stencil.coarse_count, count = stencil.new_count();
   coarse->assign(fine.begin(), fine.begin() + base);
   std::vector<LocalFrame> frames;
+  std::vector<uint8_t> crease;
   std::vector<Vec3> world(count);
   if (update == WaveletUpdate::kNone) {
-    // The coarse level is the even prefix: frames first (butterfly-normal predicts with them).
-    compute_frames(stencil, *coarse, &frames);
-    for (uint32_t o = 0; o < count; ++o)
-      world[o] = fine[base + o] - predict_new_vertex(stencil, frames[o], fine.data(), o);
+    // The coarse level is the even prefix: frames and crease tags first (the predict uses them).
+    compute_frames(stencil, *coarse, &frames, &crease);
+    for (uint32_t o = 0; o < count; ++o) {
+      world[o] =
+          fine[base + o] - predict_new_vertex(stencil, frames[o], crease[o] != 0, fine.data(), o);
+    }
   } else if (update == WaveletUpdate::kLoopVertex) {
     // Undo x_e = (1 - k w) c_e + w sum x_o first (the predict used the coarse c), then predict
     // from c. 1 / (1 - k w) is up to 10 (valence 3): the coarse levels amplify fine noise.
+    // (No crease transform takes an update: the tags would depend on this c.)
     for (uint32_t e = 0; e < base; ++e) {
       const double w = stencil.vertex_weights[e];
       if (w == 0.0) continue;
@@ -47,11 +51,11 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
     }
     compute_frames(stencil, *coarse, &frames);
     for (uint32_t o = 0; o < count; ++o)
-      world[o] = fine[base + o] - predict_new_vertex(stencil, frames[o], coarse->data(), o);
-  } else {
+      world[o] = fine[base + o] - predict_new_vertex(stencil, frames[o], false, coarse->data(), o);
+  } else {  // edge-eighth (no crease transform takes it either)
     const LocalFrame unused;
     for (uint32_t o = 0; o < count; ++o)
-      world[o] = fine[base + o] - predict_new_vertex(stencil, unused, fine.data(), o);
+      world[o] = fine[base + o] - predict_new_vertex(stencil, unused, false, fine.data(), o);
     for (uint32_t e = 0; e < base; ++e) {
       Vec3 u;
       for (uint32_t i = stencil.update_offsets[e]; i < stencil.update_offsets[e + 1]; ++i)

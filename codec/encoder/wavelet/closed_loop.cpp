@@ -8,9 +8,10 @@
 namespace semiwave::wavelet {
 namespace {
 
-// Update-free predictions (butterfly-normal, which needs frames, takes no update).
+// Edge-eighth predictions (butterfly-normal and the crease transforms, which need frames or
+// tags, take no edge-eighth update).
 Vec3 predict(const LevelStencil& s, const std::vector<Vec3>& even, uint32_t o) {
-  return predict_new_vertex(s, LocalFrame{}, even.data(), o);
+  return predict_new_vertex(s, LocalFrame{}, false, even.data(), o);
 }
 
 }  // namespace
@@ -59,6 +60,7 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
   result.reconstruction.resize(levels + 1);
   result.reconstruction[0] = decoded_base;
   std::vector<LocalFrame> frames;
+  std::vector<uint8_t> crease;
   std::vector<Vec3> world, even, local;
   for (int j = 1; j <= levels; ++j) {
     auto stencil_or = build_level_stencil(transform, hierarchy, j, update);
@@ -67,14 +69,16 @@ Result<ClosedLoopResult> encode_closed_loop(const SemiRegularHierarchy& hierarch
     const std::vector<Vec3>& coarse = result.reconstruction[j - 1];
     const uint32_t base = s.coarse_count, count = s.new_count();
     world.resize(count);
-    compute_frames(s, coarse, &frames);
+    compute_frames(s, coarse, &frames, &crease);  // tags from c_hat, as the decoder's
     if (update == WaveletUpdate::kNone) {
-      for (uint32_t o = 0; o < count; ++o)
-        world[o] = target[base + o] - predict_new_vertex(s, frames[o], coarse.data(), o);
+      for (uint32_t o = 0; o < count; ++o) {
+        world[o] =
+            target[base + o] - predict_new_vertex(s, frames[o], crease[o] != 0, coarse.data(), o);
+      }
     } else if (update == WaveletUpdate::kLoopVertex) {
       // The predict reads the decoder's c_hat, not updated: exact, no sweeps.
       for (uint32_t o = 0; o < count; ++o)
-        world[o] = targets[j][base + o] - predict_new_vertex(s, frames[o], coarse.data(), o);
+        world[o] = targets[j][base + o] - predict_new_vertex(s, frames[o], false, coarse.data(), o);
     } else {
       // Start from the open-loop details of level j, then solve
       // x_o = d_o + P(c_hat - U(d))_o by fixed-point sweeps (P U is a contraction: ~3/4).

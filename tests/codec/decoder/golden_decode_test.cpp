@@ -12,7 +12,8 @@ using namespace semiwave::test;
 namespace {
 
 const char* const kGoldens[] = {"ico_loop_j3", "ico_butterfly_update_split_j2",
-                                "ico_loop_vertex_j3", "ico_layouts_j3"};
+                                "ico_loop_vertex_j3", "ico_layouts_j3",
+                                "ico_butterfly_normal_crease_j3"};
 
 // Levels complete after `n` bytes: 0 until the BASE chunk is in, then one more per level
 // whose last chunk is in. Derived from the chunk framing alone.

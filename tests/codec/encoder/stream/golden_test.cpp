@@ -50,6 +50,14 @@ std::vector<Golden> goldens() {
   per_part.writer.coefficient_coding = format::kCodingPerPartLayout;
   per_part.writer.max_vertices_per_chunk = 160;
   g.push_back({"ico_layouts_j3", per_part});
+  // Transform 5 (butterfly-normal with crease rules): 10 of the 30 base edges of the displaced
+  // icosahedron bend by more than 45 degrees, so level 1 predicts them by the midpoint.
+  StreamOptions crease;
+  crease.levels = 3;
+  crease.transform = WaveletTransform::kButterflyNormalCrease;
+  crease.quantization = wavelet::recommended_quantization(1.0 / 1024);
+  crease.writer.coefficient_coding = format::kCodingZigzagVarintPlanarZstd;
+  g.push_back({"ico_butterfly_normal_crease_j3", crease});
   return g;
 }
 

@@ -49,7 +49,8 @@ void check_decodes_exactly(const EncodedStream& e, size_t piece) {
 
 TEST_CASE("every level decodes bit for bit to the closed loop's prediction", "[stream]") {
   for (auto transform :
-       {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly}) {
+       {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly,
+        WaveletTransform::kLoopCrease, WaveletTransform::kButterflyNormalCrease}) {
     for (auto update :
          {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth, WaveletUpdate::kLoopVertex}) {
       if (!is_valid_wavelet_pair(transform, update)) continue;

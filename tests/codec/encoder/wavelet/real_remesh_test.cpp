@@ -28,8 +28,10 @@ TEST_CASE("real remesh (fandisk, J = 3): reconstruction, error bound, normal ene
   const double diag = bounding_box(finest).diagonal();
   const std::vector<Vec3> base(finest.begin(), finest.begin() + hierarchy.vertex_count(0));
 
-  for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
-                             WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
+  for (WaveletTransform t :
+       {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly,
+        WaveletTransform::kButterflyNormal, WaveletTransform::kLoopCrease,
+        WaveletTransform::kButterflyNormalCrease}) {
     INFO(wavelet_transform_name(t));
     auto dec = wavelet::analyze(t, WaveletUpdate::kNone, hierarchy, finest);
     REQUIRE(dec.is_ok());
@@ -83,8 +85,10 @@ TEST_CASE("perfect reconstruction on remeshes of every dev mesh, with and withou
   const SemiRegularHierarchy& hierarchy = real.hierarchy;
   const std::vector<Vec3>& finest = real.finest;
   const double diag = bounding_box(finest).diagonal();
-  for (WaveletTransform t : {WaveletTransform::kLinear, WaveletTransform::kLoop,
-                             WaveletTransform::kButterfly, WaveletTransform::kButterflyNormal}) {
+  for (WaveletTransform t :
+       {WaveletTransform::kLinear, WaveletTransform::kLoop, WaveletTransform::kButterfly,
+        WaveletTransform::kButterflyNormal, WaveletTransform::kLoopCrease,
+        WaveletTransform::kButterflyNormalCrease}) {
     for (WaveletUpdate u :
          {WaveletUpdate::kNone, WaveletUpdate::kEdgeEighth, WaveletUpdate::kLoopVertex}) {
       if (!is_valid_wavelet_pair(t, u)) continue;
