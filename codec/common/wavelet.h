@@ -93,7 +93,7 @@ inline Vec3 to_local(const LocalFrame& f, const Vec3& world) {
 LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d);
 
 // Crease threshold: cos(45 degrees) as the double nearest sqrt(1/2) (frozen, spec/FORMAT.md 6;
-// 30 and 60 degrees measured in section 9.6).
+// 20, 30 and 60 degrees measured in section 9.6).
 inline constexpr double kCreaseCosine = 0.7071067811865476;
 
 // Whether interior coarse edge x -> y between faces (x, y, c) and (y, x, d) is a crease: with

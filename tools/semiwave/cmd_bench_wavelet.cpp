@@ -12,8 +12,9 @@
 // an update also coded from the remesh's own base vertices, rows "(prefix base)": what the
 // stream encoder gives the base coder today, the others use the open-loop base); analysis
 // and synthesis throughput (finest-level vertices per second, whole pyramid, stencils
-// prebuilt). Without MESH: procedural surfaces (sphere, torus, height field with boundary).
-// With MESH: base domain + remesh (parametric sampling) at J, as the encoder does.
+// prebuilt); for the crease transforms the share of each level's new vertices on crease edges.
+// Without MESH: procedural surfaces (sphere, torus, height field with boundary). With MESH: base
+// domain + remesh (parametric sampling) at J, as the encoder does.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -222,6 +223,19 @@ nlohmann::json bench_transform(const BenchArgs& args, const SemiRegularHierarchy
   }
   out["energy"] = energy;
   out["normal_share"] = total > 0 ? total_n / total : 0.0;
+  if (has_crease_rules(transform)) {
+    // Share of each level's new vertices on crease edges, tagged on the open-loop coarse level
+    // (the decoder's tags differ by quantization only).
+    nlohmann::json share = nlohmann::json::array();
+    std::vector<LocalFrame> frames;
+    std::vector<uint8_t> crease;
+    for (int j = 1; j <= levels; ++j) {
+      compute_frames(stencils[j], coarse[j - 1], &frames, &crease);
+      const auto tagged = std::count(crease.begin(), crease.end(), uint8_t{1});
+      share.push_back(crease.empty() ? 0.0 : static_cast<double>(tagged) / crease.size());
+    }
+    out["crease_share"] = share;
+  }
   // The open-loop base (what the base coder gets with an update) against the remesh's base
   // vertices: approximating updates move it off the surface (inverse Loop amplifies).
   nlohmann::json offsets = nlohmann::json::array();  // [j] for the coarse levels j = 0..J-1
@@ -286,6 +300,14 @@ void print_table(const nlohmann::json& subject) {
         t["update"].get<std::string>().c_str(), t["normal_share"].get<double>(), e.c_str(),
         t["analysis_vertices_per_second"].get<double>() / 1e6,
         t["synthesis_vertices_per_second"].get<double>() / 1e6, t["base_offset_max"].get<double>());
+    if (t.contains("crease_share")) {
+      std::string c;
+      for (const auto& f : t["crease_share"]) {
+        std::snprintf(buf, sizeof buf, "%.4f ", f.get<double>());
+        c += buf;
+      }
+      std::printf("%-16s %-11s crease share per level (1..J): %s\n", "", "", c.c_str());
+    }
   }
   std::printf("%-16s %-11s %9s %5s %5s %9s %8s %10s %9s %11s\n", "transform", "update", "step",
               "t/n", "dz", "bits/vtx", "zeros", "vtx PSNR", "vtx max", "surf PSNR");

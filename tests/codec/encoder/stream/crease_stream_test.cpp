@@ -2,6 +2,8 @@
 // encoder's closed loop, so every level decodes bit for bit, on procedural and real input.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "codec/common/wavelet.h"
@@ -100,4 +102,27 @@ TEST_CASE("crease streams on fandisk: tags on the CAD edges, bit-exact decode",
                                        e.decoded_base.triangles, 3);
   REQUIRE(h.is_ok());
   CHECK(crease_tags(options.stream.transform, h.value(), 3, e.stream.reconstruction[2]) > 50);
+}
+
+TEST_CASE("semiwave encode --transform loop-crease|butterfly-normal-crease: info names them",
+          "[cli][crease][dev]") {
+  const std::string dir = test::temp_dir();
+  const std::string swv = dir + "/mushroom.swv", out = dir + "/mushroom.off";
+  for (const char* name : {"loop-crease", "butterfly-normal-crease"}) {
+    INFO(name);
+    auto r = test::run_cli(
+        {"encode", test::real_mesh("mushroom.off"), swv, "--levels", "2", "--transform", name});
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    r = test::run_cli({"info", swv, "--json"});
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["header"]["transform"] == name);
+    CHECK(j["valid"] == true);
+    CHECK(test::run_cli({"decode", swv, out}).exit_code == 0);
+    r = test::run_cli({"encode", test::real_mesh("mushroom.off"), swv, "--levels", "2",
+                       "--transform", name, "--update", "loop-vertex"});
+    CHECK(r.exit_code == 2);  // refused before any work
+    CHECK(r.err.find("crease transforms take none") != std::string::npos);
+  }
 }
