@@ -286,7 +286,7 @@ void print_table(const nlohmann::json& subject) {
       "\n== %s: %s vertices, %s base faces, J = %d\n", subject["name"].get<std::string>().c_str(),
       std::to_string(subject["vertices"].get<size_t>()).c_str(),
       std::to_string(subject["base_faces"].get<size_t>()).c_str(), subject["levels"].get<int>());
-  std::printf("%-16s %-11s %7s  %-40s %9s %9s %9s\n", "transform", "update", "n-share",
+  std::printf("%-23s %-11s %7s  %-40s %9s %9s %9s\n", "transform", "update", "n-share",
               "energy per level (1..J, / diag^2)", "anal Mv/s", "synt Mv/s", "base off");
   for (const auto& t : subject["transforms"]) {
     std::string e;
@@ -296,7 +296,7 @@ void print_table(const nlohmann::json& subject) {
       e += buf;
     }
     std::printf(
-        "%-16s %-11s %7.3f  %-40s %9.2f %9.2f %9.2e\n", t["transform"].get<std::string>().c_str(),
+        "%-23s %-11s %7.3f  %-40s %9.2f %9.2f %9.2e\n", t["transform"].get<std::string>().c_str(),
         t["update"].get<std::string>().c_str(), t["normal_share"].get<double>(), e.c_str(),
         t["analysis_vertices_per_second"].get<double>() / 1e6,
         t["synthesis_vertices_per_second"].get<double>() / 1e6, t["base_offset_max"].get<double>());
@@ -306,15 +306,15 @@ void print_table(const nlohmann::json& subject) {
         std::snprintf(buf, sizeof buf, "%.4f ", f.get<double>());
         c += buf;
       }
-      std::printf("%-16s %-11s crease share per level (1..J): %s\n", "", "", c.c_str());
+      std::printf("%-23s %-11s crease share per level (1..J): %s\n", "", "", c.c_str());
     }
   }
-  std::printf("%-16s %-11s %9s %5s %5s %9s %8s %10s %9s %11s\n", "transform", "update", "step",
+  std::printf("%-23s %-11s %9s %5s %5s %9s %8s %10s %9s %11s\n", "transform", "update", "step",
               "t/n", "dz", "bits/vtx", "zeros", "vtx PSNR", "vtx max", "surf PSNR");
   for (const auto& t : subject["transforms"]) {
     for (const auto& c : t["closed_loop"]) {
       if (c.contains("error")) continue;
-      std::printf("%-16s %-11s %9.2e %5.2f %5.2f %9.3f %8.3f %10.2f %9.2e %11s\n",
+      std::printf("%-23s %-11s %9.2e %5.2f %5.2f %9.3f %8.3f %10.2f %9.2e %11s\n",
                   t["transform"].get<std::string>().c_str(), t["update"].get<std::string>().c_str(),
                   c["step"].get<double>(), c["tangent_ratio"].get<double>(),
                   c["deadzone"].get<double>(), c["bits_per_vertex"].get<double>(),
@@ -325,7 +325,7 @@ void print_table(const nlohmann::json& subject) {
                       : "-");
       if (c.contains("prefix_base") && !c["prefix_base"].contains("error")) {
         const auto& p = c["prefix_base"];
-        std::printf("%-16s %-11s %9s %5s %5s %9.3f %8.3f %10.2f %9.2e %11s\n", "  (prefix base)",
+        std::printf("%-23s %-11s %9s %5s %5s %9.3f %8.3f %10.2f %9.2e %11s\n", "  (prefix base)",
                     "", "", "", "", p["bits_per_vertex"].get<double>(),
                     p["zero_fraction"].get<double>(), p["vertex_psnr"].get<double>(),
                     p["vertex_max"].get<double>(),

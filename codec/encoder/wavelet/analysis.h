@@ -1,10 +1,14 @@
 // Wavelet analysis (encoder side): the exact inverse of synthesize_level in
 // codec/common/wavelet.h, step by step backwards:
 //   d_o = x_o - P(x_e);  c_e = x_e + U(d)_e (with update);  local_o = F_o(c)^T d_o,
-// frames F from the coarse result c, as the decoder will compute them. With the Loop vertex
-// rule (kLoopVertex) the order flips: c_e = (x_e - w sum x_o) / (1 - k w) (boundary:
-// 2 x_e - 1/2 (x_o1 + x_o2)), then d_o = x_o - P(c)_o. So
-// synthesize_level(analyze_level(x)) == x up to a few ulps, whatever the stencils.
+// frames F (and, for the crease transforms, the crease tags) from the coarse result c, as
+// the decoder will compute them. With the Loop vertex rule (kLoopVertex) the order flips:
+// c_e = (x_e - w sum x_o) / (1 - k w) (boundary: 2 x_e - 1/2 (x_o1 + x_o2)), then
+// d_o = x_o - P(c)_o. So synthesize_level(analyze_level(x)) == x up to a few ulps, whatever
+// the stencils. Over several levels a crease tag (a threshold test) can flip where the
+// reconstructed coarse level, a few ulps off, moves an edge's dot(n1, n2) across
+// kCreaseCosine: the open-loop synthesize(analyze(x)) then differs from x there (not seen on
+// the 9 dev remeshes); the closed loop runs the decoder's own synthesis and cannot.
 #pragma once
 
 #include <vector>

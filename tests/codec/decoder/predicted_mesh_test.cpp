@@ -30,7 +30,8 @@ std::vector<Vec3> to_vec3(const std::vector<double>& xyz) {
 
 TEST_CASE("a predicted level is the synthesis of the ready level with zero coefficients",
           "[decoder][predicted]") {
-  for (const char* name : {"ico_loop_j3", "ico_loop_vertex_j3", "ico_layouts_j3"}) {
+  for (const char* name :
+       {"ico_loop_j3", "ico_loop_vertex_j3", "ico_layouts_j3", "ico_butterfly_normal_crease_j3"}) {
     INFO(name);
     const std::vector<uint8_t> stream = golden_stream(name);
     Decoder d;
