@@ -75,13 +75,16 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
     coder.quantization_bits = base_bits_for_step(options.stream.quantization.step);
   }
   out.base_bits = coder.quantization_bits;
-  Result<CodedBaseMesh> coded = encode_base_mesh(d.base, coder);
-  if (!coded.is_ok()) return coded.status();
   // Draco moves each coordinate by at most half a cell of (2^bits - 1) cells over the base's
   // largest extent, so each vertex by at most sqrt(3)/2 of a cell (< diagonal / (2^bits - 1)).
-  const BoundingBox base_box = bounding_box(d.base.positions);
-  const double tolerance = base_box.diagonal() / (std::ldexp(1.0, coder.quantization_bits) - 1.0);
-  Result<BaseFaceMap> face_map = match_base_meshes(d.base, coded.value().decoded, tolerance);
+  auto draco_tolerance = [&](const TriMesh& mesh) {
+    return bounding_box(mesh.positions).diagonal() /
+           (std::ldexp(1.0, coder.quantization_bits) - 1.0);
+  };
+  Result<CodedBaseMesh> coded = encode_base_mesh(d.base, coder);
+  if (!coded.is_ok()) return coded.status();
+  Result<BaseFaceMap> face_map =
+      match_base_meshes(d.base, coded.value().decoded, draco_tolerance(d.base));
   if (!face_map.is_ok()) return face_map.status();
   out.seconds.base_coding = seconds_since(t0);
 
@@ -123,10 +126,8 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
     const TriMesh open_loop_base{std::move(lowpass.value().coarse[0]), first.triangles};
     Result<CodedBaseMesh> recoded = encode_base_mesh(open_loop_base, coder);
     if (!recoded.is_ok()) return recoded.status();
-    const double open_loop_tolerance = bounding_box(open_loop_base.positions).diagonal() /
-                                       (std::ldexp(1.0, coder.quantization_bits) - 1.0);
     Result<BaseFaceMap> to_first =
-        match_base_meshes(open_loop_base, recoded.value().decoded, open_loop_tolerance);
+        match_base_meshes(open_loop_base, recoded.value().decoded, draco_tolerance(open_loop_base));
     if (!to_first.is_ok()) return to_first.status();
     out.seconds.base_coding += seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
