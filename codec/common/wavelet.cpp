@@ -444,6 +444,26 @@ void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse
   }
 }
 
+Status check_stencil_update(const LevelStencil& stencil, WaveletUpdate update, const char* who) {
+  if (static_cast<int>(update) > static_cast<int>(WaveletUpdate::kLoopVertex)) {
+    return Status(StatusCode::kInvalidArgument, std::string(who) + ": unknown update rule " +
+                                                    std::to_string(static_cast<int>(update)));
+  }
+  if (!is_valid_wavelet_pair(stencil.transform, update)) {
+    return Status(StatusCode::kInvalidArgument,
+                  std::string(who) + ": the " + wavelet_transform_name(stencil.transform) +
+                      " transform takes no " + wavelet_update_name(update) + " update");
+  }
+  if (update == WaveletUpdate::kLoopVertex &&
+      stencil.vertex_weights.size() != stencil.coarse_count) {
+    return Status(StatusCode::kInvalidArgument,
+                  std::string(who) +
+                      ": stencil built without the Loop vertex rule (pass the update to "
+                      "build_level_stencil)");
+  }
+  return Status::ok();
+}
+
 Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
                         const std::vector<Vec3>& coarse, const std::vector<Vec3>& local_details,
                         std::vector<Vec3>* fine) {
@@ -455,22 +475,7 @@ Status synthesize_level(const LevelStencil& stencil, WaveletUpdate update,
                       std::to_string(stencil.coarse_count) + " and " +
                       std::to_string(stencil.new_count()));
   }
-  if (static_cast<int>(update) > static_cast<int>(WaveletUpdate::kLoopVertex)) {
-    return Status(StatusCode::kInvalidArgument, "wavelet synthesis: unknown update rule " +
-                                                    std::to_string(static_cast<int>(update)));
-  }
-  if (!is_valid_wavelet_pair(stencil.transform, update)) {
-    return Status(StatusCode::kInvalidArgument, std::string("wavelet synthesis: the ") +
-                                                    wavelet_transform_name(stencil.transform) +
-                                                    " transform takes no " +
-                                                    wavelet_update_name(update) + " update");
-  }
-  if (update == WaveletUpdate::kLoopVertex &&
-      stencil.vertex_weights.size() != stencil.coarse_count) {
-    return Status(StatusCode::kInvalidArgument,
-                  "wavelet synthesis: stencil built without the Loop vertex rule (pass the "
-                  "update to build_level_stencil)");
-  }
+  SEMIWAVE_RETURN_IF_ERROR(check_stencil_update(stencil, update, "wavelet synthesis"));
   std::vector<LocalFrame> frames;
   std::vector<uint8_t> crease;
   compute_frames(stencil, coarse, &frames, &crease);

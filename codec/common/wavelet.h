@@ -162,6 +162,11 @@ Vec3 predict_new_vertex(const LevelStencil& stencil, const LocalFrame& frame, bo
 void compute_frames(const LevelStencil& stencil, const std::vector<Vec3>& coarse,
                     std::vector<LocalFrame>* frames, std::vector<uint8_t>* crease = nullptr);
 
+// Ok when `stencil` can run with `update`: a pair is_valid_wavelet_pair accepts, and for
+// the Loop vertex rule a stencil built with it. Else kInvalidArgument, the message starting
+// with `who` ("wavelet synthesis", "wavelet analysis"). Shared by synthesis and analysis.
+Status check_stencil_update(const LevelStencil& stencil, WaveletUpdate update, const char* who);
+
 // Level j from level j-1: fine gets V_j positions (its first V_{j-1} are the coarse
 // positions moved by the update, exactly the coarse ones without update). local_details has
 // one (normal, tangent, bitangent) vector per new vertex. Fails (kInvalidArgument) on size

@@ -13,18 +13,7 @@ Status analyze_level(const LevelStencil& stencil, WaveletUpdate update,
                       std::to_string(fine.size()) + " positions, expected " +
                       std::to_string(stencil.fine_count));
   }
-  if (!is_valid_wavelet_pair(stencil.transform, update)) {
-    return Status(StatusCode::kInvalidArgument, std::string("wavelet analysis: the ") +
-                                                    wavelet_transform_name(stencil.transform) +
-                                                    " transform takes no " +
-                                                    wavelet_update_name(update) + " update");
-  }
-  if (update == WaveletUpdate::kLoopVertex &&
-      stencil.vertex_weights.size() != stencil.coarse_count) {
-    return Status(StatusCode::kInvalidArgument,
-                  "wavelet analysis: stencil built without the Loop vertex rule (pass the "
-                  "update to build_level_stencil)");
-  }
+  SEMIWAVE_RETURN_IF_ERROR(check_stencil_update(stencil, update, "wavelet analysis"));
   const uint32_t base = stencil.coarse_count, count = stencil.new_count();
   coarse->assign(fine.begin(), fine.begin() + base);
   std::vector<LocalFrame> frames;
