@@ -44,16 +44,40 @@ struct Builder {
   uint32_t base_edge_count() const { return static_cast<uint32_t>(base_adjacency.edge_count()); }
 };
 
+// One face of every tile of the cut mesh (kNone for a tile without faces).
+std::vector<uint32_t> tile_seeds(const Builder& b) {
+  std::vector<uint32_t> seed(b.tiling.sites.size(), kNone);
+  for (uint32_t f = 0; f < b.mesh.face_count(); ++f) {
+    if (seed[b.mesh.tile[f]] == kNone) seed[b.mesh.tile[f]] = f;
+  }
+  return seed;
+}
+
+// A tile of the cut mesh as a patch, mapped onto the unit circle with the builder's weights.
+struct TileMap {
+  Patch patch;
+  std::vector<Vec2> uv;  // per patch vertex
+};
+Result<TileMap> map_tile(Builder& b, uint32_t tile, uint32_t seed) {
+  FaceSet set{&CutMesh::tile, tile, kNone};
+  auto patch = base_domain::make_patch(b.mesh, base_domain::collect_faces(b.mesh, set, {seed}),
+                                       "a Voronoi tile");
+  if (!patch.is_ok()) {
+    return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
+  }
+  const base_domain::PatchMapOptions map_options{b.options.weights};
+  auto uv = base_domain::map_patch(patch.value(), {}, {}, map_options, &b.stats.param_fallbacks);
+  if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
+  return TileMap{std::move(patch).value(), std::move(uv).value()};
+}
+
 // A tile away from the input boundary needs its site inside, where all its curves can meet; the
 // tiling only promises that the site is a vertex of the tile. Such a site on the tile's boundary
 // moves to the interior input vertex nearest the centre of the tile's circle map (if the tile has
 // none, the site stays and becomes the chain point of the chains it lies on).
 Status move_boundary_sites(Builder& b) {
   const uint32_t tiles = static_cast<uint32_t>(b.tiling.sites.size());
-  std::vector<uint32_t> tile_seed(tiles, kNone);
-  for (uint32_t f = 0; f < b.mesh.face_count(); ++f) {
-    if (tile_seed[b.mesh.tile[f]] == kNone) tile_seed[b.mesh.tile[f]] = f;
-  }
+  const std::vector<uint32_t> tile_seed = tile_seeds(b);
   std::vector<uint8_t> on_tile_boundary(b.mesh.vertex_count(), 0);
   std::vector<uint8_t> tile_on_input_boundary(tiles, 0);
   for (uint32_t h = 0; h < 3 * b.mesh.face_count(); ++h) {
@@ -63,21 +87,16 @@ Status move_boundary_sites(Builder& b) {
       on_tile_boundary[b.mesh.from(h)] = on_tile_boundary[b.mesh.to(h)] = 1;
     }
   }
-  base_domain::PatchMapOptions map_options{b.options.weights};
   for (uint32_t tile = 0; tile < tiles; ++tile) {
     if (tile_on_input_boundary[tile] || !on_tile_boundary[b.sites[tile]]) continue;
-    FaceSet set{&CutMesh::tile, tile, kNone};
-    auto patch = base_domain::make_patch(
-        b.mesh, base_domain::collect_faces(b.mesh, set, {tile_seed[tile]}), "a Voronoi tile");
-    if (!patch.is_ok())
-      return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
-    const Patch& p = patch.value();
-    auto uv = base_domain::map_patch(p, {}, {}, map_options, &b.stats.param_fallbacks);
-    if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
+    Result<TileMap> mapped = map_tile(b, tile, tile_seed[tile]);
+    if (!mapped.is_ok()) return mapped.status();
+    const Patch& p = mapped.value().patch;
+    const std::vector<Vec2>& uv = mapped.value().uv;
     uint32_t best = kNone;
     for (uint32_t i = 0; i < p.vertices.size(); ++i) {
       if (on_tile_boundary[p.vertices[i]]) continue;
-      if (best == kNone || norm(uv.value()[i]) < norm(uv.value()[best])) best = i;
+      if (best == kNone || norm(uv[i]) < norm(uv[best])) best = i;
     }
     if (best != kNone) {
       b.sites[tile] = p.vertices[best];
@@ -191,27 +210,20 @@ Status find_chain_points(Builder& b) {
 // chain points of its interior base edges, then labels every cut face with its base face.
 Status cut_initial_curves(Builder& b) {
   const uint32_t tiles = static_cast<uint32_t>(b.tiling.sites.size());
-  std::vector<uint32_t> tile_seed(tiles, kNone);
-  for (uint32_t f = 0; f < b.mesh.face_count(); ++f) {
-    if (tile_seed[b.mesh.tile[f]] == kNone) tile_seed[b.mesh.tile[f]] = f;
-  }
+  const std::vector<uint32_t> tile_seed = tile_seeds(b);
   std::vector<uint8_t> locked;
-  base_domain::PatchMapOptions map_options{b.options.weights};
   for (uint32_t tile = 0; tile < tiles; ++tile) {
-    FaceSet set{&CutMesh::tile, tile, kNone};
-    auto patch = base_domain::make_patch(
-        b.mesh, base_domain::collect_faces(b.mesh, set, {tile_seed[tile]}), "a Voronoi tile");
-    if (!patch.is_ok())
-      return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
-    const Patch& p = patch.value();
-    auto uv = base_domain::map_patch(p, {}, {}, map_options, &b.stats.param_fallbacks);
-    if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
+    Result<TileMap> mapped = map_tile(b, tile, tile_seed[tile]);
+    if (!mapped.is_ok()) return mapped.status();
+    const Patch& p = mapped.value().patch;
+    const std::vector<Vec2>& uv = mapped.value().uv;
     b.uv.resize(b.mesh.vertex_count());
     locked.assign(b.mesh.vertex_count(), 0);
-    for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv.value()[i];
+    for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv[i];
     for (uint32_t l : p.loop) locked[p.vertices[l]] = 1;
     // Interior base edges at this base vertex.
     const uint32_t site = b.sites[tile];
+    const FaceSet set{&CutMesh::tile, tile, kNone};
     for (uint32_t h : b.base_adjacency.outgoing_halfedges(tile)) {
       for (uint32_t he : {h, HalfedgeConnectivity::prev(h)}) {
         // Both edges of the face at this vertex; each interior edge is met twice, cut once.
