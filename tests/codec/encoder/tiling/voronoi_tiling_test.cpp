@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <set>
 
-#include "codec/encoder/tiling/separate_boundary_loops.h"
+#include "codec/encoder/mesh/separate_boundary_loops.h"
 #include "codec/encoder/tiling/surface_topology.h"
 #include "tests/codec/encoder/tiling/tiling_fixture.h"
 #include "tests/support/procedural_meshes.h"

@@ -2,6 +2,7 @@
 // hole one edge away from another hole or the outer border, common in scans) cannot be tiled,
 // because the tile holding that edge would touch both loops. Splitting such edges at their
 // midpoints puts an interior vertex between the loops without changing the surface.
+// repair_mesh (mesh_repair.h) runs it last, so every mesh the encoder reads has been through it.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "codec/encoder/tiling/separate_boundary_loops.h"
+#include "codec/encoder/mesh/separate_boundary_loops.h"
 
 #include <vector>
 
