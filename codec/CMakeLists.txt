@@ -11,8 +11,10 @@ endif()
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)  # glTF 2.0 / GLB input and output (libtinygltf-dev)
 
-semiwave_module(semiwave_mesh encoder/mesh DEPS semiwave_common PRIVATE_DEPS OpenMeshCore)
+semiwave_module(semiwave_mesh encoder/mesh DEPS semiwave_common
+  PRIVATE_DEPS CGAL::CGAL TinyGLTF::TinyGLTF)
 semiwave_module(semiwave_param encoder/param DEPS semiwave_common Eigen3::Eigen)
 semiwave_module(semiwave_tiling encoder/tiling DEPS semiwave_common semiwave_mesh)
 semiwave_module(semiwave_base_domain encoder/base_domain

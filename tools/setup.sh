@@ -9,6 +9,7 @@ packages=(
   build-essential cmake pkg-config
   libdraco-dev draco libeigen3-dev libopenmesh-dev libzstd-dev zstd catch2
   libcgal-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev libmeshoptimizer-dev
+  libtinygltf-dev
   gnuplot-nox clang-14 libclang-rt-14-dev
 )
 missing=()

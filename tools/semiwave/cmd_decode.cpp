@@ -111,9 +111,9 @@ int run_decode(const DecodeArgs& a) {
 
 void setup_decode(CLI::App& app) {
   auto a = std::make_shared<DecodeArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "decode",
-      "Decode a Semiwave stream (.swv) and write one level as a mesh (.obj .off .ply .stl)");
+  CLI::App* cmd = app.add_subcommand("decode",
+                                     "Decode a Semiwave stream (.swv) and write one level as a "
+                                     "mesh (.obj .off .ply .stl .glb .gltf)");
   cmd->add_option("IN", a->in, "the stream")->required();
   cmd->add_option("OUT_MESH", a->out, "the mesh to write (format by extension)")->required();
   cmd->add_option("--level", a->level, "level to write (default: the finest available)")

@@ -44,55 +44,6 @@ Status check_index(int64_t index, size_t vertex_count, size_t face, size_t line,
   return Status::ok();
 }
 
-// "OFF BINARY": int32 counts, float32 coordinates, per face an int32 corner count and indices.
-Result<FileScan> scan_off_binary(std::string_view data, const std::string& path) {
-  size_t pos = 0;
-  auto need = [&](size_t bytes, const std::string& what) -> Status {
-    if (data.size() - pos < bytes) {
-      return malformed(path, "truncated binary OFF: the file ends inside " + what);
-    }
-    return Status::ok();
-  };
-  SEMIWAVE_RETURN_IF_ERROR(need(12, "the counts"));
-  const auto nv = load_le<uint32_t>(data.data());
-  const auto nf = load_le<uint32_t>(data.data() + 4);
-  pos = 12;
-  FileScan scan;
-  scan.vertex_count_known = scan.polygon_count_known = true;
-  scan.vertex_count = nv;
-  scan.polygon_count = nf;
-  for (uint32_t v = 0; v < nv; ++v) {
-    SEMIWAVE_RETURN_IF_ERROR(need(12, "vertex " + std::to_string(v) + " of " + std::to_string(nv)));
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(load_le<float>(data.data() + pos + 4 * static_cast<size_t>(k)))) {
-        return malformed(path, "vertex " + std::to_string(v) + " has a non-finite coordinate");
-      }
-    }
-    pos += 12;
-  }
-  for (uint32_t f = 0; f < nf; ++f) {
-    const std::string what = "face " + std::to_string(f) + " of " + std::to_string(nf);
-    SEMIWAVE_RETURN_IF_ERROR(need(4, what));
-    const auto n = load_le<uint32_t>(data.data() + pos);
-    pos += 4;
-    if (n < 3) {
-      return malformed(path, "face " + std::to_string(f) + " has " + std::to_string(n) +
-                                 " corners (at least 3 needed)");
-    }
-    SEMIWAVE_RETURN_IF_ERROR(need(4 * static_cast<size_t>(n), what));
-    for (uint32_t k = 0; k < n; ++k) {
-      const int64_t index = load_le<int32_t>(data.data() + pos);
-      pos += 4;
-      if (index < 0 || static_cast<uint64_t>(index) >= nv) {
-        return malformed(path, "face " + std::to_string(f) + " refers to vertex " +
-                                   std::to_string(index) + ", but the file has " +
-                                   std::to_string(nv) + " vertices");
-      }
-    }
-  }
-  return scan;
-}
-
 }  // namespace
 
 Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
@@ -100,28 +51,32 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
   std::string_view line;
   std::vector<std::string_view> tokens;
   if (!cursor.next_content(&line)) return malformed(path, "empty file (expected an OFF header)");
-  split_tokens(line, &tokens);
-  std::string_view keyword = tokens.front();
-  const bool has_extras = keyword.size() > 3;  // ST, C, N prefixes: OpenMesh handles them
-  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF") {
+  split_tokens(strip_comment(line), &tokens);
+  // [ST][C][N][4][n]OFF: texture coordinates, colours, normals, homogeneous w (CGAL reads
+  // them all and divides by w), or a dimension other than 3.
+  const std::string_view keyword = tokens.front();
+  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF" ||
+      keyword.find_first_not_of("STCN4n") < keyword.size() - 3) {
     return malformed(path, "not an OFF file: the first line is " + quoted(line));
   }
-  if (keyword.find_first_of("4n") != std::string_view::npos) {
+  if (keyword.find('n') != std::string_view::npos) {
     return Status(StatusCode::kUnsupportedFormat,
-                  "'" + path + "': 4D / n-dimensional OFF variants are not supported");
+                  "'" + path + "': n-dimensional OFF (nOFF) is not supported");
   }
   if (tokens.size() >= 2 && tokens[1] == "BINARY") {
-    if (has_extras) return FileScan{};  // OpenMesh reads these; our checks happen afterwards
-    return scan_off_binary(bytes.substr(cursor.offset()), path);
+    // CGAL 5.5's polygon-soup reader does not consume the colour count that ends every
+    // binary face in Geomview's format, so it misreads every face after the first.
+    return Status(StatusCode::kUnsupportedFormat,
+                  "'" + path + "': binary OFF is not supported (convert it to ASCII OFF or PLY)");
   }
-  if (tokens.size() > 1) {
-    return malformed(path, "unexpected " + quoted(tokens[1]) +
-                               " after OFF on the header line (the counts go on the next line)");
+  // The counts follow on the next content line, or on the header line itself.
+  tokens.erase(tokens.begin());
+  if (tokens.empty()) {
+    if (!cursor.next_content(&line)) {
+      return malformed(path, "truncated OFF: the file ends before the vertex and face counts");
+    }
+    split_tokens(strip_comment(line), &tokens);
   }
-  if (!cursor.next_content(&line)) {
-    return malformed(path, "truncated OFF: the file ends before the vertex and face counts");
-  }
-  split_tokens(line, &tokens);
   int64_t nv = 0, nf = 0;
   if (tokens.size() < 2 || !parse_int(tokens[0], &nv) || !parse_int(tokens[1], &nf) || nv < 0 ||
       nf < 0) {
@@ -134,7 +89,9 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
   scan.vertex_count_known = scan.polygon_count_known = true;
   scan.vertex_count = static_cast<size_t>(nv);
   scan.polygon_count = static_cast<size_t>(nf);
-  scan.exact_positions = true;  // extra per-vertex values (normals, colours) follow x y z
+  // Extra per-vertex values (normals, colours, texture coordinates) follow x y z; for 4OFF
+  // the position is x/w, y/w, z/w: CGAL's then.
+  scan.exact_positions = keyword.find('4') == std::string_view::npos;
   if (nv > static_cast<int64_t>(bytes.size() / 6) || nf > static_cast<int64_t>(bytes.size() / 8)) {
     // Each vertex needs at least "0 0 0\n", each face "3 0 1 2\n": no need to read on.
     return malformed(path, "truncated OFF: the header declares " + std::to_string(nv) +
@@ -147,7 +104,7 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
       return malformed(path, "truncated OFF: the header declares " + std::to_string(nv) +
                                  " vertices, but the file ends after " + std::to_string(v));
     }
-    split_tokens(line, &tokens);
+    split_tokens(strip_comment(line), &tokens);
     SEMIWAVE_RETURN_IF_ERROR(
         parse_vertex(tokens, 0, v, cursor.line_number(), path, &scan.positions[v]));
   }
@@ -156,7 +113,7 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
       return malformed(path, "truncated OFF: the header declares " + std::to_string(nf) +
                                  " faces, but the file ends after " + std::to_string(f));
     }
-    split_tokens(line, &tokens);
+    split_tokens(strip_comment(line), &tokens);
     int64_t n = 0;
     if (!parse_int(tokens[0], &n) || n < 0) {
       return malformed(path, line_at(cursor.line_number()) + ": face " + std::to_string(f) +
@@ -197,7 +154,7 @@ Result<FileScan> scan_obj(std::string_view bytes, const std::string& path) {
   };
   std::vector<Reference> references;
   while (cursor.next_content(&line)) {
-    split_tokens(line, &tokens);
+    split_tokens(strip_comment(line), &tokens);
     if (tokens[0] == "v") {
       Vec3 p;
       SEMIWAVE_RETURN_IF_ERROR(

@@ -1,10 +1,10 @@
-// Structure checks of mesh files, run before OpenMesh's readers (internal to semiwave_mesh).
+// Structure checks of mesh files, run before CGAL's readers (internal to semiwave_mesh).
 //
-// OpenMesh 9's readers accept truncated files (an OFF declaring more vertices than it holds
-// yields uninitialised indices), silently drop OBJ vertices with "nan" coordinates, return an
-// empty mesh for a truncated binary STL, and parse coordinates as float. These scans walk the
-// file once, cheaply, and report such problems by name and place; for formats whose
-// coordinates they parse they also return them at full double precision.
+// CGAL's readers answer a bad file with a bare `false` (and OBJ's accepts an index one past
+// the last vertex, PLY's has no triangle strips). These scans walk the file once, cheaply,
+// and report truncation, non-finite coordinates, out-of-range indices and short faces by
+// name and place (vertex, face, line or byte), so that the user learns what is wrong; they
+// also give the declared counts, cross-checked against what CGAL delivers.
 #pragma once
 
 #include <string>
@@ -17,17 +17,21 @@
 namespace semiwave::mesh_internal {
 
 struct FileScan {
-  // When known, the counts OpenMesh's reader must deliver too (a cross-check of both parsers).
+  // When known, the counts CGAL's reader must deliver too (a cross-check of both parsers).
   bool vertex_count_known = false;
   size_t vertex_count = 0;
   bool polygon_count_known = false;
   size_t polygon_count = 0;
   bool exact_positions = false;  // `positions` holds every vertex at the file's full precision
   std::vector<Vec3> positions;
+  // PLY only: the triangles of a "tristrips" element (its vertex_indices lists, strips
+  // separated by -1, every other triangle flipped to keep the orientation), corners in
+  // triples. CGAL's PLY reader ignores that element; read_mesh appends these to its faces.
+  std::vector<int64_t> strip_triangles;
 };
 
 // Each takes the whole file's bytes; `path` only names the file in messages. Errors are
-// kMalformedInput (kUnsupportedFormat for variants OpenMesh cannot read either).
+// kMalformedInput (kUnsupportedFormat for nOFF and binary OFF, which CGAL misreads).
 Result<FileScan> scan_off(std::string_view bytes, const std::string& path);
 Result<FileScan> scan_obj(std::string_view bytes, const std::string& path);
 Result<FileScan> scan_ply(std::string_view bytes, const std::string& path);

@@ -1,4 +1,4 @@
-// read_mesh: pre-scan, OpenMesh's reader into a soup, then triangulate, weld, drop.
+// read_mesh: pre-scan, CGAL's (or tinygltf's) reader into a soup, then triangulate, weld, drop.
 #include "codec/encoder/mesh/mesh_io.h"
 
 #include <algorithm>
@@ -10,9 +10,10 @@
 #include <limits>
 #include <sstream>
 
+#include "codec/encoder/mesh/cgal_soup_reader.h"
 #include "codec/encoder/mesh/format_scan.h"
+#include "codec/encoder/mesh/gltf_io.h"
 #include "codec/encoder/mesh/mesh_report.h"
-#include "codec/encoder/mesh/openmesh_soup_reader.h"
 #include "codec/encoder/mesh/polygon_triangulation.h"
 
 namespace semiwave {
@@ -49,29 +50,20 @@ Result<std::string> read_bytes(const std::string& path) {
   return contents.str();
 }
 
-// OpenMesh parses coordinates as float; our scan's double must round to (within an ulp of)
-// the same float, or the two parsers read different numbers and we keep OpenMesh's.
-bool same_as_float(double exact, double from_float) {
-  const auto f = static_cast<float>(exact);
-  const auto g = static_cast<float>(from_float);
-  return f == g || std::nextafter(f, g) == g;
-}
-
+// `strip_faces`: triangles of PLY strips appended to CGAL's faces (not in scan's count).
 Status check_soup(const PolygonSoup& soup, const FileScan& scan, const std::string& format,
-                  const std::string& path) {
+                  const std::string& path, size_t strip_faces) {
   const auto disagree = [&](const std::string& what, size_t ours, size_t theirs) {
     return Status(StatusCode::kMalformedInput,
                   "'" + path + "': the " + format + " file is inconsistent: its structure holds " +
-                      std::to_string(ours) + " " + what + " but OpenMesh's reader found " +
+                      std::to_string(ours) + " " + what + " but CGAL's reader found " +
                       std::to_string(theirs));
   };
   if (scan.vertex_count_known && scan.vertex_count != soup.positions.size()) {
     return disagree("vertices", scan.vertex_count, soup.positions.size());
   }
-  // OpenMesh's STL reader drops facets whose corners coincide (read_mesh counts them).
-  const bool may_drop = format == "stl" && soup.polygon_count() <= scan.polygon_count;
-  if (scan.polygon_count_known && scan.polygon_count != soup.polygon_count() && !may_drop) {
-    return disagree("faces", scan.polygon_count, soup.polygon_count());
+  if (scan.polygon_count_known && scan.polygon_count + strip_faces != soup.polygon_count()) {
+    return disagree("faces", scan.polygon_count + strip_faces, soup.polygon_count());
   }
   for (size_t v = 0; v < soup.positions.size(); ++v) {
     if (!is_finite(soup.positions[v])) {
@@ -135,37 +127,68 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
   if (r.format == "obj") scan_format = mesh_internal::scan_obj;
   if (r.format == "ply") scan_format = mesh_internal::scan_ply;
   if (r.format == "stl") scan_format = mesh_internal::scan_stl;
-  if (scan_format == nullptr) {
-    return Status(StatusCode::kUnsupportedFormat, "'" + path + "': unknown mesh format '" +
-                                                      r.format +
-                                                      "' (expected .obj, .off, .ply or .stl)");
+  const bool gltf = r.format == "gltf" || r.format == "glb";
+  if (scan_format == nullptr && !gltf) {
+    return Status(StatusCode::kUnsupportedFormat,
+                  "'" + path + "': unknown mesh format '" + r.format +
+                      "' (expected .obj, .off, .ply, .stl, .gltf or .glb)");
   }
-  Result<FileScan> scanned = scan_format(bytes.value(), path);
-  if (!scanned.is_ok()) return scanned.status();
-  const FileScan& scan = scanned.value();
-
-  Result<PolygonSoup> read = mesh_internal::read_soup_with_openmesh(path);
-  if (!read.is_ok()) return read.status();
-  PolygonSoup& soup = read.value();
-  SEMIWAVE_RETURN_IF_ERROR(check_soup(soup, scan, r.format, path));
+  const auto no_faces = [&]() {
+    return Status(StatusCode::kInvalidMesh, "'" + path + "' holds no faces (an empty mesh)");
+  };
+  PolygonSoup soup;
+  if (gltf) {
+    mesh_internal::GltfReadInfo info;
+    Result<PolygonSoup> read =
+        mesh_internal::read_soup_from_gltf(bytes.value(), r.format == "glb", path, &info);
+    if (!read.is_ok()) return read.status();
+    soup = std::move(read).value();
+    r.reader = "tinygltf";
+    r.gltf_nodes = info.nodes;
+    r.gltf_primitives = info.primitives;
+    r.gltf_primitives_skipped = info.primitives_skipped;
+    SEMIWAVE_RETURN_IF_ERROR(check_soup(soup, FileScan{}, r.format, path, 0));
+    if (soup.polygon_count() == 0) return no_faces();
+  } else {
+    Result<FileScan> scanned = scan_format(bytes.value(), path);
+    if (!scanned.is_ok()) return scanned.status();
+    const FileScan& scan = scanned.value();
+    // CGAL refuses a file without faces outright: say what is wrong instead.
+    if (scan.polygon_count_known && scan.polygon_count == 0 && scan.strip_triangles.empty()) {
+      return no_faces();
+    }
+    Result<PolygonSoup> read = mesh_internal::read_soup_with_cgal(bytes.value(), r.format, path);
+    if (!read.is_ok()) return read.status();
+    soup = std::move(read).value();
+    r.reader = "CGAL";
+    r.double_precision = true;
+    for (size_t i = 0; i < scan.strip_triangles.size(); i += 3) {
+      soup.indices.insert(soup.indices.end(),
+                          scan.strip_triangles.begin() + static_cast<std::ptrdiff_t>(i),
+                          scan.strip_triangles.begin() + static_cast<std::ptrdiff_t>(i + 3));
+      soup.offsets.push_back(soup.indices.size());
+    }
+    r.strip_triangles = scan.strip_triangles.size() / 3;
+    SEMIWAVE_RETURN_IF_ERROR(check_soup(soup, scan, r.format, path, r.strip_triangles));
+  }
 
   r.file_vertices = soup.positions.size();
   r.file_faces = soup.polygon_count();
-  if (r.format == "stl" && scan.polygon_count_known) {
-    r.file_faces = scan.polygon_count;
-    r.degenerate_facets_dropped = scan.polygon_count - soup.polygon_count();
-  }
-  if (scan.exact_positions && scan.positions.size() == soup.positions.size()) {
-    bool consistent = true;
-    for (size_t v = 0; v < soup.positions.size() && consistent; ++v) {
-      for (int k = 0; k < 3; ++k) {
-        consistent = consistent && same_as_float(scan.positions[v][k], soup.positions[v][k]);
+  if (r.format == "stl") {
+    // CGAL merged the facets' corners by position; facets left with a repeated corner
+    // (zero area) are dropped, and counted.
+    PolygonSoup kept;
+    kept.positions = std::move(soup.positions);
+    for (size_t f = 0; f < soup.polygon_count(); ++f) {
+      const int64_t* c = soup.indices.data() + soup.offsets[f];
+      if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) {
+        ++r.degenerate_facets_dropped;
+        continue;
       }
+      kept.indices.insert(kept.indices.end(), c, c + 3);
+      kept.offsets.push_back(kept.indices.size());
     }
-    if (consistent) {
-      soup.positions = scan.positions;
-      r.double_precision = true;
-    }
+    soup = std::move(kept);
   }
 
   std::vector<Triangle> triangles;
@@ -227,21 +250,15 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
   r.duplicate_vertices_welded = welded;
   r.unreferenced_vertices_dropped = soup.positions.size() - welded - mesh.positions.size();
   if (r.format == "stl") {
-    // OpenMesh's STL reader already merged the facets' repeated corners: count those too
-    // (derived from its vertex count, so approximate when it also dropped facets).
+    // CGAL's STL reader already merged the facets' repeated corners: count those too.
     r.file_vertices = 3 * r.file_faces;
-    const size_t kept_corners = 3 * soup.polygon_count();
-    if (kept_corners > soup.positions.size()) {
-      r.duplicate_vertices_welded += kept_corners - soup.positions.size();
-    }
+    r.duplicate_vertices_welded += r.file_vertices - soup.positions.size();
   }
   for (Triangle& t : triangles) {
     for (uint32_t& v : t) v = new_index[v];
   }
   mesh.triangles = std::move(triangles);
-  if (mesh.triangles.empty()) {
-    return Status(StatusCode::kInvalidMesh, "'" + path + "' holds no faces (an empty mesh)");
-  }
+  if (mesh.triangles.empty()) return no_faces();
   return mesh;
 }
 

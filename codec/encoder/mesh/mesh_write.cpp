@@ -1,4 +1,4 @@
-// write_mesh: OBJ / OFF as ASCII at full double precision, PLY and STL binary.
+// write_mesh: OBJ / OFF as ASCII at full double precision, PLY and STL binary, glTF / GLB.
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "codec/encoder/mesh/gltf_io.h"
 #include "codec/encoder/mesh/mesh_io.h"
 
 namespace semiwave {
@@ -96,10 +97,11 @@ Status write_mesh(const std::string& path, const TriMesh& mesh,
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
-    return Status(StatusCode::kUnsupportedFormat, "cannot write '" + path +
-                                                      "': unknown mesh format '" + ext +
-                                                      "' (expected .obj, .off, .ply or .stl)");
+  if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl" && ext != ".glb" &&
+      ext != ".gltf") {
+    return Status(StatusCode::kUnsupportedFormat,
+                  "cannot write '" + path + "': unknown mesh format '" + ext +
+                      "' (expected .obj, .off, .ply, .stl, .glb or .gltf)");
   }
   if (vertex_colors != nullptr && ext != ".ply") {
     return Status(StatusCode::kInvalidArgument,
@@ -128,6 +130,11 @@ Status write_mesh(const std::string& path, const TriMesh& mesh,
   if (ext == ".off") bytes = off_text(mesh);
   if (ext == ".ply") bytes = ply_bytes(mesh, vertex_colors);
   if (ext == ".stl") bytes = stl_bytes(mesh);
+  if (ext == ".glb" || ext == ".gltf") {
+    Result<std::string> gltf = mesh_internal::gltf_bytes(mesh, ext == ".glb");
+    if (!gltf.is_ok()) return gltf.status();
+    bytes = std::move(gltf).value();
+  }
 
   const File file(std::fopen(path.c_str(), "wb"));
   if (!file) {

@@ -90,6 +90,7 @@ struct Property {
   PlyType count_type = PlyType::kUint8;
   int coordinate = -1;  // 0, 1, 2 for the vertex element's x, y, z
   bool is_face_indices = false;
+  bool is_strip_indices = false;  // tristrips' vertex_indices: strips separated by -1
 };
 
 struct Element {
@@ -162,6 +163,8 @@ Result<Header> parse_header(std::string_view bytes, const std::string& path) {
       property.is_face_indices =
           element.name == "face" && property.is_list &&
           (property.name == "vertex_indices" || property.name == "vertex_index");
+      property.is_strip_indices =
+          element.name == "tristrips" && property.is_list && property.name == "vertex_indices";
       element.properties.push_back(std::move(property));
     } else {
       return malformed(path, where + "unexpected " + quoted(line));
@@ -280,8 +283,32 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
           return malformed(path, "face " + std::to_string(r) + " (" + reader.where() + ") has " +
                                      std::to_string(n) + " corners (at least 3 needed)");
         }
+        std::vector<int64_t> strip;
+        const auto end_strip = [&]() {
+          for (size_t k = 0; k + 2 < strip.size(); ++k) {
+            const size_t a = k % 2 == 0 ? k : k + 1, b = k % 2 == 0 ? k + 1 : k;
+            scan.strip_triangles.insert(scan.strip_triangles.end(),
+                                        {strip[a], strip[b], strip[k + 2]});
+          }
+          strip.clear();
+        };
         for (uint64_t k = 0; k < n; ++k) {
           if (!reader.read(property.type, &value, &token)) return cut_off();
+          if (property.is_strip_indices) {
+            if (value == -1) {
+              end_strip();
+              continue;
+            }
+            if (value < 0 || value >= scan.vertex_count) {
+              return malformed(path, "tristrips " + std::to_string(r) + " (" + reader.where() +
+                                         ") refers to vertex " +
+                                         std::to_string(static_cast<int64_t>(value)) +
+                                         ", but the file has " + std::to_string(scan.vertex_count) +
+                                         " vertices");
+            }
+            strip.push_back(static_cast<int64_t>(value));
+            continue;
+          }
           if (property.is_face_indices && (value < 0 || value >= scan.vertex_count)) {
             return malformed(
                 path, "face " + std::to_string(r) + " (" + reader.where() + ") refers to vertex " +
@@ -289,6 +316,7 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
                           std::to_string(scan.vertex_count) + " vertices");
           }
         }
+        end_strip();
       }
     }
     if (element.name == "face" &&
@@ -298,6 +326,8 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
       scan.polygon_count = element.count;
     }
   }
+  // No face element: CGAL's reader must deliver no faces either (a point set).
+  scan.polygon_count_known = true;
   return scan;
 }
 

@@ -59,6 +59,11 @@ inline void split_tokens(std::string_view line, std::vector<std::string_view>* t
   }
 }
 
+// The line up to a '#' comment (OFF and OBJ allow one at the end of any line).
+inline std::string_view strip_comment(std::string_view line) {
+  return line.substr(0, line.find('#'));
+}
+
 // Whole-token number parsing (locale independent); "nan" and "inf" parse, so callers can
 // name non-finite values instead of failing on them.
 inline bool parse_double(std::string_view token, double* value) {

@@ -145,7 +145,6 @@ TEST_CASE("unknown extensions are refused by name", "[mesh_io][errors]") {
 }
 
 TEST_CASE("truncated files are detected, saying where", "[mesh_io][errors]") {
-  // OpenMesh itself returns garbage indices for this file and reports success.
   Status s = read_error_of("short.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n");
   CHECK(s.code() == StatusCode::kMalformedInput);
   CHECK(contains(s.message(), "truncated OFF"));
@@ -164,7 +163,7 @@ TEST_CASE("truncated files are detected, saying where", "[mesh_io][errors]") {
   CHECK(contains(s.message(), "truncated binary PLY"));
   CHECK(contains(s.message(), "face 79 of 80"));
 
-  // A binary STL cut short: OpenMesh alone returns an empty mesh and success.
+  // A binary STL cut short.
   const std::string stl_path = temp_dir() + "/full.stl";
   REQUIRE(write_mesh(stl_path, cube()).is_ok());
   const std::string stl = test::read_file(stl_path);
@@ -262,7 +261,7 @@ TEST_CASE("STL's repeated corners are welded: a cube has 8 vertices", "[mesh_io]
   }
 }
 
-TEST_CASE("STL facets with coinciding corners are dropped by OpenMesh, and counted", "[mesh_io]") {
+TEST_CASE("STL facets with coinciding corners are dropped, and counted", "[mesh_io]") {
   TriMesh m = cube();
   m.triangles.push_back({0, 0, 1});
   const std::string path = temp_dir() + "/degenerate.stl";
