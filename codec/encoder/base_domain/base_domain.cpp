@@ -224,6 +224,18 @@ Status cut_initial_curves(Builder& b) {
     // Interior base edges at this base vertex.
     const uint32_t site = b.sites[tile];
     const FaceSet set{&CutMesh::tile, tile, kNone};
+    // The chain points the site's segments go to (each interior edge is met twice: in both
+    // faces at this vertex). Their directions form the fan each segment keeps clear of.
+    std::vector<uint32_t> targets;
+    for (uint32_t h : b.base_adjacency.outgoing_halfedges(tile)) {
+      for (uint32_t he : {h, HalfedgeConnectivity::prev(h)}) {
+        const uint32_t e = b.base_adjacency.edge(he);
+        if (b.base_adjacency.is_boundary_edge(e) || b.chain_point[e] == site) continue;
+        if (std::find(targets.begin(), targets.end(), b.chain_point[e]) == targets.end()) {
+          targets.push_back(b.chain_point[e]);
+        }
+      }
+    }
     for (uint32_t h : b.base_adjacency.outgoing_halfedges(tile)) {
       for (uint32_t he : {h, HalfedgeConnectivity::prev(h)}) {
         // Both edges of the face at this vertex; each interior edge is met twice, cut once.
@@ -233,6 +245,9 @@ Status cut_initial_curves(Builder& b) {
         if (target == site) continue;  // the site is on this chain: the other tile's segment
         if (locked.size() > target && locked[target] == 2) continue;  // cut from the other face
         base_domain::SegmentOptions so;
+        for (uint32_t other : targets) {
+          if (other != target) so.fan.push_back(b.uv[other] - b.uv[site]);
+        }
         std::vector<uint32_t> path;
         locked.resize(b.mesh.vertex_count(), 0);
         locked[target] = 0;  // the target itself is reachable

@@ -46,13 +46,33 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
   auto side = [&](uint32_t v) { return cross(d, uv[v] - origin) * inv_length; };
   auto along = [&](Vec2 p) { return dot(p - origin, d) / length2; };
 
+  // Unit directions of the fan's other segments (see SegmentOptions::fan), and whether the walk
+  // may snap to v: strictly closer in angle to this segment than to each of them.
+  const Vec2 own = inv_length * d;
+  std::vector<Vec2> others;
+  for (const Vec2& f : options.fan) {
+    const double n = norm(f);
+    if (n > 0) others.push_back((1 / n) * f);
+  }
+  auto in_own_cone = [&](uint32_t v) {
+    const Vec2 p = uv[v] - origin;
+    for (const Vec2& o : others) {
+      if (!(dot(own - o, p) > 0)) return false;
+    }
+    return true;
+  };
+
   std::vector<uint32_t> path{from};
   uint32_t cur = from;
+  // Where the walk is on the line (as `along`): at cur, unless cur is a vertex it snapped to,
+  // which lies beside the line; then where the line crossed the edge it snapped along. The walk
+  // goes on from the next crossing beyond this point. (Not cur's own projection: when cur lies
+  // beside the line, its star may end, in the line's direction, before that projection.)
+  double line_along = 0;
   const size_t max_steps = 4 * mesh.face_count() + 64;
   for (size_t step = 0; cur != to; ++step) {
     if (step > max_steps) return fail("no arrival within the step bound");
     const std::vector<uint32_t> around = outgoing_halfedges(mesh, cur);
-    const double cur_along = along(uv[cur]);
     uint32_t best_link = kNone;
     double best_t = 0, best_along = -1e300;
     bool reached = false, any_face = false;
@@ -70,7 +90,7 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
       const double t = sa / (sa - sb);
       const Vec2 x = uv[a] + t * (uv[b] - uv[a]);
       const double x_along = along(x);
-      if (x_along <= cur_along + 1e-14) continue;  // behind: where the walk came from
+      if (x_along <= line_along + 1e-14) continue;  // behind: where the walk came from
       if (x_along > best_along) {
         best_along = x_along;
         best_link = link;
@@ -90,9 +110,9 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
             detail += " [f" + std::to_string(h / 3) + (faces.contains(mesh, h / 3) ? "" : "x") +
                       " " + std::to_string(mesh.from(link)) + ":" +
                       std::to_string(side(mesh.from(link))) + "," +
-                      std::to_string(along(uv[mesh.from(link)]) - cur_along) + " " +
+                      std::to_string(along(uv[mesh.from(link)]) - line_along) + " " +
                       std::to_string(mesh.to(link)) + ":" + std::to_string(side(mesh.to(link))) +
-                      "," + std::to_string(along(uv[mesh.to(link)]) - cur_along) + "]";
+                      "," + std::to_string(along(uv[mesh.to(link)]) - line_along) + "]";
           }
           detail += " cur side " + std::to_string(side(cur));
         }
@@ -101,11 +121,28 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
       if (locked.size() < mesh.vertex_count()) locked.resize(mesh.vertex_count(), 0);
       const uint32_t a = mesh.from(best_link), b = mesh.to(best_link);
       const double snap = options.snap;
-      if (best_t < snap && !locked[a]) {
+      if (best_t < snap && !locked[a] && in_own_cone(a)) {
         next_vertex = a;
-      } else if (best_t > 1 - snap && !locked[b]) {
+      } else if (best_t > 1 - snap && !locked[b] && in_own_cone(b)) {
         next_vertex = b;
       } else {
+        // The line through a locked end (to the precision of a split): it would touch that
+        // vertex's curve or the sub-mesh boundary there. (A split this close would leave the
+        // path beside the line, with the line running on through a vertex of the new star.)
+        const double end = 1e-7;
+        const uint32_t through = best_t < end && locked[a]       ? a
+                                 : best_t > 1 - end && locked[b] ? b
+                                                                 : kNone;
+        if (through != kNone) {
+          for (uint32_t h : outgoing_halfedges(mesh, through)) {
+            const uint32_t c = mesh.curve[h];
+            if (c != kNone && c != options.crossable_curve) {
+              return fail("would cross curve " + std::to_string(c) + " at vertex " +
+                          std::to_string(through));
+            }
+          }
+          return fail("passes through locked vertex " + std::to_string(through));
+        }
         const uint32_t tw = mesh.twin[best_link];
         if (tw == kNone || !faces.contains(mesh, tw / 3)) {
           return fail("would leave the face set at edge " + std::to_string(a) + "-" +
@@ -117,7 +154,7 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
         }
         // Near a locked end: split where the line really crosses (a thin triangle, but the path
         // stays on the line, which keeps the following steps consistent).
-        const double t = std::min(std::max(best_t, 1e-7), 1 - 1e-7);
+        const double t = std::min(std::max(best_t, end), 1 - end);
         next_vertex = split_edge(mesh, best_link, t, &uv);
         locked.resize(mesh.vertex_count(), 0);
       }
@@ -127,6 +164,7 @@ Status insert_segment(CutMesh& mesh, std::vector<Vec2>& uv, uint32_t from, uint3
     }
     path.push_back(next_vertex);
     cur = next_vertex;
+    if (!reached) line_along = best_along;
   }
   if (locked.size() < mesh.vertex_count()) locked.resize(mesh.vertex_count(), 0);
   for (uint32_t v : path) locked[v] = 1;

@@ -24,9 +24,15 @@ struct FaceSet {
 
 struct SegmentOptions {
   // A crossing closer than this fraction of the crossed edge's length to one of its ends moves
-  // to that end instead of splitting (no slivers), unless that end is locked.
+  // to that end instead of splitting (no slivers), unless that end is locked (or outside the
+  // segment's cone of `fan`).
   double snap = 0.02;
   uint32_t crossable_curve = kNone;  // a curve the segment may cross (the one it replaces)
+  // Directions (in the parameter domain) of the other segments from the same start vertex, drawn
+  // before or after this one (a fan, as the curves from a site). The walk then snaps only to
+  // vertices strictly closer in angle to this segment than to each of them: every path of the
+  // fan stays in its own convex cone, so no path's snapping can put it across another segment.
+  std::vector<Vec2> fan;
 };
 
 // Walks the straight segment uv[from] -> uv[to] through the faces of `faces` (their uv must be a

@@ -2,6 +2,7 @@
 // mesh on the same surface, and straight segments become chains of edges along the line.
 #include "codec/encoder/base_domain/cut_mesh.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -39,6 +40,19 @@ void require_consistent(const CutMesh& mesh) {
     area += 0.5 * n.z;
   }
   REQUIRE(area == Approx(1.0).epsilon(1e-12));
+}
+
+// Twins agree with a fresh HalfedgeConnectivity and every face is ccw in uv.
+void require_consistent_planar(const CutMesh& mesh, const std::vector<Vec2>& uv) {
+  auto fresh = HalfedgeConnectivity::build(mesh.vertex_count(), mesh.triangles);
+  REQUIRE(fresh.is_ok());
+  for (uint32_t h = 0; h < 3 * mesh.face_count(); ++h) {
+    const uint32_t t = fresh.value().twin(h);
+    REQUIRE(mesh.twin[h] == (t == HalfedgeConnectivity::kInvalid ? kNone : t));
+  }
+  for (const Triangle& t : mesh.triangles) {
+    REQUIRE(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0);
+  }
 }
 
 // The vertex nearest to (x, y).
@@ -143,6 +157,77 @@ TEST_CASE("a segment may not cross a curve it does not replace", "[base_domain][
   INFO(crossed.message());
   REQUIRE(crossed.is_ok());
   require_consistent(mesh);
+}
+
+// A walk that snapped to a vertex beside the line goes on from where the line crossed, not from
+// that vertex's projection onto the line: here the line leaves the star of the snapped vertex `a`
+// (through the sliver a, b, e) before reaching a's projection, as on diplodocus.off (the walk
+// was "lost at vertex").
+TEST_CASE("a walk goes on from a vertex it snapped to whose star ends before its projection",
+          "[base_domain][segment]") {
+  TriMesh plane;
+  //                O         a              b              e             T       top     bottom
+  plane.positions = {{-1, 0, 0}, {0, 0.001, 0}, {-0.01, -0.5, 0}, {0.01, 0.501, 0},
+                     {1, 0, 0},  {0, 1, 0},     {0, -1, 0}};
+  plane.triangles = {{0, 2, 1}, {1, 2, 3}, {0, 1, 5}, {1, 3, 5},
+                     {3, 4, 5}, {2, 4, 3}, {2, 6, 4}, {0, 6, 2}};
+  auto adjacency = HalfedgeConnectivity::build(plane.vertex_count(), plane.triangles);
+  REQUIRE(adjacency.is_ok());
+  CutMesh mesh = make_cut_mesh(plane, adjacency.value());
+  mesh.tile.assign(mesh.face_count(), 0);
+  std::vector<Vec2> uv;
+  for (const Vec3& p : plane.positions) uv.push_back({p.x, p.y});
+  FaceSet all{&CutMesh::tile, 0, kNone};
+  std::vector<uint8_t> locked(mesh.vertex_count(), 0);
+  std::vector<uint32_t> path;
+  Status s = insert_segment(mesh, uv, 0, 4, all, SegmentOptions{}, locked, &path);
+  INFO(s.message());
+  REQUIRE(s.is_ok());
+  // O, then a (snapped to: the line crosses a-b 0.2% of its length from a), then the crossing
+  // of the sliver's edge b-e, then T.
+  REQUIRE(path.size() == 4);
+  REQUIRE(path[1] == 1);
+  REQUIRE(uv[path[2]].y == Approx(0.0).margin(1e-12));
+  REQUIRE(path.back() == 4);
+  REQUIRE(mark_path(mesh, path, 0).is_ok());
+  require_consistent_planar(mesh, uv);
+}
+
+// Two segments from one vertex at a small angle (as two curves from a site whose chain points
+// lie in nearly the same direction): the first must not snap to a vertex on the second one's
+// side, or its path would cross the second segment ("would cross curve", as on the subdivided
+// femur, cheese and turbine). With the fan given, each path keeps to its own cone.
+TEST_CASE("a fan of nearly collinear segments from one vertex does not cross itself",
+          "[base_domain][segment]") {
+  std::vector<Vec2> uv;
+  CutMesh mesh = planar_cut_mesh(8, 0.0, &uv);
+  const uint32_t centre = vertex_at(uv, 0.25, 0.5);
+  const uint32_t beside = vertex_at(uv, 0.5, 0.5);  // moved just above the first segment
+  const uint32_t target1 = vertex_at(uv, 1, 0.5);
+  const uint32_t target2 = vertex_at(uv, 1, 0.625);  // moved to just above target1
+  uv[beside].y = 0.502;
+  uv[target2].y = 0.504;
+  FaceSet all{&CutMesh::tile, 0, kNone};
+  std::vector<uint8_t> locked(mesh.vertex_count(), 0);
+  const uint32_t targets[2] = {target1, target2};
+  std::vector<Vec2> directions;
+  for (uint32_t t : targets) directions.push_back(uv[t] - uv[centre]);
+  std::vector<uint32_t> paths[2];
+  for (uint32_t k = 0; k < 2; ++k) {
+    SegmentOptions options;
+    options.fan = {directions[1 - k]};
+    Status s = insert_segment(mesh, uv, centre, targets[k], all, options, locked, &paths[k]);
+    INFO("segment " << k << ": " << s.message());
+    REQUIRE(s.is_ok());
+    REQUIRE(paths[k].back() == targets[k]);
+    REQUIRE(mark_path(mesh, paths[k], k).is_ok());
+  }
+  // The first path did not snap to `beside` (on the second's side): it stays on its line.
+  REQUIRE(std::find(paths[0].begin(), paths[0].end(), beside) == paths[0].end());
+  for (uint32_t v : paths[0]) {
+    REQUIRE(std::abs(uv[v].y - 0.5) < 1e-12);
+  }
+  require_consistent_planar(mesh, uv);
 }
 
 }  // namespace
