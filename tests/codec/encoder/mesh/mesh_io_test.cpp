@@ -371,7 +371,7 @@ TEST_CASE("mutated files never crash and never yield out-of-range data", "[mesh_
     x ^= x << 17;
     return x;
   };
-  for (const std::string ext : {"obj", "off", "ply", "stl"}) {
+  for (const std::string ext : {"obj", "off", "ply", "stl", "glb", "gltf"}) {
     INFO(ext);
     const std::string source = temp_dir() + "/source." + ext;
     REQUIRE(write_mesh(source, mesh).is_ok());
