@@ -9,6 +9,7 @@
 #include <array>
 #include <exception>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace semiwave::mesh_internal {
@@ -29,11 +30,38 @@ void append_polygons(const std::vector<Polygon>& polygons, PolygonSoup* soup) {
   }
 }
 
+// CGAL's OBJ reader refuses keywords it does not list (e.g. "l" polylines) and separates
+// face corners by ' ' only: hand it just the v and f lines, tabs turned into spaces (our scan
+// has checked the rest of the file).
+std::string obj_vertices_and_faces(std::string_view bytes) {
+  std::string kept;
+  kept.reserve(bytes.size());
+  size_t pos = 0;
+  while (pos < bytes.size()) {
+    size_t end = bytes.find('\n', pos);
+    if (end == std::string_view::npos) end = bytes.size();
+    std::string line(bytes.substr(pos, end - pos));
+    pos = end + 1;
+    for (char& c : line) {
+      if (c == '\t' || c == '\r') c = ' ';
+    }
+    const size_t first = line.find_first_not_of(' ');
+    if (first == std::string::npos || first + 1 >= line.size() || line[first + 1] != ' ' ||
+        (line[first] != 'v' && line[first] != 'f')) {
+      continue;
+    }
+    kept += line.substr(first);
+    kept += '\n';
+  }
+  return kept;
+}
+
 }  // namespace
 
 Result<PolygonSoup> read_soup_with_cgal(std::string_view bytes, const std::string& format,
                                         const std::string& path) {
-  std::istringstream in(std::string(bytes), std::ios::in | std::ios::binary);
+  std::istringstream in(format == "obj" ? obj_vertices_and_faces(bytes) : std::string(bytes),
+                        std::ios::in | std::ios::binary);
   std::vector<Point> points;
   PolygonSoup soup;
   bool ok = false;

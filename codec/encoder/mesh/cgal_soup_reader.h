@@ -13,8 +13,9 @@ namespace semiwave::mesh_internal {
 // Parses `bytes` (the whole file) as `format` ("off", "obj", "ply" or "stl") with
 // CGAL::IO::read_OFF / read_OBJ / read_PLY / read_STL. Coordinates are parsed as double;
 // every polygon is kept verbatim (non-manifold, duplicate and degenerate ones included).
-// STL's facets come out indexed: CGAL merges corners with exactly the same position.
-// kMalformedInput (naming `path`) when CGAL refuses the file.
+// OBJ: only the v and f lines reach CGAL (its reader refuses "l" and other keywords, and
+// splits corners at spaces only). STL's facets come out indexed: CGAL merges corners with exactly
+// the same position. kMalformedInput (naming `path`) when CGAL refuses the file.
 Result<PolygonSoup> read_soup_with_cgal(std::string_view bytes, const std::string& format,
                                         const std::string& path);
 

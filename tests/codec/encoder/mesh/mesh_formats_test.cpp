@@ -153,7 +153,8 @@ TEST_CASE("OBJ: v/vt/vn corners, negative indices, polygons", "[mesh_io][formats
   obj += "f 1/1 2/2 6/3 5/4\n";
   obj += "f -6/1/1 -5/2/1 -1/3/1 -2/4/1\n";  // 3 4 8 7
   obj += "f -7 -6 -2 -3\n";                  // 2 3 7 6
-  obj += "f 1 5 8 4\n";
+  obj += "f\t1\t5\t8\t4 # tabs and a comment\r\n";
+  obj += "l 1 2\nvp 0.5 0.5\np 1\n";  // a polyline, a parameter-space vertex, a point
   MeshReadReport read;
   check_closed_cube(read_ok_of("cube.obj", obj, &read));
   CHECK(read.reader == "CGAL");
