@@ -51,6 +51,11 @@ TEST_CASE("info --json on the bunny", "[cli][info][real]") {
   CHECK(j["degenerate_faces"] == 0);
   CHECK(j["valid"] == true);
   CHECK_FALSE(j.contains("error"));
+  CHECK(j["repairs"]["changed"] == false);
+  CHECK(j["repairs"]["output_vertices"] == 37706);
+  CHECK(j["repairs"]["output_faces"] == 75408);
+  CHECK(j["after_repair"]["valid"] == true);
+  CHECK(j["after_repair"]["faces"] == 75408);
   REQUIRE(j["bbox_min"].size() == 3);
   REQUIRE(j["bbox_max"].size() == 3);
   // The JSON agrees with the library, number for number.
@@ -104,6 +109,10 @@ TEST_CASE("info on cow: a duplicate vertex is kept apart, not welded into a pinc
   CHECK(j["read"]["duplicate_vertices_kept"] == 1);
   CHECK(j["non_manifold_vertices"] == 0);
   CHECK(j["vertices"] == 2904);
+  // Repair keeps them apart too, and changes nothing.
+  CHECK(j["repairs"]["duplicate_vertices_kept"] == 1);
+  CHECK(j["repairs"]["changed"] == false);
+  CHECK(j["after_repair"]["vertices"] == 2904);
 }
 
 TEST_CASE("info prints an aligned human-readable report", "[cli][info][real]") {
@@ -112,6 +121,8 @@ TEST_CASE("info prints an aligned human-readable report", "[cli][info][real]") {
   CHECK(contains(r.out, "genus                  3\n"));
   CHECK(contains(r.out, "vertices               2775\n"));
   CHECK(contains(r.out, "valid for the codec    yes"));
+  CHECK(contains(r.out, "repair                 nothing to repair\n"));
+  CHECK(contains(r.out, "after repair           valid for the codec: 2775 vertices"));
 }
 
 TEST_CASE("info on files that cannot be read", "[cli][info][errors]") {
@@ -168,27 +179,52 @@ TEST_CASE("info on malformed files names the problem", "[cli][info][errors]") {
   }
 }
 
-TEST_CASE("info on meshes the codec cannot take", "[cli][info][errors]") {
-  // Three triangles on edge (0, 1).
+TEST_CASE("info on meshes the codec cannot take as read: what repair changes",
+          "[cli][info][errors]") {
+  // Three triangles on edge (0, 1): refused as read, split by the repair (exit 0: the encoder
+  // repairs its input).
   std::string path = write_temp(
       "fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
-  nlohmann::json j = info_json(path, 2);
+  nlohmann::json j = info_json(path, 0);
   CHECK(j["valid"] == false);
   CHECK(j["non_manifold_edges"] == 1);
   CHECK(contains(j["error"].get<std::string>(), "edge (0, 1) has 3 faces"));
+  CHECK(j["repairs"]["changed"] == true);
+  CHECK(j["repairs"]["non_manifold_edges_split"] == 1);
+  CHECK(j["repairs"]["non_manifold_vertices_split"] == 2);
+  CHECK(j["repairs"]["vertices_added_by_splitting"] == 2);
+  CHECK(j["after_repair"]["valid"] == true);
+  CHECK(j["after_repair"]["vertices"] == 7);
+  CHECK(j["after_repair"]["components"] == 2);
   test::CommandResult r = run_cli({"info", path});
-  CHECK(r.exit_code == 2);
-  CHECK(contains(r.err, "the codec needs 2-manifolds: edge (0, 1) has 3 faces"));
-  CHECK(contains(r.out, "valid for the codec    no: "));
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out,
+                 "valid for the codec    no: the codec needs 2-manifolds: edge (0, 1) has "
+                 "3 faces"));
+  CHECK(contains(r.out,
+                 "repair                 1 non-manifold edges split, 2 vertices split "
+                 "(+2 copies)\n"));
+  CHECK(contains(r.out, "after repair           valid for the codec: 7 vertices, 3 faces"));
 
   // A bow tie: two triangles sharing only vertex 0.
   path = write_temp("bowtie.obj",
                     "v 0 0 0\nv 1 1 0\nv 1 -1 0\nv -1 1 0\nv -1 -1 0\nf 1 3 2\nf 1 4 5\n");
-  j = info_json(path, 2);
+  j = info_json(path, 0);
+  CHECK(j["valid"] == false);
   CHECK(j["non_manifold_vertices"] == 1);
   CHECK(j["non_manifold_edges"] == 0);
-  r = run_cli({"info", path});
-  CHECK(contains(r.err, "the faces around vertex 0 form 2 separate fans"));
+  CHECK(contains(j["error"].get<std::string>(), "the faces around vertex 0 form 2 separate fans"));
+  CHECK(j["repairs"]["non_manifold_vertices_split"] == 1);
+  CHECK(j["repairs"]["vertices_added_by_splitting"] == 1);
+  CHECK(j["after_repair"]["valid"] == true);
+
+  // Two triangles with opposite windings: one is flipped.
+  path = write_temp("flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 3 2\n");
+  j = info_json(path, 0);
+  CHECK(j["valid"] == false);
+  CHECK(j["repairs"]["faces_flipped"] == 1);
+  CHECK(j["repairs"]["components_reoriented"] == 1);
+  CHECK(j["after_repair"]["valid"] == true);
 
   // Empty.
   r = run_cli({"info", write_temp("empty.off", "OFF\n0 0 0\n")});
@@ -198,10 +234,18 @@ TEST_CASE("info on meshes the codec cannot take", "[cli][info][errors]") {
   CHECK(j["valid"] == false);
   CHECK(contains(j["error"].get<std::string>(), "no faces"));
 
-  // Degenerate: a zero-area triangle.
-  r = run_cli({"info", write_temp("flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n")});
+  // Degenerate: a zero-area triangle, and nothing left after repair.
+  path = write_temp("flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+  r = run_cli({"info", path});
   CHECK(r.exit_code == 2);
   CHECK(contains(r.err, "face 0 has zero area"));
+  CHECK(contains(r.err, "after repair: nothing left to encode"));
+  CHECK(contains(r.out, "after repair           not valid for the codec: nothing left"));
+  j = info_json(path, 2);
+  CHECK(j["valid"] == false);
+  CHECK(j["repairs"]["degenerate_faces_dropped"] == 1);
+  CHECK(j["after_repair"]["valid"] == false);
+  CHECK(contains(j["after_repair"]["error"].get<std::string>(), "all 1 faces are degenerate"));
 }
 
 TEST_CASE("info reports read clean-up: quads split, STL corners welded", "[cli][info]") {

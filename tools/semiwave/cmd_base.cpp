@@ -12,6 +12,7 @@
 
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/tiling/surface_topology.h"
 #include "tools/semiwave/command.h"
 
@@ -64,7 +65,7 @@ std::array<uint8_t, 3> face_color(uint32_t i) {
 }
 
 int run_base(const BaseArgs& args) {
-  auto input = read_mesh(args.input);
+  auto input = read_mesh_for_codec(args.input);
   if (!input.is_ok()) return report_error(input.status());
   BaseDomainOptions options;
   options.target_base_faces = args.base_faces;

@@ -24,6 +24,7 @@
 
 #include "codec/decoder/semiwave_decoder.hpp"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/metric/surface_distance.h"
 #include "codec/encoder/param/param_benchmark.h"
 #include "codec/encoder/rd/draco_coder.h"
@@ -165,7 +166,7 @@ Result<std::vector<ParamRatio>> bench_param(const TriMesh& m, const std::vector<
 }
 
 int run_bench(const BenchArgs& args) {
-  auto mesh = read_mesh(args.mesh);
+  auto mesh = read_mesh_for_codec(args.mesh);
   if (!mesh.is_ok()) return report_error(mesh.status());
   const TriMesh& input = mesh.value();
   nlohmann::json j;

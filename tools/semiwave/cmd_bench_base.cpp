@@ -18,6 +18,7 @@
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "tools/semiwave/command.h"
 
 namespace semiwave::cli {
@@ -106,7 +107,7 @@ int run_bench_base(BenchBaseArgs args) {
               "fallb", "loc_s", "Meval/s");
   double sum[2] = {0, 0};
   for (const std::string& path : args.meshes) {
-    auto mesh = read_mesh(path);
+    auto mesh = read_mesh_for_codec(path);
     if (!mesh.is_ok()) return report_error(mesh.status());
     const std::string name = std::filesystem::path(path).stem().string();
     double totals[2] = {0, 0};

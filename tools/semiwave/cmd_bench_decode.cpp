@@ -26,6 +26,7 @@
 
 #include "codec/decoder/semiwave_decoder.hpp"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/stream/procedural.h"
 #include "format/coefficient_layout.h"
@@ -264,7 +265,7 @@ int run_bench(const BenchArgs& a) {
     if (!in) return report_error(Status(StatusCode::kIoError, "cannot open '" + a.input + "'"));
     stream_bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (!a.mesh.empty()) {
-      auto m = read_mesh(a.mesh);
+      auto m = read_mesh_for_codec(a.mesh);
       if (!m.is_ok()) return report_error(m.status());
       reference = std::move(m).value();
     }
@@ -277,7 +278,7 @@ int run_bench(const BenchArgs& a) {
     if (!e.is_ok()) return report_error(e.status());
     stream_bytes = e.value().stream.bytes;
     quantized = e.value().stream.levels;
-    auto m = read_mesh(a.input);
+    auto m = read_mesh_for_codec(a.input);
     if (!m.is_ok()) return report_error(m.status());
     reference = std::move(m).value();
   }

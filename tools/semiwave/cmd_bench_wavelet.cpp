@@ -32,6 +32,7 @@
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/mesh/procedural_meshes.h"
 #include "codec/encoder/metric/surface_distance.h"
 #include "codec/encoder/remesh/remesh.h"
@@ -393,7 +394,7 @@ int run_bench(const BenchArgs& args) {
     }
   }
   for (const std::string& path : args.meshes) {
-    Result<TriMesh> input = read_mesh(path);
+    Result<TriMesh> input = read_mesh_for_codec(path);
     if (!input.is_ok()) return report_error(input.status());
     BaseDomainOptions options;
     options.target_base_faces = args.base_faces;

@@ -17,6 +17,7 @@
 #include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/repair_json.h"
 
 namespace semiwave::cli {
 namespace {
@@ -121,6 +122,7 @@ int run_encode(const EncodeArgs& a) {
                         {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
                         {"header_bytes", st.preamble_and_header_bytes},
                         {"level_sizes", levels},
+                        {"repairs", repairs_json(e.repairs)},
                         {"seconds",
                          {{"read", s.read},
                           {"base_domain", s.base_domain},
@@ -135,6 +137,7 @@ int run_encode(const EncodeArgs& a) {
               << 8.0 * e.stream.bytes.size() / e.input_vertices << " bits per input vertex), base "
               << e.decoded_base.triangles.size() << " faces, " << e.levels << " levels, finest "
               << finest_faces << " faces\n";
+    if (e.repairs.changed()) std::cout << "repaired: " << repair_summary(e.repairs) << "\n";
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 // `semiwave info FILE [--json]`: what a file holds and whether the codec can take it.
-// Meshes get the validation report; Semiwave streams (first bytes "SWV") go to stream_info.
+// Meshes get the validation report of the mesh as read, what repair_mesh would change (the
+// encoder repairs every input: mesh_repair.h) and whether the repaired mesh is valid;
+// Semiwave streams (first bytes "SWV") go to stream_info.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -8,8 +10,10 @@
 #include <string>
 
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/mesh/mesh_report.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/repair_json.h"
 #include "tools/semiwave/stream_info.h"
 
 namespace semiwave::cli {
@@ -35,8 +39,16 @@ nlohmann::ordered_json vec_json(const Vec3& v) {
   return nlohmann::ordered_json::array({v.x, v.y, v.z});
 }
 
+// The repaired mesh: its report and validity, or why repair_mesh gave up.
+struct AfterRepair {
+  RepairReport repairs;
+  Status status;  // repair_mesh's error, else validate_for_codec of its output
+  MeshReport report;
+};
+
 nlohmann::ordered_json report_json(const std::string& path, const MeshReadReport& read,
-                                   const MeshReport& r, const Status& validity) {
+                                   const MeshReport& r, const Status& validity,
+                                   const AfterRepair& after) {
   nlohmann::ordered_json j;
   j["file"] = path;
   j["format"] = read.format;
@@ -77,11 +89,23 @@ nlohmann::ordered_json report_json(const std::string& path, const MeshReadReport
                {"double_precision", read.double_precision}};
   j["valid"] = validity.is_ok();
   if (!validity.is_ok()) j["error"] = validity.message();
+  j["repairs"] = repairs_json(after.repairs);
+  nlohmann::ordered_json a;
+  a["valid"] = after.status.is_ok();
+  if (!after.status.is_ok()) a["error"] = after.status.message();
+  a["vertices"] = after.report.vertices;
+  a["faces"] = after.report.faces;
+  a["edges"] = after.report.edges;
+  a["components"] = after.report.components.size();
+  a["boundary_loops"] = after.report.boundary_loops;
+  a["euler_characteristic"] = after.report.euler_characteristic;
+  a["genus"] = after.report.genus;
+  j["after_repair"] = a;
   return j;
 }
 
 void print_report_text(const std::string& path, const MeshReadReport& read, const MeshReport& r,
-                       const Status& validity) {
+                       const Status& validity, const AfterRepair& after) {
   const auto row = [](const char* label, const std::string& value) {
     std::printf("%-22s %s\n", label, value.c_str());
   };
@@ -133,6 +157,14 @@ void print_report_text(const std::string& path, const MeshReadReport& read, cons
     }
   }
   row("valid for the codec", validity.is_ok() ? "yes" : "no: " + validity.message());
+  row("repair", repair_summary(after.repairs));
+  const MeshReport& a = after.report;
+  row("after repair", after.status.is_ok()
+                          ? "valid for the codec: " + num(a.vertices) + " vertices, " +
+                                num(a.faces) + " faces, " + num(a.components.size()) +
+                                " components, " + num(a.boundary_loops) +
+                                " boundary loops, genus " + num(a.genus)
+                          : "not valid for the codec: " + after.status.message());
 }
 
 int mesh_info(const InfoOptions& options) {
@@ -150,14 +182,28 @@ int mesh_info(const InfoOptions& options) {
   }
   const MeshReport report = compute_mesh_report(mesh.value());
   const Status validity = validate_for_codec(report);
-  if (options.json) {
-    std::cout << report_json(options.path, read, report, validity).dump(2) << "\n";
+  AfterRepair after;
+  Result<TriMesh> repaired = repair_mesh(mesh.value(), &after.repairs);
+  if (repaired.is_ok()) {
+    after.report = compute_mesh_report(repaired.value());
+    after.status = validate_for_codec(after.report);
   } else {
-    print_report_text(options.path, read, report, validity);
+    after.status = repaired.status();
+  }
+  if (options.json) {
+    std::cout << report_json(options.path, read, report, validity, after).dump(2) << "\n";
+  } else {
+    print_report_text(options.path, read, report, validity, after);
   }
   std::cout.flush();
   std::fflush(stdout);
-  return validity.is_ok() ? 0 : report_error(validity);
+  // The encoder repairs its input: the exit status says whether it can take the file.
+  if (after.status.is_ok()) return 0;
+  return report_error(Status(
+      after.status.code(),
+      "'" + options.path + "': " +
+          (validity.is_ok() ? after.status.message()
+                            : validity.message() + "; after repair: " + after.status.message())));
 }
 
 int run_info(const InfoOptions& options) {
@@ -181,15 +227,19 @@ void setup_info(CLI::App& app) {
   cmd->add_flag("--json", options->json,
                 "print one JSON object (vertices, faces, edges, components, boundary_loops, "
                 "genus, euler_characteristic, non_manifold_edges, non_manifold_vertices, "
-                "degenerate_faces, bbox_min, bbox_max, bbox_diagonal, valid, error, ...)");
+                "degenerate_faces, bbox_min, bbox_max, bbox_diagonal, valid, error, repairs, "
+                "after_repair, ...)");
   cmd->footer(
       "Reports vertex, face and edge counts; connected components with their boundary loops, "
       "Euler characteristic and genus; non-manifold edges and vertices; degenerate faces; the "
       "bounding box; and what reading did (welded duplicates, dropped unused vertices, "
-      "triangulated polygons).\n"
-      "Exit status: 0 the codec can take the mesh; 1 the file is missing or unreadable; 2 the "
-      "file is malformed, of an unknown format, or a mesh the codec cannot take (the reason "
-      "goes to stderr).");
+      "triangulated polygons). \"valid\" is the mesh as read; \"repairs\" counts what the "
+      "encoder's repair would change (welds, dropped degenerate and duplicate faces, split "
+      "non-manifold edges and vertices, flipped faces, split edges joining boundary loops) and "
+      "\"after_repair\" describes the mesh the encoder would take.\n"
+      "Exit status: 0 the codec can take the mesh (after repair); 1 the file is missing or "
+      "unreadable; 2 the file is malformed, of an unknown format, or a mesh the codec cannot "
+      "take even after repair (the reason goes to stderr).");
   cmd->callback([options]() { exit_code() = run_info(*options); });
 }
 

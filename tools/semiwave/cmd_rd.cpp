@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/rd/rd_codec.h"
 #include "codec/encoder/rd/rd_suite.h"
 #include "tools/semiwave/command.h"
@@ -101,7 +102,7 @@ int run_rd_command(const RdArgs& args) {
   nlohmann::json report = nlohmann::json::array();
   bool first = true;
   for (const std::string& path : args.meshes) {
-    auto mesh = read_mesh(path);
+    auto mesh = read_mesh_for_codec(path);
     if (!mesh.is_ok()) return report_error(mesh.status());
     const std::string name = mesh_stem(path);
     auto points = rd::run_rd(name, mesh.value(), codecs, metric);

@@ -11,6 +11,7 @@
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/metric/surface_distance.h"
 #include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/remesh/remesh_quality.h"
@@ -34,7 +35,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 int run_remesh(const RemeshArgs& args) {
   auto t0 = std::chrono::steady_clock::now();
-  Result<TriMesh> input = read_mesh(args.input);
+  Result<TriMesh> input = read_mesh_for_codec(args.input);
   if (!input.is_ok()) return report_error(input.status());
   const double read_seconds = seconds_since(t0);
 

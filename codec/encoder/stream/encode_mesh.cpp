@@ -10,6 +10,7 @@
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/remesh/base_correspondence.h"
 #include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/wavelet/analysis.h"
@@ -177,13 +178,15 @@ Result<MeshEncoding> encode_mesh_file(const std::string& input_path, const std::
                                       const ProgressFunction& progress) {
   if (progress) progress("read", 0, kStages);
   auto t0 = std::chrono::steady_clock::now();
-  Result<TriMesh> input = read_mesh(input_path);
+  RepairReport repairs;
+  Result<TriMesh> input = read_mesh_for_codec(input_path, nullptr, &repairs);
   if (!input.is_ok()) return input.status();
   const double read_seconds = seconds_since(t0);
   Result<MeshEncoding> encoded = encode_mesh(input.value(), options, progress);
   if (!encoded.is_ok()) return encoded.status();
   MeshEncoding& e = encoded.value();
   e.seconds.read = read_seconds;
+  e.repairs = repairs;
   if (!output_path.empty()) {
     t0 = std::chrono::steady_clock::now();
     std::ofstream out(output_path, std::ios::binary | std::ios::trunc);

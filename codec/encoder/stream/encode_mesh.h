@@ -10,6 +10,7 @@
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
 #include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/stream/stream_writer.h"
 
@@ -75,6 +76,7 @@ struct MeshEncoding {
   int levels = 0;        // J (resolved when automatic)
   size_t input_vertices = 0, input_faces = 0;
   StageSeconds seconds;
+  RepairReport repairs;  // encode_mesh_file: what repair_mesh changed in the file's mesh
 };
 
 // Called at the start of each stage ("base domain", "remesh", ...) with its index and the
@@ -103,8 +105,9 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& domain
 Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& options,
                                  const ProgressFunction& progress = {});
 
-// Reads `input_path` (any format read_mesh takes), encodes, writes the stream to
-// `output_path` (unless empty).
+// Reads `input_path` (any format read_mesh takes) and repairs it (read_mesh_for_codec: welds,
+// drops degenerate and duplicate faces, splits non-manifold elements, orients; counted in
+// MeshEncoding::repairs), encodes, writes the stream to `output_path` (unless empty).
 Result<MeshEncoding> encode_mesh_file(const std::string& input_path, const std::string& output_path,
                                       const EncodeMeshOptions& options,
                                       const ProgressFunction& progress = {});
