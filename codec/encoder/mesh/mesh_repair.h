@@ -75,10 +75,17 @@ std::string repair_summary(const RepairReport& report);
 // surface (the set of non-degenerate triangles, duplicates counted once) is the same.
 // Order: surviving input vertices keep their relative order and come first, then the copies
 // (by original vertex, then fan), then midpoints; faces keep their order, the first halves of
-// split faces in place, the second halves appended. A mesh that is already valid comes back
-// identical (all counts 0). O(F log F) in time.
+// split faces in place, the second halves appended. A mesh validate_for_codec accepts comes
+// back identical (all counts 0) unless a closed component has negative volume (flipped) or an
+// interior edge joins two boundary loops (split). O(F log F) in time.
+// Only exact duplicates are welded: no mesh of the corpus (libcgal-demo's 143) has distinct
+// positions within 1e-6 of the bounding-box diagonal of each other, so no tolerance is used.
+// A Moebius cut falls where the breadth-first fronts meet (one edge for a band), not where the
+// input's winding flips, so up to half of such a component's faces may be flipped.
 // Errors: kInvalidArgument for a non-finite position; kInvalidMesh when no face is left
-// (naming why: empty, or every face degenerate or out of range).
+// (naming why: empty, or every face degenerate or out of range); kInternal if the result still
+// fails validate_for_codec (a bug; e.g. a midpoint split (6.) halving a face to below the
+// degenerate area, which needs a face within a factor 2 of kDegenerateRelativeArea).
 Result<TriMesh> repair_mesh(const TriMesh& in, RepairReport* report = nullptr);
 
 // read_mesh, then repair_mesh: what every caller that feeds the codec uses. Reports optional.
