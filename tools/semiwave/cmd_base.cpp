@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/component_domains.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_repair.h"
 #include "codec/encoder/tiling/surface_topology.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/domain_report.h"
 
 namespace semiwave::cli {
 namespace {
@@ -72,7 +74,7 @@ int run_base(const BaseArgs& args) {
   options.weights = weights_from_name(args.param);
   options.straightening_passes = args.straightening_passes;
   options.tiling.seed = args.seed;
-  auto domain = build_base_domain(input.value(), options);
+  auto domain = build_base_domain_for_any_mesh(input.value(), options);
   if (!domain.is_ok()) return report_error(domain.status());
   const BaseDomain& d = domain.value();
   Status written = write_mesh(args.output, d.base);
@@ -101,6 +103,7 @@ int run_base(const BaseArgs& args) {
                         {"straightening_skipped", d.stats.straightening_skipped},
                         {"param_fallbacks", d.stats.param_fallbacks},
                         {"moved_sites", d.stats.moved_sites},
+                        {"components_detail", domain_components_json(d.components)},
                         {"seconds",
                          {{"tiling", d.seconds.tiling},
                           {"curves", d.seconds.curves},
@@ -114,6 +117,8 @@ int run_base(const BaseArgs& args) {
               << "seconds: tiling " << d.seconds.tiling << ", curves " << d.seconds.curves
               << ", straightening " << d.seconds.straightening << ", parameterization "
               << d.seconds.parameterization << "\n";
+    const std::string paths = domain_components_summary(d.components);
+    if (!paths.empty()) std::cout << paths << "\n";
   }
   return 0;
 }

@@ -18,6 +18,7 @@
 #include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
 #include "tools/semiwave/repair_json.h"
+#include "tools/semiwave/domain_report.h"
 
 namespace semiwave::cli {
 namespace {
@@ -123,6 +124,7 @@ int run_encode(const EncodeArgs& a) {
                         {"header_bytes", st.preamble_and_header_bytes},
                         {"level_sizes", levels},
                         {"repairs", repairs_json(e.repairs)},
+                        {"base_domain", domain_components_json(e.domain_components)},
                         {"seconds",
                          {{"read", s.read},
                           {"base_domain", s.base_domain},
@@ -138,6 +140,8 @@ int run_encode(const EncodeArgs& a) {
               << e.decoded_base.triangles.size() << " faces, " << e.levels << " levels, finest "
               << finest_faces << " faces\n";
     if (e.repairs.changed()) std::cout << "repaired: " << repair_summary(e.repairs) << "\n";
+    const std::string domain = domain_components_summary(e.domain_components);
+    if (!domain.empty()) std::cout << domain << "\n";
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 
 #include "codec/common/semi_regular.h"
 #include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/component_domains.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_repair.h"
@@ -41,7 +42,7 @@ int run_remesh(const RemeshArgs& args) {
 
   BaseDomainOptions base_options;
   base_options.target_base_faces = args.base_faces;
-  Result<BaseDomain> domain = build_base_domain(input.value(), base_options);
+  Result<BaseDomain> domain = build_base_domain_for_any_mesh(input.value(), base_options);
   if (!domain.is_ok()) return report_error(domain.status());
   const BaseDomain& d = domain.value();
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "codec/common/domain_point.h"
@@ -29,6 +30,26 @@ struct Chart {
   std::vector<Triangle> triangles;  // ccw in uv, bijective (no flips)
 };
 
+// How the base domain of one connected component of the input was built
+// (component_domains.h). On-disk nothing depends on it; --json reports it.
+enum class DomainPath {
+  kVoronoi,         // the seed's Voronoi tiling on the component as it is
+  kVoronoiRefined,  // the same on the component split 1-to-4 (`refinements` times)
+  kIdentity,        // the component is its own base mesh (identity parameterization)
+};
+const char* domain_path_name(DomainPath path);  // "voronoi", "voronoi-refined", "identity"
+
+struct ComponentDomain {
+  size_t input_faces = 0, input_vertices = 0;
+  DomainPath path = DomainPath::kVoronoi;
+  int refinements = 0;  // 1-to-4 splits before the tiling (kVoronoiRefined)
+  size_t base_vertices = 0, base_faces = 0;
+  std::string fallback_reason;  // why the paths before this one failed (empty for kVoronoi)
+};
+
+// site_vertex value of a base vertex that is no input vertex (a midpoint of a refined component).
+inline constexpr uint32_t kNoInputVertex = 0xffffffffu;
+
 struct BaseDomain {
   TriMesh base;  // sites (positions of input vertices), ccw like the input
   // Input vertex of each base vertex: the tiling's site, except that a site on its tile's boundary
@@ -40,6 +61,10 @@ struct BaseDomain {
   std::vector<Chart> charts;
   std::vector<DomainPoint> vertex_map;  // every input vertex: a base face and its (u, v) there
   std::vector<uint32_t> vertex_tile;    // Voronoi tile of every input vertex (--patches colouring)
+  // Per connected component of the input (ordered by first face): the path its domain took.
+  // Filled by build_base_domain_for_any_mesh (component_domains.h); build_base_domain leaves it
+  // empty.
+  std::vector<ComponentDomain> components;
   struct Seconds {
     double tiling = 0, straightening = 0, parameterization = 0;
     double curves = 0;  // extension: initial curves (cutting the tiles), not in the three above

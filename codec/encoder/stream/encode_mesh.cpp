@@ -8,6 +8,7 @@
 
 #include "codec/common/semi_regular.h"
 #include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/base_domain/component_domains.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_repair.h"
@@ -33,8 +34,13 @@ int base_bits_for_step(double step) {
   return std::clamp(bits, 8, 16);
 }
 
+bool has_identity_component(const BaseDomain& domain) {
+  return std::any_of(domain.components.begin(), domain.components.end(),
+                     [](const ComponentDomain& c) { return c.path == DomainPath::kIdentity; });
+}
+
 int levels_for_mesh(size_t input_faces, size_t base_faces) {
-  int levels = 3;
+  int levels = 1;
   while (levels < 5 && (uint64_t{base_faces} << (2 * levels)) < 4 * uint64_t{input_faces}) {
     ++levels;
   }
@@ -45,7 +51,7 @@ Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOp
   BaseDomainOptions domain_options;
   domain_options.target_base_faces = options.base_faces;
   domain_options.weights = options.weights;
-  return build_base_domain(input, domain_options);
+  return build_base_domain_for_any_mesh(input, domain_options);
 }
 
 Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
@@ -68,12 +74,16 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   };
   PreparedMesh out;
   out.base_domain_stages = d.seconds;
+  out.domain_components = d.components;
 
   stage("base mesh (Draco)", 2);
   auto t0 = std::chrono::steady_clock::now();
   BaseMeshCoderOptions coder = options.base_coder;
   if (coder.quantization_bits == 0) {
     coder.quantization_bits = base_bits_for_step(options.stream.quantization.step);
+    if (has_identity_component(d)) {
+      coder.quantization_bits = std::min(16, coder.quantization_bits + kIdentityBaseExtraBits);
+    }
   }
   out.base_bits = coder.quantization_bits;
   // Draco moves each coordinate by at most half a cell of (2^bits - 1) cells over the base's
@@ -159,6 +169,7 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   out.input_vertices = input.positions.size();
   out.input_faces = input.triangles.size();
   out.seconds = prepared.value().seconds;
+  out.domain_components = prepared.value().domain_components;
   out.base_bits = prepared.value().base_bits;
   out.levels = prepared.value().stream_input.options.levels;
 

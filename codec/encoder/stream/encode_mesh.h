@@ -29,17 +29,26 @@ inline constexpr int kDefaultGeometricLevels = 3;
 // level while 8 bits instead of 14 saves 250 bytes (0.2 bpv on a 10k-vertex mesh).
 int base_bits_for_step(double step);
 
+// Extra Draco bits when a component is its own base mesh (identity fallback): there the base
+// vertices are a quarter of the finest level's vertices (J = 1), so their Draco error is not
+// negligible next to the coefficients' step; 2 more bits put Draco's cell (diagonal / 2^bits)
+// near the normal step.
+inline constexpr int kIdentityBaseExtraBits = 2;
+bool has_identity_component(const BaseDomain& domain);
+
 // EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.
 inline constexpr int kAutomaticLevels = -1;
 
 // Refinement levels for an input of `input_faces` faces over a base of `base_faces`: the
-// smallest J in [3, 5] whose finest level has at least 4x the input's faces, so the remesh can
+// smallest J in [1, 5] whose finest level has at least 4x the input's faces, so the remesh can
 // hold the input's detail. Measured with tools/rd.sh at J = 4 and 5 (same steps): J = 5 adds
 // +5.0 dB at 4 and 8 bpv on bunny00 (75k faces; 64k at J = 4) and +2.7 dB at 8 bpv on camel
 // (20k faces), and changes nothing below 4 bpv (a J = 4 stream is a prefix of the J = 5 one).
 // The rule gives J = 5 for bunny00, camel and ChineseDragon-10kv, J = 4 for the smaller dev
-// meshes. A larger J costs encoding time and decoder memory, not rate; J = 6 (1M faces from a
-// 250-face base) is left to --levels.
+// meshes (an automatic Voronoi base has about input / 40 faces, so J >= 4 there). A base that is
+// the input itself (identity fallback, component_domains.h) gets J = 1. A larger J costs
+// encoding time and decoder memory, not rate; J = 6 (1M faces from a 250-face base) is left to
+// --levels.
 int levels_for_mesh(size_t input_faces, size_t base_faces);
 
 struct EncodeMeshOptions {
@@ -77,6 +86,7 @@ struct MeshEncoding {
   size_t input_vertices = 0, input_faces = 0;
   StageSeconds seconds;
   RepairReport repairs;  // encode_mesh_file: what repair_mesh changed in the file's mesh
+  std::vector<ComponentDomain> domain_components;  // the base domain's path per component
 };
 
 // Called at the start of each stage ("base domain", "remesh", ...) with its index and the
@@ -92,6 +102,7 @@ struct PreparedMesh {
   // base, target, bbox filled; options = EncodeMeshOptions::stream with levels resolved
   StreamInput stream_input;
   BaseDomain::Seconds base_domain_stages;  // the base domain's own split of its time
+  std::vector<ComponentDomain> domain_components;  // the base domain's path per component
   StageSeconds seconds;                    // base_domain, base_coding, remesh
   int base_bits = 0;                       // Draco position bits the base was coded with
 };
