@@ -13,6 +13,7 @@
 
 #include "codec/common/status.h"
 #include "codec/common/vec3.h"
+#include "codec/encoder/mesh/polygon_soup.h"
 
 namespace semiwave::mesh_internal {
 
@@ -28,6 +29,10 @@ struct FileScan {
   // separated by -1, every other triangle flipped to keep the orientation), corners in
   // triples. CGAL's PLY reader ignores that element; read_mesh appends these to its faces.
   std::vector<int64_t> strip_triangles;
+  // PLY only: the face lists hold 8- or 16-bit indices, which CGAL's PLY reader refuses;
+  // then `faces` holds them (indices and offsets), read_mesh uses them with `positions`.
+  bool narrow_face_indices = false;
+  PolygonSoup faces;
 };
 
 // Each takes the whole file's bytes; `path` only names the file in messages. Errors are

@@ -152,15 +152,24 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
   } else {
     Result<FileScan> scanned = scan_format(bytes.value(), path);
     if (!scanned.is_ok()) return scanned.status();
-    const FileScan& scan = scanned.value();
+    FileScan& scan = scanned.value();
     // CGAL refuses a file without faces outright: say what is wrong instead.
     if (scan.polygon_count_known && scan.polygon_count == 0 && scan.strip_triangles.empty()) {
       return no_faces();
     }
-    Result<PolygonSoup> read = mesh_internal::read_soup_with_cgal(bytes.value(), r.format, path);
-    if (!read.is_ok()) return read.status();
-    soup = std::move(read).value();
-    r.reader = "CGAL";
+    if (scan.narrow_face_indices) {
+      // 8- or 16-bit PLY face lists, which CGAL refuses: the scan has read them, and every
+      // vertex at double precision.
+      soup.indices = std::move(scan.faces.indices);
+      soup.offsets = std::move(scan.faces.offsets);
+      soup.positions = std::move(scan.positions);
+      r.reader = "semiwave PLY scan";
+    } else {
+      Result<PolygonSoup> read = mesh_internal::read_soup_with_cgal(bytes.value(), r.format, path);
+      if (!read.is_ok()) return read.status();
+      soup = std::move(read).value();
+      r.reader = "CGAL";
+    }
     r.double_precision = true;
     for (size_t i = 0; i < scan.strip_triangles.size(); i += 3) {
       soup.indices.insert(soup.indices.end(),

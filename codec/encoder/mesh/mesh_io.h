@@ -21,10 +21,10 @@ namespace semiwave {
 
 // What read_mesh() did to the file's contents on the way to a TriMesh.
 struct MeshReadReport {
-  std::string format;                    // "obj", "off", "ply", "stl", "gltf", "glb"
-  std::string reader;                    // "CGAL" or "tinygltf"
-  size_t file_vertices = 0;              // vertices as the reader delivered them
-  size_t file_faces = 0;                 // polygons as the reader delivered them
+  std::string format;        // "obj", "off", "ply", "stl", "gltf", "glb"
+  std::string reader;        // "CGAL", "tinygltf", or "semiwave PLY scan" (8/16-bit face lists)
+  size_t file_vertices = 0;  // vertices as the reader delivered them
+  size_t file_faces = 0;     // polygons as the reader delivered them
   size_t polygons_triangulated = 0;      // faces with more than 3 corners
   size_t nonconvex_polygons = 0;         // of those, the ones ear-clipped instead of fanned
   size_t duplicate_vertices_welded = 0;  // vertices merged into an identical earlier one
@@ -47,7 +47,8 @@ struct MeshReadReport {
 //   OBJ  v (extra w ignored), f with v, v/vt, v//vn, v/vt/vn corners, negative (relative)
 //        indices, polygons; vt, vn, groups, materials ignored;
 //   PLY  ASCII and binary (either endianness), any scalar types, extra properties and
-//        elements ignored, face lists "vertex_indices" / "vertex_index", "tristrips";
+//        elements ignored, face lists "vertex_indices" / "vertex_index" (8- and 16-bit ones,
+//        which CGAL refuses, are taken from our scan), "tristrips";
 //   STL  ASCII and binary; corners welded by exact position (CGAL does it, even where that
 //        joins two fans at a point), facets with two coinciding corners dropped and counted;
 //   glTF every TRIANGLES / TRIANGLE_STRIP / TRIANGLE_FAN primitive of the default scene

@@ -246,6 +246,14 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
   scan.exact_positions = true;
   scan.positions.resize(scan.vertex_count);
 
+  // CGAL's reader takes int32 / uint32 face lists only: keep the faces of 8- and 16-bit ones.
+  for (const Element& element : header.elements) {
+    for (const Property& p : element.properties) {
+      if (p.is_face_indices && p.type != PlyType::kInt32 && p.type != PlyType::kUint32) {
+        scan.narrow_face_indices = true;
+      }
+    }
+  }
   ValueReader reader(data, header.encoding, header.lines);
   for (const Element& element : header.elements) {
     const bool is_vertex = &element == vertex_element;
@@ -315,6 +323,12 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
                           std::to_string(static_cast<int64_t>(value)) + ", but the file has " +
                           std::to_string(scan.vertex_count) + " vertices");
           }
+          if (property.is_face_indices && scan.narrow_face_indices) {
+            scan.faces.indices.push_back(static_cast<int64_t>(value));
+          }
+        }
+        if (property.is_face_indices && scan.narrow_face_indices) {
+          scan.faces.offsets.push_back(scan.faces.indices.size());
         }
         end_strip();
       }

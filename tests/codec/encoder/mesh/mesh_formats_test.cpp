@@ -223,6 +223,21 @@ TEST_CASE("PLY: ASCII and binary, tristrips and extra properties", "[mesh_io][fo
   CHECK(s.message().find("tristrips 0") != std::string::npos);
 }
 
+TEST_CASE("PLY: 8- and 16-bit face index lists", "[mesh_io][formats]") {
+  for (const std::string type : {"uchar", "ushort", "short", "uint"}) {
+    INFO(type);
+    std::string ply =
+        "ply\nformat ascii 1.0\nelement vertex 8\nproperty double x\nproperty double y\n"
+        "property double z\nelement face 6\nproperty list uchar " +
+        type + " vertex_indices\nend_header\n";
+    for (const char* v : kCubeVertices) ply += std::string(v) + "\n";
+    for (const char* f : kCubeQuads) ply += std::string(f) + "\n";
+    MeshReadReport read;
+    check_closed_cube(read_ok_of("narrow.ply", ply, &read));
+    CHECK(read.reader == (type == "uint" ? "CGAL" : "semiwave PLY scan"));
+  }
+}
+
 TEST_CASE("PLY: tristrips alone make a closed cube", "[mesh_io][formats]") {
   // The cube as 12 triangles, written as one strip per triangle pair with restarts.
   const TriMesh cube = [] {
