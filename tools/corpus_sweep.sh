@@ -67,7 +67,8 @@ sweep_one() {
   if [ "$rc" -eq 0 ]; then
     bytes=$(jq -r '.bytes' "$dir/encode.json")
     levels=$(jq -r '.levels' "$dir/encode.json")
-    repairs=$(jq -r '(.repairs // {}) | to_entries | map(select(.value != 0 and .value != false))
+    repairs=$(jq -r '(.repairs // {}) | del(.changed, .input_vertices, .input_faces,
+                     .output_vertices, .output_faces) | to_entries | map(select(.value != 0))
                      | map("\(.key)=\(.value)") | join(",") | if . == "" then "none" else . end' \
       "$dir/encode.json")
     paths=$(jq -r '(.base_domain // []) | group_by(.path) | map("\(length) \(.[0].path)")
