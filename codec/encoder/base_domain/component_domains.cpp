@@ -232,12 +232,16 @@ Result<BaseDomain> build_base_domain_for_any_mesh(const TriMesh& input,
     }
   }
   std::vector<Component> components = split_components(input);
-  // The tiling refuses components under 8 faces outright (voronoi_tiling.h).
+  // A mesh of small components only is its own base mesh; the tiling refuses components under
+  // 8 faces outright (voronoi_tiling.h).
+  const bool all_small = std::all_of(components.begin(), components.end(), [&](const Component& c) {
+    return c.mesh.face_count() < fallback.small_component_faces;
+  });
   const bool any_untileable =
       std::any_of(components.begin(), components.end(),
                   [](const Component& c) { return c.mesh.face_count() < 8; });
   std::string whole_failure;
-  if (!any_untileable) {
+  if (!all_small && !any_untileable) {
     // The seed's method on the whole mesh first: what every mesh that tiles gets.
     Result<BaseDomain> whole = build_base_domain(input, options);
     if (whole.is_ok()) {

@@ -11,15 +11,21 @@
 //   3. kIdentity: the component is its own base mesh, every chart one input triangle with the
 //      identity parameterization. It always exists and meets the same contract (continuous,
 //      bijective, Eck's conditions trivially: each base face's region is one triangle).
-// The whole mesh is tiled first, as build_base_domain does; only when that fails is each
-// component built on its own (with its area's share of the base-face target). Then components
-// under DomainFallbackOptions::small_component_faces go straight to kIdentity (no tiling can
-// coarsen them much: the tiling's minimum is 4 sites per component), and components under
-// coarse_component_faces that do not tile as they are skip the refinement: measured on the corpus's
-// coarse CAD parts (anchor, joint, part, pipe: 320 to 1,050 faces), their refined Voronoi domains
-// decoded at 38 to 49 dB while their own faces code them exactly at a few KB. When the whole mesh
-// tiles, the result is exactly build_base_domain's (the streams of meshes that tiled before are
-// unchanged).
+// The whole mesh is tiled first, as build_base_domain does, unless every component has fewer
+// than DomainFallbackOptions::small_component_faces faces or one has fewer than 8 (the tiling
+// refuses those); otherwise, or when that fails, each component is built on its own (with its
+// area's share of the base-face target):
+// - under small_component_faces it is its own base mesh: a tiling cannot coarsen it much (its
+//   minimum is 4 sites per component) and loses what it has (the corpus's 10- to 44-face open
+//   cubes, corners and tripods decoded at 27 to 45 dB through Voronoi bases of a few faces,
+//   80 to 83 dB as their own). Small components of a larger mesh that tiles stay in its tiling:
+//   as their own base, bones.off's nine (of 26) cost it 4 dB at 8 bpv in `semiwave rd` (the
+//   base holds 3x the faces, so every prefix starts later);
+// - under coarse_component_faces, when it does not tile as it is, it skips the refinement: the
+//   corpus's coarse CAD parts (anchor, joint, part, pipe: 320 to 1,050 faces) decoded at 38 to
+//   49 dB through refined Voronoi domains, exactly through their own faces.
+// When the whole mesh tiles, the result is exactly build_base_domain's (the streams of meshes
+// that tiled before are unchanged).
 #pragma once
 
 #include <cstdint>
