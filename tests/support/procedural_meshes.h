@@ -8,5 +8,6 @@ namespace semiwave::test {
 using semiwave::icosphere;
 using semiwave::planar_grid;
 using semiwave::torus;
+using semiwave::unit_cube;
 
 }  // namespace semiwave::test

@@ -454,11 +454,7 @@ Status parameterize_regions(Builder& b, BaseDomain& domain) {
 
 }  // namespace
 
-Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options) {
-  if (options.target_base_faces < 0 || options.straightening_passes < 0) {
-    return Status(StatusCode::kInvalidArgument,
-                  "base domain: target_base_faces and straightening_passes must be >= 0");
-  }
+Result<HalfedgeConnectivity> validate_base_domain_input(const TriMesh& input) {
   if (input.triangles.empty()) {
     return Status(StatusCode::kInvalidMesh, "base domain: the input mesh has no triangles");
   }
@@ -472,6 +468,16 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
   if (!adjacency.is_ok()) {
     return Status(StatusCode::kInvalidMesh, "base domain: " + adjacency.status().message());
   }
+  return adjacency;
+}
+
+Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options) {
+  if (options.target_base_faces < 0 || options.straightening_passes < 0) {
+    return Status(StatusCode::kInvalidArgument,
+                  "base domain: target_base_faces and straightening_passes must be >= 0");
+  }
+  auto adjacency = validate_base_domain_input(input);
+  if (!adjacency.is_ok()) return adjacency.status();
   BaseDomain domain;
   auto start = std::chrono::steady_clock::now();
   TilingOptions tiling_options = options.tiling;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "codec/common/domain_point.h"
+#include "codec/common/halfedge.h"
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
 #include "codec/common/vec3.h"
@@ -94,5 +95,9 @@ struct BaseDomainOptions {
 // negative options; kInternal when a stage breaks an invariant it should guarantee (names it).
 // Input vertices used by no face are mapped to face 0, (0, 0).
 Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options = {});
+
+// The input checks every base-domain builder starts with: at least one triangle, finite
+// positions, an oriented 2-manifold (kInvalidMesh naming the problem). Returns its adjacency.
+Result<HalfedgeConnectivity> validate_base_domain_input(const TriMesh& input);
 
 }  // namespace semiwave

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "codec/common/halfedge.h"
+#include "codec/common/union_find.h"
 
 namespace semiwave {
 namespace {
@@ -31,18 +32,12 @@ struct Component {
 // Components linked through shared vertices (the input is manifold, so these are also the
 // edge-connected ones), ordered by their first face.
 std::vector<Component> split_components(const TriMesh& input) {
-  std::vector<uint32_t> parent(input.vertex_count());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+  UnionFind sets(input.vertex_count());
   for (const Triangle& t : input.triangles) {
-    for (int k = 1; k < 3; ++k) {
-      const uint32_t a = find(t[0]), b = find(t[k]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+    sets.unite(t[0], t[1]);
+    sets.unite(t[0], t[2]);
   }
+  auto find = [&](uint32_t v) { return sets.find(v); };
   std::vector<uint32_t> component_of_root(input.vertex_count(), kUnset);
   std::vector<Component> components;
   std::vector<uint32_t> face_component(input.face_count());
@@ -215,22 +210,9 @@ BaseDomain identity_base_domain(const TriMesh& mesh) {
 Result<BaseDomain> build_base_domain_for_any_mesh(const TriMesh& input,
                                                   const BaseDomainOptions& options,
                                                   const DomainFallbackOptions& fallback) {
-  if (input.triangles.empty()) {
-    return Status(StatusCode::kInvalidMesh, "base domain: the input mesh has no triangles");
-  }
-  for (size_t i = 0; i < input.positions.size(); ++i) {
-    if (!is_finite(input.positions[i])) {
-      return Status(StatusCode::kInvalidMesh,
-                    "base domain: vertex " + std::to_string(i) + " has a non-finite position");
-    }
-  }
-  {
-    // Non-manifold input is the caller's to repair (repair_mesh), not a tiling failure.
-    auto adjacency = HalfedgeConnectivity::build(input.vertex_count(), input.triangles);
-    if (!adjacency.is_ok()) {
-      return Status(StatusCode::kInvalidMesh, "base domain: " + adjacency.status().message());
-    }
-  }
+  // Non-manifold input is the caller's to repair (repair_mesh), not a tiling failure.
+  Result<HalfedgeConnectivity> adjacency = validate_base_domain_input(input);
+  if (!adjacency.is_ok()) return adjacency.status();
   std::vector<Component> components = split_components(input);
   // A mesh of small components only is its own base mesh; the tiling refuses components under
   // 8 faces outright (voronoi_tiling.h).

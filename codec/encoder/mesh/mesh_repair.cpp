@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "codec/common/union_find.h"
 #include "codec/encoder/mesh/mesh_report.h"
 #include "codec/encoder/mesh/separate_boundary_loops.h"
 
@@ -16,25 +17,6 @@ namespace semiwave {
 namespace {
 
 constexpr uint32_t kNone = 0xffffffffu;
-
-class UnionFind {
- public:
-  explicit UnionFind(size_t n) : parent_(n) {
-    for (size_t i = 0; i < n; ++i) parent_[i] = static_cast<uint32_t>(i);
-  }
-  uint32_t find(uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<uint32_t> parent_;
-};
 
 bool repeats_vertex(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
 

@@ -4,28 +4,10 @@
 #include <limits>
 #include <string>
 
+#include "codec/common/union_find.h"
+
 namespace semiwave {
 namespace {
-
-class UnionFind {
- public:
-  explicit UnionFind(size_t n) : parent_(n) {
-    for (size_t i = 0; i < n; ++i) parent_[i] = static_cast<uint32_t>(i);
-  }
-  uint32_t find(uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  // Keeps the smaller root, so a set's root is its smallest member.
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<uint32_t> parent_;
-};
 
 // One corner's view of an edge: the triangle and whether it runs from the lower vertex.
 struct EdgeUse {

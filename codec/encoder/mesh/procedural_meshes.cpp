@@ -43,6 +43,16 @@ TriMesh icosphere(int subdivisions) {
   return m;
 }
 
+TriMesh unit_cube() {
+  TriMesh m;
+  for (int i = 0; i < 8; ++i) {
+    m.positions.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2)});
+  }
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
 TriMesh torus(int major, int minor) {
   TriMesh m;
   const double kPi = 3.14159265358979323846;

@@ -10,6 +10,10 @@ namespace semiwave {
 // Closed, genus 0, consistently oriented outward.
 TriMesh icosphere(int subdivisions);
 
+// The unit cube [0, 1]^3, 12 triangles oriented outward (a closed polyhedron the Voronoi tiling
+// cannot tile: too few faces).
+TriMesh unit_cube();
+
 // Torus with `major` x `minor` quads split into triangles (radii 1 and 0.35). Genus 1.
 TriMesh torus(int major, int minor);
 

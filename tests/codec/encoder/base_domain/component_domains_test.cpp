@@ -13,15 +13,6 @@
 namespace semiwave {
 namespace {
 
-TriMesh cube() {
-  TriMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2)});
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
 TriMesh translated(TriMesh m, Vec3 by) {
   for (Vec3& p : m.positions) p += by;
   return m;
@@ -50,7 +41,7 @@ TEST_CASE("split_at_midpoints keeps the surface and the original vertices", "[ba
 }
 
 TEST_CASE("a cube is its own base mesh", "[base_domain]") {
-  const TriMesh c = cube();
+  const TriMesh c = test::unit_cube();
   auto domain = build_base_domain_for_any_mesh(c);
   REQUIRE(domain.is_ok());
   const BaseDomain& d = domain.value();
@@ -93,7 +84,7 @@ TEST_CASE("a coarse component that does not tile is its own base mesh", "[base_d
 
 TEST_CASE("components take their own paths and merge into one domain", "[base_domain]") {
   const TriMesh sphere = test::icosphere(3);
-  const TriMesh both = concatenate(sphere, translated(cube(), {3, 0, 0}));
+  const TriMesh both = concatenate(sphere, translated(test::unit_cube(), {3, 0, 0}));
   auto domain = build_base_domain_for_any_mesh(both);
   INFO(domain.status().to_string());
   REQUIRE(domain.is_ok());
@@ -122,7 +113,7 @@ TEST_CASE("a mesh that tiles gets exactly build_base_domain's domain", "[base_do
 }
 
 TEST_CASE("non-manifold input is refused, not answered by a fallback", "[base_domain]") {
-  TriMesh book = cube();
+  TriMesh book = test::unit_cube();
   book.positions.push_back({0.5, 0.5, 2});
   book.triangles.push_back({0, 1, 8});  // a third face on edge (0, 1)
   auto domain = build_base_domain_for_any_mesh(book);

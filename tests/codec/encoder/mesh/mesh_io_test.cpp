@@ -48,16 +48,6 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// A unit cube, 12 triangles oriented outward.
-TriMesh cube() {
-  TriMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2)});
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
 std::string ascii_stl(const TriMesh& m) {
   std::string s = "solid cube\n";
   for (const Triangle& t : m.triangles) {
@@ -165,7 +155,7 @@ TEST_CASE("truncated files are detected, saying where", "[mesh_io][errors]") {
 
   // A binary STL cut short.
   const std::string stl_path = temp_dir() + "/full.stl";
-  REQUIRE(write_mesh(stl_path, cube()).is_ok());
+  REQUIRE(write_mesh(stl_path, unit_cube()).is_ok());
   const std::string stl = test::read_file(stl_path);
   s = read_error_of("cut.stl", stl.substr(0, stl.size() - 20));
   CHECK(s.code() == StatusCode::kMalformedInput);
@@ -243,9 +233,9 @@ TEST_CASE("STL's repeated corners are welded: a cube has 8 vertices", "[mesh_io]
     INFO((binary ? "binary" : "ASCII"));
     const std::string path = temp_dir() + "/cube.stl";
     if (binary) {
-      REQUIRE(write_mesh(path, cube()).is_ok());
+      REQUIRE(write_mesh(path, unit_cube()).is_ok());
     } else {
-      write_file(path, ascii_stl(cube()));
+      write_file(path, ascii_stl(unit_cube()));
     }
     MeshReadReport read;
     const TriMesh m = read_ok(path, &read);
@@ -262,7 +252,7 @@ TEST_CASE("STL's repeated corners are welded: a cube has 8 vertices", "[mesh_io]
 }
 
 TEST_CASE("STL facets with coinciding corners are dropped, and counted", "[mesh_io]") {
-  TriMesh m = cube();
+  TriMesh m = unit_cube();
   m.triangles.push_back({0, 0, 1});
   const std::string path = temp_dir() + "/degenerate.stl";
   REQUIRE(write_mesh(path, m).is_ok());
