@@ -18,7 +18,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   swv_decoder* d = swv_decoder_create(NULL);
-  if (!d) return 3;
+  if (!d) {
+    fclose(f);
+    return 3;
+  }
   unsigned char piece[4096];
   size_t n;
   int shown = 0;

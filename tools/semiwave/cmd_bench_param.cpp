@@ -44,7 +44,8 @@ std::string plot_script() {
   const char* source = std::getenv("SEMIWAVE_SOURCE_DIR");
   if (source && *source) return std::string(source) + "/tools/plot/param_bench.gp";
   std::string here = __FILE__;
-  here = here.substr(0, here.find_last_of('/'));
+  const size_t slash = here.find_last_of('/');
+  if (slash != std::string::npos) here.resize(slash);
   return here + "/../plot/param_bench.gp";
 }
 

@@ -17,8 +17,8 @@
 #include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
-#include "tools/semiwave/repair_json.h"
 #include "tools/semiwave/domain_report.h"
+#include "tools/semiwave/repair_json.h"
 
 namespace semiwave::cli {
 namespace {

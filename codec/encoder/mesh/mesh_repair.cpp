@@ -197,9 +197,14 @@ Sheets split_into_sheets(const std::vector<Vec3>& positions, const std::vector<T
       runs_forward.clear();
       runs_backward.clear();
       for (size_t u = i; u < j; ++u) {
-        (forward(uses[u].half) ? runs_forward : runs_backward).push_back(uses[u].half);
+        if (forward(uses[u].half)) {
+          runs_forward.push_back(uses[u].half);
+        } else {
+          runs_backward.push_back(uses[u].half);
+        }
       }
-      for (size_t p = 0; p < std::min(runs_forward.size(), runs_backward.size()); ++p) {
+      const size_t pairs = std::min(runs_forward.size(), runs_backward.size());
+      for (size_t p = 0; p < pairs; ++p) {
         mate[runs_forward[p]] = runs_backward[p];
         mate[runs_backward[p]] = runs_forward[p];
       }

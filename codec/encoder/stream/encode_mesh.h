@@ -101,10 +101,10 @@ Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOp
 struct PreparedMesh {
   // base, target, bbox filled; options = EncodeMeshOptions::stream with levels resolved
   StreamInput stream_input;
-  BaseDomain::Seconds base_domain_stages;  // the base domain's own split of its time
+  BaseDomain::Seconds base_domain_stages;          // the base domain's own split of its time
   std::vector<ComponentDomain> domain_components;  // the base domain's path per component
-  StageSeconds seconds;                    // base_domain, base_coding, remesh
-  int base_bits = 0;                       // Draco position bits the base was coded with
+  StageSeconds seconds;                            // base_domain, base_coding, remesh
+  int base_bits = 0;                               // Draco position bits the base was coded with
 };
 Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
                                   const ProgressFunction& progress = {});

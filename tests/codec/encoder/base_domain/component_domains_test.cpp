@@ -13,7 +13,7 @@
 namespace semiwave {
 namespace {
 
-TriMesh translated(TriMesh m, Vec3 by) {
+TriMesh translated(TriMesh m, const Vec3& by) {
   for (Vec3& p : m.positions) p += by;
   return m;
 }
