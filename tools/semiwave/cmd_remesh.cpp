@@ -1,6 +1,8 @@
 // semiwave remesh IN OUT --levels J [--geometric G] [--base-faces N] [--json]
 // Builds the base domain, resamples the surface into a semi-regular mesh with subdivision
-// connectivity and writes level J; reports per-level distance to the input and triangle quality.
+// connectivity and writes level J; reports per-level distance to the input and triangle quality,
+// and the coverage of the finest level per base face (remesh_quality.h: the one-sided distance
+// from each chart's input surface to the remesh, the chart's stretch, the area ratio).
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -83,13 +85,63 @@ int run_remesh(const RemeshArgs& args) {
                       {"edge_length_cv", quality.edge_length_cv},
                       {"seconds", remeshed.value().level_seconds[j]}});
   }
+  // Coverage of the finest level per base face: every chart vertex plus `samples` area-uniform
+  // points over the charts, measured against the whole finest remesh.
+  t0 = std::chrono::steady_clock::now();
+  const CoverageSamples coverage_samples = sample_charts(d.charts, args.samples);
+  const std::vector<double> sample_distances = point_distances(finest, coverage_samples.points);
+  const double diagonal = bounding_box(input.value().positions).diagonal();
+  const RemeshCoverage coverage =
+      remesh_coverage(d.charts, coverage_samples, sample_distances, diagonal, surface_area(finest));
+  const double coverage_seconds = seconds_since(t0);
+  auto quantile_json = [](const Quantiles& q) {
+    return nlohmann::json{{"p50", q.p50}, {"p90", q.p90}, {"p99", q.p99}, {"max", q.max}};
+  };
+  const std::vector<FaceCoverage> worst = coverage.worst(10);
+  nlohmann::json worst_json = nlohmann::json::array();
+  for (const FaceCoverage& c : worst) {
+    const Triangle& t = d.base.triangles[c.face];
+    worst_json.push_back({{"face", c.face},
+                          {"corners", {t[0], t[1], t[2]}},
+                          {"max", c.max},
+                          {"rms", c.rms},
+                          {"stretch_l2", c.stretch.l2},
+                          {"stretch_linf", c.stretch.linf},
+                          {"stretch_linf_p95", c.stretch.linf_p95},
+                          {"area_share", c.area_share},
+                          {"worst_point", {c.worst_point.x, c.worst_point.y, c.worst_point.z}}});
+  }
+  const nlohmann::json coverage_json = {
+      {"level", args.levels},
+      {"samples", coverage.samples},
+      {"max", coverage.max},
+      {"rms", coverage.rms},
+      {"input_area", coverage.input_area},
+      {"remesh_area", coverage.remesh_area},
+      {"area_ratio", coverage.area_ratio},
+      {"face_max", quantile_json(coverage.face_max)},
+      {"face_rms", quantile_json(coverage.face_rms)},
+      {"stretch_l2", quantile_json(coverage.stretch_l2)},
+      {"stretch_linf", quantile_json(coverage.stretch_linf)},
+      {"stretch_linf_p95", quantile_json(coverage.stretch_linf_p95)},
+      {"area_share", quantile_json(coverage.area_share)},
+      {"correlation_with_face_max",
+       {{"stretch_l2", {{"pearson", coverage.pearson_l2}, {"spearman", coverage.spearman_l2}}},
+        {"stretch_linf",
+         {{"pearson", coverage.pearson_linf}, {"spearman", coverage.spearman_linf}}},
+        {"stretch_linf_p95",
+         {{"pearson", coverage.pearson_linf_p95}, {"spearman", coverage.spearman_linf_p95}}},
+        {"area_share",
+         {{"pearson", coverage.pearson_area}, {"spearman", coverage.spearman_area}}}}},
+      {"worst_faces", worst_json}};
   const nlohmann::json seconds = {{"read", read_seconds},
                                   {"tiling", d.seconds.tiling},
                                   {"curves", d.seconds.curves},
                                   {"straightening", d.seconds.straightening},
                                   {"parameterization", d.seconds.parameterization},
                                   {"locator", locator_seconds},
-                                  {"resampling", resample_seconds}};
+                                  {"resampling", resample_seconds},
+                                  {"coverage", coverage_seconds}};
   if (args.json) {
     std::cout << nlohmann::json{{"input", args.input},
                                 {"output", args.output},
@@ -99,6 +151,7 @@ int run_remesh(const RemeshArgs& args) {
                                 {"subcharts", remeshed.value().subcharts},
                                 {"affine_fallbacks", remeshed.value().affine_fallbacks},
                                 {"levels", levels},
+                                {"coverage", coverage_json},
                                 {"seconds", seconds}}
                      .dump(2)
               << "\n";
@@ -113,6 +166,17 @@ int run_remesh(const RemeshArgs& args) {
                   l["psnr"].get<double>(), l["min_angle_p05"].get<double>(),
                   l["edge_length_cv"].get<double>());
     }
+    std::printf(
+        "coverage (level %d, input -> remesh, %% of diagonal): max %.3f rms %.4f; per face max "
+        "p50 %.3f p90 %.3f; area ratio %.4f; stretch L2 p50 %.3f p90 %.3f max %.3f; "
+        "corr(L2, face max) %.2f (rank %.2f); worst face %u: max %.3f, L2 %.3f, Linf %.3f (p95 "
+        "%.3f)\n",
+        args.levels, 100 * coverage.max, 100 * coverage.rms, 100 * coverage.face_max.p50,
+        100 * coverage.face_max.p90, coverage.area_ratio, coverage.stretch_l2.p50,
+        coverage.stretch_l2.p90, coverage.stretch_l2.max, coverage.pearson_l2, coverage.spearman_l2,
+        worst.empty() ? 0u : worst[0].face, worst.empty() ? 0.0 : 100 * worst[0].max,
+        worst.empty() ? 0.0 : worst[0].stretch.l2, worst.empty() ? 0.0 : worst[0].stretch.linf,
+        worst.empty() ? 0.0 : worst[0].stretch.linf_p95);
     std::cout << "seconds: " << seconds.dump() << "\nwrote " << args.output << "\n";
   }
   return 0;

@@ -185,4 +185,15 @@ SurfaceDistance surface_distance(const TriMesh& reference, const TriMesh& test,
   return SurfaceDistanceReference(reference, options).measure(test);
 }
 
+std::vector<double> point_distances(const TriMesh& mesh, const std::vector<Vec3>& points) {
+  Surface surface;
+  build_surface(mesh, 0, 0, surface);
+  std::vector<double> out(points.size(), kInfinity);
+  if (!surface.usable()) return out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    out[i] = std::sqrt(surface.tree.squared_distance(to_point(points[i])));
+  }
+  return out;
+}
+
 }  // namespace semiwave

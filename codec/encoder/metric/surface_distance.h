@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "codec/common/tri_mesh.h"
 
@@ -66,5 +67,11 @@ class SurfaceDistanceReference {
   struct Impl;  // keeps CGAL out of this header
   std::unique_ptr<Impl> impl_;
 };
+
+// The distance (absolute units, not divided by any diagonal) from each of `points` to the
+// nearest triangle of `mesh`, through the same AABB tree as above; every value is +infinity when
+// the mesh has no triangle of positive area. Cost: ~2 us per point plus the tree (~0.1 s per
+// 100k triangles).
+std::vector<double> point_distances(const TriMesh& mesh, const std::vector<Vec3>& points);
 
 }  // namespace semiwave

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <random>
+#include <utility>
 #include <vector>
 
 namespace semiwave {
@@ -37,6 +41,231 @@ TriangleQuality triangle_quality(const TriMesh& mesh) {
   const double variance = std::max(0.0, sum_squares / static_cast<double>(edges) - mean * mean);
   q.edge_length_cv = mean > 0 ? std::sqrt(variance) / mean : 0.0;
   return q;
+}
+
+ChartStretch chart_stretch(const Chart& chart, StretchDomain domain) {
+  ChartStretch out;
+  const double h = std::sqrt(3.0) / 2;
+  auto to_domain = [&](Vec2 p) {
+    return domain == StretchDomain::kEquilateral ? Vec2{p.x + 0.5 * p.y, h * p.y} : p;
+  };
+  double weighted = 0, linf_squared = 0;
+  std::vector<std::pair<double, double>> gamma_squared;  // (Gamma^2, surface area) per triangle
+  gamma_squared.reserve(chart.triangles.size());
+  for (const Triangle& t : chart.triangles) {
+    const Vec2 p0 = to_domain(chart.uv[t[0]]), p1 = to_domain(chart.uv[t[1]]),
+               p2 = to_domain(chart.uv[t[2]]);
+    const Vec3 &q0 = chart.xyz[t[0]], &q1 = chart.xyz[t[1]], &q2 = chart.xyz[t[2]];
+    const double twice_domain = cross(p1 - p0, p2 - p0);
+    const double area3 = 0.5 * norm(cross(q1 - q0, q2 - q0));
+    out.domain_area += 0.5 * std::abs(twice_domain);
+    out.surface_area += area3;
+    if (!(std::abs(twice_domain) > 0) || !(area3 > 0)) continue;
+    // Sander et al.'s S_s and S_t (signed domain area: the formula holds in either orientation).
+    const Vec3 ss =
+        (1.0 / twice_domain) * ((p1.y - p2.y) * q0 + (p2.y - p0.y) * q1 + (p0.y - p1.y) * q2);
+    const Vec3 st =
+        (1.0 / twice_domain) * ((p2.x - p1.x) * q0 + (p0.x - p2.x) * q1 + (p1.x - p0.x) * q2);
+    const double a = dot(ss, ss), b = dot(ss, st), c = dot(st, st);
+    const double root = std::sqrt((a - c) * (a - c) + 4 * b * b);
+    weighted += 0.5 * (a + c) * area3;  // L2(T)^2 = (a + c) / 2
+    linf_squared = std::max(linf_squared, 0.5 * (a + c + root));
+    gamma_squared.emplace_back(0.5 * (a + c + root), area3);
+  }
+  if (!(out.surface_area > 0) || !(out.domain_area > 0) || !(weighted > 0)) return out;
+  const double normalization = out.domain_area / out.surface_area;  // squared scale
+  out.l2 = std::sqrt(weighted / out.surface_area * normalization);
+  out.linf = std::sqrt(linf_squared * normalization);
+  std::sort(gamma_squared.begin(), gamma_squared.end());
+  double below = 0;
+  for (const auto& [g2, area] : gamma_squared) {
+    below += area;
+    if (below >= 0.95 * out.surface_area) {
+      out.linf_p95 = std::sqrt(g2 * normalization);
+      break;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Uniform double in [0, 1) from the top 53 bits (as the metric: identical on every library).
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+Quantiles quantiles(const std::vector<double>& v) {
+  Quantiles q;
+  if (v.empty()) return q;
+  q.p50 = quantile(v, 0.5);
+  q.p90 = quantile(v, 0.9);
+  q.p99 = quantile(v, 0.99);
+  q.max = *std::max_element(v.begin(), v.end());
+  return q;
+}
+
+std::vector<double> ranks(const std::vector<double>& x) {
+  std::vector<size_t> order(x.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+  std::vector<double> r(x.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j + 1 < order.size() && x[order[j + 1]] == x[order[i]]) ++j;
+    const double average = 0.5 * static_cast<double>(i + j);
+    for (size_t k = i; k <= j; ++k) r[order[k]] = average;
+    i = j + 1;
+  }
+  return r;
+}
+
+}  // namespace
+
+double pearson_correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = std::min(x.size(), y.size());
+  if (n < 2) return 0;
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < n; ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  if (!(sxx > 0) || !(syy > 0)) return 0;
+  return sxy / std::sqrt(sxx * syy);
+}
+
+double spearman_correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  return pearson_correlation(ranks(x), ranks(y));
+}
+
+CoverageSamples sample_charts(const std::vector<Chart>& charts, size_t random_samples,
+                              uint64_t seed) {
+  CoverageSamples s;
+  std::vector<double> cumulative;  // over every chart triangle, charts in order
+  std::vector<std::pair<uint32_t, uint32_t>> triangle_of;  // (chart, triangle)
+  double total = 0;
+  size_t vertices = 0;
+  for (const Chart& c : charts) vertices += c.xyz.size();
+  s.points.reserve(vertices + random_samples);
+  for (uint32_t f = 0; f < charts.size(); ++f) {
+    const Chart& c = charts[f];
+    for (const Vec3& p : c.xyz) {
+      s.points.push_back(p);
+      s.face.push_back(f);
+      s.random.push_back(0);
+    }
+    for (uint32_t t = 0; t < c.triangles.size(); ++t) {
+      const Triangle& tri = c.triangles[t];
+      total += 0.5 * norm(cross(c.xyz[tri[1]] - c.xyz[tri[0]], c.xyz[tri[2]] - c.xyz[tri[0]]));
+      cumulative.push_back(total);
+      triangle_of.emplace_back(f, t);
+    }
+  }
+  if (!(total > 0)) return s;
+  std::mt19937_64 rng(seed);
+  std::vector<double> picks(random_samples);
+  for (double& p : picks) p = uniform01(rng) * total;
+  std::sort(picks.begin(), picks.end());
+  size_t k = 0;
+  for (double p : picks) {
+    while (k + 1 < cumulative.size() && cumulative[k] <= p) ++k;
+    const auto [f, t] = triangle_of[k];
+    const Chart& c = charts[f];
+    const Triangle& tri = c.triangles[t];
+    const double r1 = std::sqrt(uniform01(rng)), r2 = uniform01(rng);  // Osada et al. 2002
+    s.points.push_back((1 - r1) * c.xyz[tri[0]] + (r1 * (1 - r2)) * c.xyz[tri[1]] +
+                       (r1 * r2) * c.xyz[tri[2]]);
+    s.face.push_back(f);
+    s.random.push_back(1);
+  }
+  return s;
+}
+
+std::vector<FaceCoverage> RemeshCoverage::worst(size_t count) const {
+  std::vector<FaceCoverage> sorted = faces;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const FaceCoverage& a, const FaceCoverage& b) { return a.max > b.max; });
+  if (sorted.size() > count) sorted.resize(count);
+  return sorted;
+}
+
+RemeshCoverage remesh_coverage(const std::vector<Chart>& charts, const CoverageSamples& samples,
+                               const std::vector<double>& distances, double diagonal,
+                               double remesh_area) {
+  RemeshCoverage r;
+  const size_t n = charts.size();
+  r.faces.resize(n);
+  std::vector<double> sum_squares(n, 0), max_seen(n, -1);
+  std::vector<size_t> random_count(n, 0);
+  double total_squares = 0;
+  size_t total_random = 0;
+  for (size_t i = 0; i < samples.points.size() && i < distances.size(); ++i) {
+    const uint32_t f = samples.face[i];
+    const double d = distances[i] / diagonal;
+    if (d > max_seen[f]) {
+      max_seen[f] = d;
+      r.faces[f].worst_point = samples.points[i];
+    }
+    r.max = std::max(r.max, d);
+    if (samples.random[i]) {
+      sum_squares[f] += d * d;
+      ++random_count[f];
+      total_squares += d * d;
+      ++total_random;
+    }
+  }
+  r.samples = std::min(samples.points.size(), distances.size());
+  r.rms = total_random > 0 ? std::sqrt(total_squares / static_cast<double>(total_random)) : 0;
+  std::vector<double> maxima, rmss, l2s, linfs, p95s, shares;
+  for (uint32_t f = 0; f < n; ++f) {
+    FaceCoverage& c = r.faces[f];
+    c.face = f;
+    c.max = std::max(0.0, max_seen[f]);
+    c.rms =
+        random_count[f] > 0 ? std::sqrt(sum_squares[f] / static_cast<double>(random_count[f])) : 0;
+    c.stretch = chart_stretch(charts[f]);
+    r.input_area += c.stretch.surface_area;
+  }
+  for (FaceCoverage& c : r.faces) {
+    c.area_share =
+        r.input_area > 0 ? c.stretch.surface_area * static_cast<double>(n) / r.input_area : 0;
+    maxima.push_back(c.max);
+    rmss.push_back(c.rms);
+    l2s.push_back(c.stretch.l2);
+    linfs.push_back(c.stretch.linf);
+    p95s.push_back(c.stretch.linf_p95);
+    shares.push_back(c.area_share);
+  }
+  r.face_max = quantiles(maxima);
+  r.face_rms = quantiles(rmss);
+  r.stretch_l2 = quantiles(l2s);
+  r.stretch_linf = quantiles(linfs);
+  r.stretch_linf_p95 = quantiles(p95s);
+  r.area_share = quantiles(shares);
+  r.pearson_l2 = pearson_correlation(l2s, maxima);
+  r.spearman_l2 = spearman_correlation(l2s, maxima);
+  r.pearson_linf = pearson_correlation(linfs, maxima);
+  r.spearman_linf = spearman_correlation(linfs, maxima);
+  r.pearson_linf_p95 = pearson_correlation(p95s, maxima);
+  r.spearman_linf_p95 = spearman_correlation(p95s, maxima);
+  r.pearson_area = pearson_correlation(shares, maxima);
+  r.spearman_area = spearman_correlation(shares, maxima);
+  r.remesh_area = remesh_area;
+  r.area_ratio = r.input_area > 0 ? remesh_area / r.input_area : 0;
+  return r;
 }
 
 }  // namespace semiwave
