@@ -27,8 +27,17 @@
 
 namespace semiwave {
 
+// Where the vertices of the levels after the geometric ones go.
+enum class RemeshPlacement {
+  kParametric,  // at the dyadic points of the base charts (of the level-G regions' maps)
+  kNormal,      // inside base faces: normal-mesh piercing, the parametric midpoint as
+                // fallback (normal_placement.h); on base edges: as kParametric
+};
+
 struct RemeshOptions {
-  int geometric_levels = 0;  // levels 1..G geometric, then parametric
+  int geometric_levels = 0;  // levels 1..G geometric, then `placement`
+  RemeshPlacement placement = RemeshPlacement::kParametric;
+  double normal_reach = 1.0;  // kNormal: farthest piercing taken, in parent-edge lengths
 };
 
 struct Remesh {
@@ -36,6 +45,9 @@ struct Remesh {
   std::vector<double> level_seconds;  // per level 0..J
   size_t subcharts = 0;               // geometric levels: regions re-parameterized on their own
   size_t affine_fallbacks = 0;        // ... of which kept the parent's map (own map flipped)
+  size_t normal_pierced = 0;          // kNormal: vertices at a piercing
+  size_t normal_missed = 0;           // ... at the parametric midpoint, no piercing in reach
+  size_t normal_flip_reverted = 0;    // ... pierced, moved back by the chart flip check
 };
 
 // Samples every vertex of `hierarchy` on the surface of `domain`.

@@ -1,0 +1,205 @@
+// Normal-mesh placement (RemeshOptions::placement = RemeshPlacement::kNormal): the remesh's
+// contract, and a hidden benchmark over the dev meshes ("[.bench]": run it by its tag).
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "codec/common/semi_regular.h"
+#include "codec/encoder/base_domain/component_domains.h"
+#include "codec/encoder/mesh/mesh_repair.h"
+#include "codec/encoder/metric/surface_distance.h"
+#include "codec/encoder/remesh/chart_bvh.h"
+#include "codec/encoder/remesh/remesh.h"
+#include "tests/codec/encoder/remesh/remesh_fixture.h"
+#include "tests/support/test_data.h"
+
+namespace semiwave {
+namespace {
+
+SemiRegularHierarchy hierarchy_of(const BaseDomain& d, int levels) {
+  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
+                                       d.base.triangles, levels);
+  REQUIRE(h.is_ok());
+  return std::move(h).value();
+}
+
+Remesh remesh_with(const BaseDomain& domain, const SurfaceLocator& locator,
+                   const SemiRegularHierarchy& h, int geometric, RemeshPlacement placement) {
+  RemeshOptions options;
+  options.geometric_levels = geometric;
+  options.placement = placement;
+  auto r = remesh(domain, locator, h, identity_face_map(domain.base.triangles.size()), options);
+  INFO(r.status().to_string());
+  REQUIRE(r.is_ok());
+  return std::move(r).value();
+}
+
+// Adjacent triangle pairs of `mesh` folded by more than 90 degrees (normals' dot below zero).
+size_t folds(const TriMesh& mesh) {
+  std::vector<Vec3> normals;
+  for (const Triangle& t : mesh.triangles) {
+    normals.push_back(normalized(cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                       mesh.positions[t[2]] - mesh.positions[t[0]])));
+  }
+  std::vector<std::pair<uint64_t, uint32_t>> edges;
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      uint64_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      edges.emplace_back((a << 32) | b, f);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  size_t count = 0;
+  for (size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (edges[i].first == edges[i + 1].first &&
+        dot(normals[edges[i].second], normals[edges[i + 1].second]) < 0) {
+      ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("normal placement: counts, determinism, on the surface, the prefix property",
+          "[remesh][real][normal]") {
+  const std::string name = GENERATE(as<std::string>{}, "cow.off", "camel.off");
+  INFO(name);
+  const test::DomainFixture& f = test::domain_fixture(name);
+  for (int geometric : {0, 2}) {
+    INFO("geometric levels " << geometric);
+    const SemiRegularHierarchy coarse = hierarchy_of(f.domain, 3);
+    const SemiRegularHierarchy fine = hierarchy_of(f.domain, 4);
+    const Remesh a = remesh_with(f.domain, f.locator, coarse, geometric, RemeshPlacement::kNormal);
+    const Remesh b = remesh_with(f.domain, f.locator, fine, geometric, RemeshPlacement::kNormal);
+    const Remesh again =
+        remesh_with(f.domain, f.locator, fine, geometric, RemeshPlacement::kNormal);
+    REQUIRE(a.positions.size() == coarse.vertex_count(3));
+    REQUIRE(b.positions.size() == fine.vertex_count(4));
+    CHECK(b.normal_pierced > 0);
+    // Every vertex inside a base face of levels geometric+1..4 is placed (base-edge vertices
+    // keep the parametric placement).
+    uint64_t inside_faces = fine.vertex_count(4) - fine.vertex_count(geometric);
+    for (int l = geometric + 1; l <= 4; ++l)
+      inside_faces -= uint64_t{fine.base_edge_count()} << (l - 1);
+    CHECK(b.normal_pierced + b.normal_missed + b.normal_flip_reverted == inside_faces);
+    // Bit for bit: the same run twice, and level 3 of the J = 4 remesh is the J = 3 remesh.
+    for (size_t i = 0; i < b.positions.size(); ++i) REQUIRE(b.positions[i] == again.positions[i]);
+    for (size_t i = 0; i < a.positions.size(); ++i) REQUIRE(a.positions[i] == b.positions[i]);
+    // Every vertex on the input surface.
+    Chart input;
+    input.xyz = f.input.positions;
+    input.uv.assign(f.input.positions.size(), Vec2{});
+    input.triangles = f.input.triangles;
+    const ChartBvh bvh(input);
+    const double diagonal = bounding_box(f.input.positions).diagonal();
+    double worst = 0;
+    for (const Vec3& p : b.positions) {
+      REQUIRE(is_finite(p));
+      double d2 = 0;
+      bvh.closest(p, &d2);
+      worst = std::max(worst, std::sqrt(d2));
+    }
+    CHECK(worst <= 1e-9 * diagonal);
+  }
+}
+
+TEST_CASE("normal placement folds no more triangles than parametric placement (smooth meshes)",
+          "[remesh][real][normal]") {
+  for (const char* name : {"bunny00.off", "knot1.off"}) {
+    INFO(name);
+    const test::DomainFixture& f = test::domain_fixture(name);
+    const SemiRegularHierarchy h = hierarchy_of(f.domain, 4);
+    for (int geometric : {0, 3}) {
+      INFO("geometric levels " << geometric);
+      const size_t parametric = folds(remesh_level(
+          remesh_with(f.domain, f.locator, h, geometric, RemeshPlacement::kParametric), h, 4));
+      const size_t normal = folds(remesh_level(
+          remesh_with(f.domain, f.locator, h, geometric, RemeshPlacement::kNormal), h, 4));
+      WARN(name << " G=" << geometric << ": folds parametric " << parametric << ", normal "
+                << normal);
+      CHECK(normal <= parametric);
+    }
+  }
+}
+
+TEST_CASE("normal placement: invalid reach is refused", "[remesh][real][normal]") {
+  const test::DomainFixture& f = test::domain_fixture("cow.off");
+  const SemiRegularHierarchy h = hierarchy_of(f.domain, 1);
+  RemeshOptions options;
+  options.placement = RemeshPlacement::kNormal;
+  options.normal_reach = 0;
+  CHECK(remesh(f.domain, f.locator, h, identity_face_map(f.domain.base.triangles.size()), options)
+            .status()
+            .code() == StatusCode::kInvalidArgument);
+}
+
+// What `semiwave remesh MESH OUT --levels 5 --geometric G --json` measures (the same reading,
+// repair, base domain and 100k distance samples), for parametric and normal placement.
+struct Variant {
+  const char* name;
+  int geometric;
+  RemeshPlacement placement;
+  double reach;
+};
+
+void bench(const std::vector<const char*>& meshes, const std::vector<Variant>& variants) {
+  const int levels = 5;
+  std::printf("%-22s %-22s %8s %9s %8s %8s %8s %8s\n", "mesh", "variant", "PSNR", "Haus%",
+              "seconds", "pierced", "missed", "flipped");
+  for (const char* name : meshes) {
+    auto input = read_mesh_for_codec(test::real_mesh(name));
+    REQUIRE(input.is_ok());
+    auto domain = build_base_domain_for_any_mesh(input.value());
+    REQUIRE(domain.is_ok());
+    const SurfaceLocator locator(domain.value());
+    const SemiRegularHierarchy h = hierarchy_of(domain.value(), levels);
+    DistanceOptions distance_options;
+    distance_options.samples = 100000;
+    const SurfaceDistanceReference reference(input.value(), distance_options);
+    for (const Variant& v : variants) {
+      RemeshOptions options;
+      options.geometric_levels = v.geometric;
+      options.placement = v.placement;
+      options.normal_reach = v.reach;
+      const auto start = std::chrono::steady_clock::now();
+      auto r = remesh(domain.value(), locator, h,
+                      identity_face_map(domain.value().base.triangles.size()), options);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      REQUIRE(r.is_ok());
+      const SurfaceDistance d = reference.measure(remesh_level(r.value(), h, levels));
+      std::printf("%-22s %-22s %8.2f %9.4f %8.2f %8zu %8zu %8zu\n", name, v.name, d.psnr,
+                  100 * d.hausdorff, seconds, r.value().normal_pierced, r.value().normal_missed,
+                  r.value().normal_flip_reverted);
+      std::fflush(stdout);
+    }
+  }
+}
+
+TEST_CASE("bench: normal placement on the dev meshes at J = 5", "[.bench]") {
+  bench({"bunny00.off", "fandisk.off", "elephant.off", "knot1.off", "mushroom.off",
+         "ChineseDragon-10kv.off", "bones.off", "camel.off", "cow.off"},
+        {{"G=3 parametric", 3, RemeshPlacement::kParametric, 1},
+         {"G=5 parametric", 5, RemeshPlacement::kParametric, 1},
+         {"G=3 normal", 3, RemeshPlacement::kNormal, 1},
+         {"G=3 normal reach 4", 3, RemeshPlacement::kNormal, 4},
+         {"G=0 normal", 0, RemeshPlacement::kNormal, 1},
+         {"G=0 normal reach 4", 0, RemeshPlacement::kNormal, 4}});
+}
+
+TEST_CASE("bench: normal placement reach on the meshes with protrusions", "[.bench-reach]") {
+  bench({"camel.off", "cow.off", "elephant.off", "bones.off"},
+        {{"G=3 normal reach 1", 3, RemeshPlacement::kNormal, 1},
+         {"G=3 normal reach 2", 3, RemeshPlacement::kNormal, 2},
+         {"G=3 normal reach 4", 3, RemeshPlacement::kNormal, 4},
+         {"G=3 normal reach 16", 3, RemeshPlacement::kNormal, 16},
+         {"G=1 normal reach 4", 1, RemeshPlacement::kNormal, 4}});
+}
+
+}  // namespace semiwave
