@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The rate-distortion benchmark (issue #8): Semiwave against Draco alone, simplify + Draco and
-# Draco LOD chains on bunny00, fandisk, camel, elephant and ChineseDragon-10kv, one command.
+# Draco LOD chains on the 9 dev meshes (bunny00, fandisk, camel, elephant, ChineseDragon-10kv,
+# knot1, mushroom, bones, cow), one command.
 # A benchmark, not a CI test: tens of minutes on one core.
 #
 #   tools/rd.sh [OUT_DIR] [extra `semiwave rd` options, e.g. --simplifier both]
@@ -19,7 +20,7 @@ fi
 "$root/tools/fetch_test_data.sh"
 data="${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}"
 meshes=()
-for m in bunny00 fandisk camel elephant ChineseDragon-10kv; do meshes+=("$data/$m.off"); done
+for m in bunny00 fandisk camel elephant ChineseDragon-10kv knot1 mushroom bones cow; do meshes+=("$data/$m.off"); done
 mkdir -p "$out"
 # 50k metric samples: PSNR within +-0.03 dB across seeds on bunny00 (semiwave bench --metric).
 "$build/tools/semiwave" rd "${meshes[@]}" --out "$out" --samples 50000 "$@" | tee "$out/summary.txt"

@@ -1,7 +1,8 @@
 // `semiwave rd MESH... [--out DIR] [--json]`: the rate-distortion suite (issue #8).
 // Runs the baselines (Draco alone, simplify + Draco, Draco LOD chain) and, when built in,
 // Semiwave on each mesh; writes DIR/rd.csv, one plot per mesh (DIR/<mesh>.svg via gnuplot),
-// and prints a summary: at 0.5, 1, 2, 4, 8 bpv each family's best PSNR at or under the rate.
+// and prints a summary: at 0.5, 1, 2, 4, 8, 16 bpv each family's best PSNR at or under the rate,
+// the Hausdorff distance of Semiwave's point there, and Semiwave's best point (its finest level).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -133,10 +134,17 @@ int run_rd_command(const RdArgs& args) {
                         {"decoded_vertices", p.decoded_vertices}});
       }
       nlohmann::json summary = nlohmann::json::array();
-      for (double r : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+      for (double r : rd::default_summary_rates()) {
         nlohmann::json at = {{"bpv", r}};
         for (const std::string& f : families) {
           at[f] = number(rd::best_psnr_at(rd::select_codec(points.value(), f), r));
+        }
+        std::vector<rd::RdPoint> affordable;
+        for (const rd::RdPoint& p : rd::select_codec(points.value(), "semiwave")) {
+          if (p.bpv <= r) affordable.push_back(p);
+        }
+        if (!affordable.empty()) {
+          at["semiwave_hausdorff"] = number(rd::best_point(affordable).hausdorff);
         }
         summary.push_back(at);
       }

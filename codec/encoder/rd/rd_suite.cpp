@@ -90,6 +90,15 @@ double best_psnr_at(const std::vector<RdPoint>& points, double bpv) {
   return best;
 }
 
+RdPoint best_point(const std::vector<RdPoint>& points) {
+  RdPoint best;
+  best.psnr = -std::numeric_limits<double>::infinity();
+  for (const RdPoint& p : points) {
+    if (p.psnr > best.psnr || (p.psnr == best.psnr && p.bpv < best.bpv)) best = p;
+  }
+  return best;
+}
+
 std::vector<RdPoint> select_codec(const std::vector<RdPoint>& points, const std::string& family) {
   std::vector<RdPoint> out;
   for (const RdPoint& p : points) {
@@ -223,7 +232,7 @@ std::string summary_table(const std::string& mesh_name, const std::vector<RdPoin
     std::snprintf(line, sizeof line, " %24s", f.c_str());
     out << line;
   }
-  std::snprintf(line, sizeof line, " %10s %8s\n", subject.c_str(), "gain");
+  std::snprintf(line, sizeof line, " %10s %8s %9s\n", subject.c_str(), "gain", "haus%diag");
   out << line;
   for (double r : rates) {
     std::snprintf(line, sizeof line, "%8.2f", r);
@@ -237,13 +246,26 @@ std::string summary_table(const std::string& mesh_name, const std::vector<RdPoin
           v == -std::numeric_limits<double>::infinity() ? "-" : format_double(v, "%.2f").c_str());
       out << line;
     }
-    const double s = best_psnr_at(mine, r);
+    std::vector<RdPoint> affordable;
+    for (const RdPoint& p : mine) {
+      if (p.bpv <= r) affordable.push_back(p);
+    }
+    const RdPoint at = best_point(affordable);
+    const double s = at.psnr;
     const bool have = std::isfinite(s) && std::isfinite(best_other);
     std::snprintf(
-        line, sizeof line, " %10s %8s\n",
+        line, sizeof line, " %10s %8s %9s\n",
         s == -std::numeric_limits<double>::infinity() ? "-" : format_double(s, "%.2f").c_str(),
-        have ? format_double(s - best_other, "%+.2f").c_str() : "-");
+        have ? format_double(s - best_other, "%+.2f").c_str() : "-",
+        affordable.empty() ? "-" : format_double(100 * at.hausdorff, "%.3f").c_str());
     out << line;
+  }
+  const RdPoint finest = best_point(mine);
+  if (!mine.empty()) {
+    out << subject << " best point: " << finest.setting << " level " << finest.level << ", "
+        << format_double(finest.bpv, "%.2f") << " bpv, " << format_double(finest.psnr, "%.2f")
+        << " dB, Hausdorff " << format_double(100 * finest.hausdorff, "%.3f")
+        << " % of the diagonal\n";
   }
   return out.str();
 }

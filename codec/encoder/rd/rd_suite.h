@@ -52,11 +52,23 @@ Status write_csv(const std::string& path, const std::vector<RdPoint>& points, bo
 Result<std::string> write_plot(const std::string& stem, const std::string& mesh_name,
                                const std::vector<RdPoint>& points);
 
-// The summary: at each rate, every codec family's best PSNR at or under it, Semiwave's, and
-// Semiwave's gain over the best alternative. `families` are codec families; the one named
-// `subject` is compared against the others.
+// The rates the summary reports by default (bits per input vertex).
+inline const std::vector<double>& default_summary_rates() {
+  static const std::vector<double> rates = {0.5, 1, 2, 4, 8, 16};
+  return rates;
+}
+
+// The point of `points` with the highest PSNR (for Semiwave: the finest level of the finest
+// step); a default RdPoint with psnr = -infinity when `points` is empty.
+RdPoint best_point(const std::vector<RdPoint>& points);
+
+// The summary: at each rate, every codec family's best PSNR at or under it, Semiwave's,
+// Semiwave's gain over the best alternative, and the Hausdorff distance (% of the bbox diagonal)
+// of the Semiwave point that gives its PSNR. A last line gives the subject's best point (highest
+// PSNR: its rate, PSNR and Hausdorff). `families` are codec families; the one named `subject` is
+// compared against the others.
 std::string summary_table(const std::string& mesh_name, const std::vector<RdPoint>& points,
                           const std::vector<std::string>& families, const std::string& subject,
-                          const std::vector<double>& rates = {0.5, 1, 2, 4, 8});
+                          const std::vector<double>& rates = default_summary_rates());
 
 }  // namespace semiwave::rd

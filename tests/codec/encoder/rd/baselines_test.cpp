@@ -172,6 +172,14 @@ TEST_CASE("upper envelope, best rate lookup and family selection", "[rd][suite]"
   const std::string table =
       rd::summary_table("m", points, {"draco", "simplify+draco", "draco-lod"}, "draco", {1, 3});
   CHECK(table.find("70.00") != std::string::npos);
+  // The default rates end at 16 bpv; the last line names the subject's best point.
+  CHECK(rd::best_point(points).psnr == 70);
+  CHECK(rd::best_point(points).bpv == 3);
+  const std::string defaults =
+      rd::summary_table("m", points, {"draco", "simplify+draco", "draco-lod"}, "draco");
+  CHECK(defaults.find("   16.00") != std::string::npos);
+  CHECK(defaults.find("haus%diag") != std::string::npos);
+  CHECK(defaults.find("draco best point:  level 0, 3.00 bpv, 70.00 dB") != std::string::npos);
 }
 
 TEST_CASE("CSV has the documented header and one row per point", "[rd][suite]") {
