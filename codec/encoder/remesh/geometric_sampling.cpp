@@ -1,5 +1,7 @@
 #include "codec/encoder/remesh/geometric_sampling.h"
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -84,10 +86,114 @@ void map_affinely(const std::array<Vec2, 3>& r, Chart* piece) {
   }
 }
 
+// Sander, Snyder, Gortler, Hoppe 2001: squared L2 stretch of the map of the uv triangle p onto
+// the surface triangle q (the mean squared singular value of its Jacobian); HUGE_VAL if flipped.
+double l2_stretch2(const std::array<Vec2, 3>& p, const std::array<Vec3, 3>& q) {
+  const double area = cross(p[1] - p[0], p[2] - p[0]);
+  if (!(area > 0)) return HUGE_VAL;
+  const Vec3 ss = (1.0 / area) *
+                  ((p[1].y - p[2].y) * q[0] + (p[2].y - p[0].y) * q[1] + (p[0].y - p[1].y) * q[2]);
+  const Vec3 st = (1.0 / area) *
+                  ((p[2].x - p[1].x) * q[0] + (p[0].x - p[2].x) * q[1] + (p[1].x - p[0].x) * q[2]);
+  return 0.5 * (dot(ss, ss) + dot(st, st));
+}
+
+// The map's L2 stretch (area-weighted over the surface) and each vertex's (over its triangles).
+double map_stretch(const Chart& piece, const std::vector<Vec2>& uv,
+                   std::vector<double>* vertex_stretch) {
+  std::vector<double> sum(uv.size(), 0.0), area(uv.size(), 0.0);
+  double total = 0, total_area = 0;
+  for (const Triangle& t : piece.triangles) {
+    const double a =
+        norm(cross(piece.xyz[t[1]] - piece.xyz[t[0]], piece.xyz[t[2]] - piece.xyz[t[0]]));
+    const double s2 = l2_stretch2({uv[t[0]], uv[t[1]], uv[t[2]]},
+                                  {piece.xyz[t[0]], piece.xyz[t[1]], piece.xyz[t[2]]});
+    if (s2 == HUGE_VAL) return HUGE_VAL;
+    total += a * s2;
+    total_area += a;
+    for (uint32_t v : t) {
+      sum[v] += a * s2;
+      area[v] += a;
+    }
+  }
+  for (size_t v = 0; v < uv.size(); ++v) {
+    (*vertex_stretch)[v] = area[v] > 0 ? std::sqrt(sum[v] / area[v]) : 1.0;
+  }
+  return total_area > 0 ? std::sqrt(total / total_area) : 0.0;
+}
+
+// Yoshizawa, Belyaev, Seidel 2004 ("A fast and simple stretch-minimizing mesh
+// parameterization"): re-solves the convex-combination map with each neighbour's weight divided
+// by its vertex stretch, `iterations` times, keeping the map of least L2 stretch. Weights start
+// at inverse edge lengths; every map is a convex combination with the boundary fixed, so none
+// flips (checked anyway). Vertices with fixed[v] keep their uv.
+void reduce_stretch(const std::vector<char>& fixed, int iterations, Chart* piece) {
+  const size_t n = piece->uv.size();
+  std::vector<std::vector<uint32_t>> ring(n);
+  for (const Triangle& t : piece->triangles) {
+    for (int k = 0; k < 3; ++k) {
+      ring[t[k]].push_back(t[(k + 1) % 3]);
+      ring[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  std::vector<int> index(n, -1);
+  int unknowns = 0;
+  for (size_t v = 0; v < n; ++v) {
+    std::sort(ring[v].begin(), ring[v].end());
+    ring[v].erase(std::unique(ring[v].begin(), ring[v].end()), ring[v].end());
+    if (!fixed[v]) index[v] = unknowns++;
+  }
+  if (unknowns == 0) return;
+  std::vector<double> stretch(n, 1.0), scale(n, 1.0);
+  double best = map_stretch(*piece, piece->uv, &stretch);
+  if (!(best < HUGE_VAL)) return;
+  for (int it = 0; it < iterations; ++it) {
+    double largest = 0;
+    for (size_t v = 0; v < n; ++v) {
+      scale[v] /= std::max(stretch[v], 1e-300);
+      largest = std::max(largest, scale[v]);
+    }
+    for (double& s : scale) s /= largest;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
+    for (size_t i = 0; i < n; ++i) {
+      if (fixed[i]) continue;
+      double diagonal = 0;
+      for (uint32_t j : ring[i]) {
+        const double w =
+            std::max(scale[j], 1e-12) / std::max(distance(piece->xyz[i], piece->xyz[j]), 1e-300);
+        diagonal += w;
+        if (fixed[j]) {
+          rhs(index[i], 0) += w * piece->uv[j].x;
+          rhs(index[i], 1) += w * piece->uv[j].y;
+        } else {
+          entries.emplace_back(index[i], index[j], -w);
+        }
+      }
+      entries.emplace_back(index[i], index[i], diagonal);
+    }
+    Eigen::SparseMatrix<double> a(unknowns, unknowns);
+    a.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+    solver.compute(a);
+    if (solver.info() != Eigen::Success) return;
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    if (solver.info() != Eigen::Success) return;
+    std::vector<Vec2> uv = piece->uv;
+    for (size_t v = 0; v < n; ++v) {
+      if (index[v] >= 0) uv[v] = {x(index[v], 0), x(index[v], 1)};
+    }
+    const double candidate = map_stretch(*piece, uv, &stretch);
+    if (!(candidate < best)) return;
+    best = candidate;
+    piece->uv = std::move(uv);
+  }
+}
+
 // Re-parameterizes the clipped piece onto the canonical triangle with its sides spaced by
 // surface chord length and its corners at the region's corners; false (piece left affine) when
 // the piece is not a clean disc or its own map would flip a triangle.
-bool reparameterize(const std::array<Vec2, 3>& region, Chart* piece) {
+bool reparameterize(const std::array<Vec2, 3>& region, int stretch_iterations, Chart* piece) {
   auto adjacency = HalfedgeConnectivity::build(piece->uv.size(), piece->triangles);
   if (!adjacency.is_ok()) return false;
   const auto loops = adjacency.value().boundary_loops();
@@ -115,6 +221,11 @@ bool reparameterize(const std::array<Vec2, 3>& region, Chart* piece) {
   Chart mapped = *piece;
   mapped.uv = std::move(solved.value().uv);
   if (has_flips(mapped)) return false;
+  if (stretch_iterations > 0) {
+    std::vector<char> fixed_vertex(mapped.uv.size(), 0);
+    for (uint32_t v : loop) fixed_vertex[v] = 1;
+    reduce_stretch(fixed_vertex, stretch_iterations, &mapped);
+  }
   *piece = std::move(mapped);
   return true;
 }
@@ -128,7 +239,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
                         const BaseFaceMap& face_map, int geometric_levels,
                         std::vector<Vec3>* positions, std::vector<double>* level_seconds,
-                        GeometricSamplingStats* stats) {
+                        GeometricSamplingStats* stats, int stretch_iterations) {
   const int levels = hierarchy.levels();
   const int g = std::min(std::max(geometric_levels, 0), levels);
   const int64_t resolution = int64_t{1} << g;  // lattice of level g
@@ -241,7 +352,7 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
         // Re-parameterize the child's region on its own (clip, then map by arclength).
         Chart piece = without_unused_vertices(clip_chart(grid, child.region));
         ++stats->subcharts;
-        if (!reparameterize(child.region, &piece)) {
+        if (!reparameterize(child.region, stretch_iterations, &piece)) {
           ++stats->affine_fallbacks;
           piece = without_unused_vertices(clip_chart(grid, child.region));
           map_affinely(child.region, &piece);

@@ -41,6 +41,9 @@ Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
                   "face map covers " + std::to_string(face_map.domain_face.size()) +
                       " faces, hierarchy has " + std::to_string(hierarchy.base_face_count()));
   }
+  if (options.stretch_iterations < 0) {
+    return Status(StatusCode::kInvalidArgument, "stretch_iterations must be >= 0");
+  }
   if (options.geometric_levels < 0) {
     return Status(StatusCode::kInvalidArgument, "geometric_levels must be >= 0");
   }
@@ -51,7 +54,8 @@ Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
   if (options.geometric_levels > 0) {
     GeometricSamplingStats stats;
     SEMIWAVE_RETURN_IF_ERROR(sample_geometric(domain, hierarchy, face_map, options.geometric_levels,
-                                              &out.positions, &out.level_seconds, &stats));
+                                              &out.positions, &out.level_seconds, &stats,
+                                              options.stretch_iterations));
     out.subcharts = stats.subcharts;
     out.affine_fallbacks = stats.affine_fallbacks;
   } else {

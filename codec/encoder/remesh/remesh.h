@@ -37,7 +37,8 @@ enum class RemeshPlacement {
 struct RemeshOptions {
   int geometric_levels = 0;  // levels 1..G geometric, then `placement`
   RemeshPlacement placement = RemeshPlacement::kParametric;
-  double normal_reach = 1.0;  // kNormal: farthest piercing taken, in parent-edge lengths
+  double normal_reach = 1.0;   // kNormal: farthest piercing taken, in parent-edge lengths
+  int stretch_iterations = 0;  // geometric levels: stretch-reducing re-solves of each region map
 };
 
 struct Remesh {

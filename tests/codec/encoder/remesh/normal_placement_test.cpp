@@ -128,6 +128,56 @@ TEST_CASE("normal placement folds no more triangles than parametric placement (s
   }
 }
 
+TEST_CASE("stretch-reduced region maps: determinism, on the surface, the prefix property, no folds",
+          "[remesh][real][stretch]") {
+  for (const char* name : {"cow.off", "bunny00.off"}) {
+    INFO(name);
+    const test::DomainFixture& f = test::domain_fixture(name);
+    RemeshOptions options;
+    options.geometric_levels = 2;
+    options.stretch_iterations = 5;
+    const BaseFaceMap map = identity_face_map(f.domain.base.triangles.size());
+    const SemiRegularHierarchy coarse = hierarchy_of(f.domain, 3);
+    const SemiRegularHierarchy fine = hierarchy_of(f.domain, 4);
+    auto a = remesh(f.domain, f.locator, coarse, map, options);
+    auto b = remesh(f.domain, f.locator, fine, map, options);
+    auto again = remesh(f.domain, f.locator, fine, map, options);
+    REQUIRE(a.is_ok());
+    REQUIRE(b.is_ok());
+    REQUIRE(again.is_ok());
+    REQUIRE(b.value().positions.size() == fine.vertex_count(4));
+    CHECK(b.value().positions == again.value().positions);
+    for (size_t i = 0; i < a.value().positions.size(); ++i) {
+      REQUIRE(a.value().positions[i] == b.value().positions[i]);
+    }
+    Chart input;
+    input.xyz = f.input.positions;
+    input.uv.assign(f.input.positions.size(), Vec2{});
+    input.triangles = f.input.triangles;
+    const ChartBvh bvh(input);
+    const double diagonal = bounding_box(f.input.positions).diagonal();
+    double worst = 0;
+    for (const Vec3& p : b.value().positions) {
+      double d2 = 0;
+      bvh.closest(p, &d2);
+      worst = std::max(worst, std::sqrt(d2));
+    }
+    CHECK(worst <= 1e-9 * diagonal);
+    if (std::string(name) == "bunny00.off") {
+      const size_t plain = folds(remesh_level(
+          remesh_with(f.domain, f.locator, fine, 2, RemeshPlacement::kParametric), fine, 4));
+      CHECK(folds(remesh_level(b.value(), fine, 4)) <= plain);
+    }
+  }
+  RemeshOptions bad;
+  bad.stretch_iterations = -1;
+  const test::DomainFixture& f = test::domain_fixture("cow.off");
+  CHECK(remesh(f.domain, f.locator, hierarchy_of(f.domain, 1),
+               identity_face_map(f.domain.base.triangles.size()), bad)
+            .status()
+            .code() == StatusCode::kInvalidArgument);
+}
+
 TEST_CASE("normal placement: invalid reach is refused", "[remesh][real][normal]") {
   const test::DomainFixture& f = test::domain_fixture("cow.off");
   const SemiRegularHierarchy h = hierarchy_of(f.domain, 1);
@@ -146,6 +196,7 @@ struct Variant {
   int geometric;
   RemeshPlacement placement;
   double reach;
+  int stretch_iterations = 0;
 };
 
 void bench(const std::vector<const char*>& meshes, const std::vector<Variant>& variants) {
@@ -167,6 +218,7 @@ void bench(const std::vector<const char*>& meshes, const std::vector<Variant>& v
       options.geometric_levels = v.geometric;
       options.placement = v.placement;
       options.normal_reach = v.reach;
+      options.stretch_iterations = v.stretch_iterations;
       const auto start = std::chrono::steady_clock::now();
       auto r = remesh(domain.value(), locator, h,
                       identity_face_map(domain.value().base.triangles.size()), options);
@@ -188,9 +240,22 @@ TEST_CASE("bench: normal placement on the dev meshes at J = 5", "[.bench]") {
         {{"G=3 parametric", 3, RemeshPlacement::kParametric, 1},
          {"G=5 parametric", 5, RemeshPlacement::kParametric, 1},
          {"G=3 normal", 3, RemeshPlacement::kNormal, 1},
-         {"G=3 normal reach 4", 3, RemeshPlacement::kNormal, 4},
-         {"G=0 normal", 0, RemeshPlacement::kNormal, 1},
-         {"G=0 normal reach 4", 0, RemeshPlacement::kNormal, 4}});
+         {"G=0 normal", 0, RemeshPlacement::kNormal, 1}});
+}
+
+TEST_CASE("bench: stretch-reduced region maps", "[.bench-stretch]") {
+  bench({"cow.off", "camel.off", "elephant.off", "bones.off", "bunny00.off", "fandisk.off",
+         "knot1.off", "mushroom.off", "ChineseDragon-10kv.off"},
+        {{"G=3 stretch 5", 3, RemeshPlacement::kParametric, 1, 5},
+         {"G=5 stretch 5", 5, RemeshPlacement::kParametric, 1, 5},
+         {"G=3 stretch 5 normal", 3, RemeshPlacement::kNormal, 1, 5}});
+}
+
+TEST_CASE("bench: stretch iterations", "[.bench-stretch-iterations]") {
+  bench({"cow.off", "camel.off", "elephant.off", "bones.off"},
+        {{"G=3 stretch 10", 3, RemeshPlacement::kParametric, 1, 10},
+         {"G=3 stretch 20", 3, RemeshPlacement::kParametric, 1, 20},
+         {"G=4 stretch 20", 4, RemeshPlacement::kParametric, 1, 20}});
 }
 
 TEST_CASE("bench: normal placement reach on the meshes with protrusions", "[.bench-reach]") {
@@ -202,4 +267,48 @@ TEST_CASE("bench: normal placement reach on the meshes with protrusions", "[.ben
          {"G=1 normal reach 4", 1, RemeshPlacement::kNormal, 4}});
 }
 
+}  // namespace semiwave
+
+namespace semiwave {
+TEST_CASE("diag: where the remesh misses the input", "[.diag]") {
+  for (const char* name : {"cow.off", "bones.off", "elephant.off"}) {
+    auto input = read_mesh_for_codec(test::real_mesh(name));
+    REQUIRE(input.is_ok());
+    auto domain = build_base_domain_for_any_mesh(input.value());
+    REQUIRE(domain.is_ok());
+    const BaseDomain& d = domain.value();
+    const SurfaceLocator locator(d);
+    const SemiRegularHierarchy h = hierarchy_of(d, 5);
+    const Remesh r = remesh_with(d, locator, h, 3, RemeshPlacement::kParametric);
+    const TriMesh level = remesh_level(r, h, 5);
+    DistanceOptions o;
+    o.samples = 100000;
+    const SurfaceDistance sd = surface_distance(input.value(), level, o);
+    std::printf("%s: max_ab %.4f%% max_ba %.4f%% rms_ab %.2e rms_ba %.2e\n", name, 100 * sd.max_ab,
+                100 * sd.max_ba, sd.rms_ab, sd.rms_ba);
+    Chart c;
+    c.xyz = level.positions;
+    c.uv.assign(c.xyz.size(), Vec2{});
+    c.triangles = level.triangles;
+    const ChartBvh bvh(c);
+    const double diag = bounding_box(input.value().positions).diagonal();
+    std::vector<std::pair<double, uint32_t>> worst;
+    for (uint32_t v = 0; v < input.value().positions.size(); ++v) {
+      double d2 = 0;
+      bvh.closest(input.value().positions[v], &d2);
+      worst.emplace_back(std::sqrt(d2) / diag, v);
+    }
+    std::sort(worst.rbegin(), worst.rend());
+    size_t over = 0;
+    for (auto& w : worst) over += w.first > 0.0025;
+    std::printf("  input vertices farther than 0.25%%: %zu of %zu\n", over, worst.size());
+    for (int i = 0; i < 8; ++i) {
+      const uint32_t v = worst[i].second;
+      const DomainPoint p = d.vertex_map[v];
+      const Vec3 x = input.value().positions[v];
+      std::printf("  v%u %.4f%% at (%.3f %.3f %.3f) base face %u uv (%.4f %.4f)\n", v,
+                  100 * worst[i].first, x.x, x.y, x.z, p.face, p.u, p.v);
+    }
+  }
+}
 }  // namespace semiwave
