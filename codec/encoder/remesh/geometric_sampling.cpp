@@ -292,6 +292,17 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
   for (uint32_t f = 0; f < faces; ++f) {
     cells[f].face = f;
     cells[f].chart = base_cell_chart(domain, face_map, f);
+    if (stretch_iterations > 0) {  // the base chart too: its inner splits follow the surface
+      auto adjacency =
+          HalfedgeConnectivity::build(cells[f].chart.uv.size(), cells[f].chart.triangles);
+      if (adjacency.is_ok()) {
+        std::vector<char> fixed_vertex(cells[f].chart.uv.size(), 0);
+        for (const auto& loop : adjacency.value().boundary_loops()) {
+          for (uint32_t v : loop) fixed_vertex[v] = 1;
+        }
+        reduce_stretch(fixed_vertex, stretch_iterations, &cells[f].chart);
+      }
+    }
     const ChartGrid grid(cells[f].chart);
     const std::array<Vec2, 3> corners{Vec2{0, 0}, Vec2{1, 0}, Vec2{0, 1}};
     const auto lattice = cell_corners(cells[f]);

@@ -23,8 +23,9 @@ struct GeometricSamplingStats {
 // Positions of every vertex of `hierarchy`: levels 1..G by geometric splitting, levels G+1..J
 // parametrically inside the level-G regions' maps (G = min(geometric_levels, J)). Level 0
 // vertices are the corners of the charts. `positions` is resized to the finest level.
-// stretch_iterations > 0: each region's own map is then relaxed towards least L2 stretch
-// (Yoshizawa et al. 2004, that many re-weighted solves, the best kept), so parts of the surface
+// stretch_iterations > 0: each base chart (boundary fixed) and each region's own map is then
+// relaxed towards least L2 stretch (Yoshizawa et al. 2004, that many re-weighted solves, the
+// best kept), so parts of the surface
 // its convex-combination map collapses (horns, ears, limbs inside a region) get their share.
 // Preconditions: as remesh() (face_map relates the hierarchy's base faces to domain faces,
 // with the same orientation). Errors: kInternal if a level's vertex is not reached.

@@ -37,8 +37,12 @@ enum class RemeshPlacement {
 struct RemeshOptions {
   int geometric_levels = 0;  // levels 1..G geometric, then `placement`
   RemeshPlacement placement = RemeshPlacement::kParametric;
-  double normal_reach = 1.0;   // kNormal: farthest piercing taken, in parent-edge lengths
-  int stretch_iterations = 0;  // geometric levels: stretch-reducing re-solves of each region map
+  double normal_reach = 1.0;  // kNormal: farthest piercing taken, in parent-edge lengths
+  // Geometric levels: each region's map (and each base chart, before its first split) relaxed
+  // towards least L2 stretch by this many re-weighted solves (geometric_sampling.h). Where a
+  // convex-combination map collapses a horn or a limb, parametric and geometric samples miss
+  // it (G = 5 does not help); 20 brings camel's J = 5 remesh from 70.0 to 84.5 dB.
+  int stretch_iterations = 0;
 };
 
 struct Remesh {

@@ -247,13 +247,14 @@ TEST_CASE("bench: stretch-reduced region maps", "[.bench-stretch]") {
   bench({"cow.off", "camel.off", "elephant.off", "bones.off", "bunny00.off", "fandisk.off",
          "knot1.off", "mushroom.off", "ChineseDragon-10kv.off"},
         {{"G=3 stretch 5", 3, RemeshPlacement::kParametric, 1, 5},
-         {"G=5 stretch 5", 5, RemeshPlacement::kParametric, 1, 5},
-         {"G=3 stretch 5 normal", 3, RemeshPlacement::kNormal, 1, 5}});
+         {"G=3 stretch 20", 3, RemeshPlacement::kParametric, 1, 20},
+         {"G=5 stretch 20", 5, RemeshPlacement::kParametric, 1, 20},
+         {"G=3 stretch 20 normal", 3, RemeshPlacement::kNormal, 1, 20}});
 }
 
 TEST_CASE("bench: stretch iterations", "[.bench-stretch-iterations]") {
   bench({"cow.off", "camel.off", "elephant.off", "bones.off"},
-        {{"G=3 stretch 10", 3, RemeshPlacement::kParametric, 1, 10},
+        {{"G=3 stretch 5", 3, RemeshPlacement::kParametric, 1, 5},
          {"G=3 stretch 20", 3, RemeshPlacement::kParametric, 1, 20},
          {"G=4 stretch 20", 4, RemeshPlacement::kParametric, 1, 20}});
 }
@@ -279,7 +280,12 @@ TEST_CASE("diag: where the remesh misses the input", "[.diag]") {
     const BaseDomain& d = domain.value();
     const SurfaceLocator locator(d);
     const SemiRegularHierarchy h = hierarchy_of(d, 5);
-    const Remesh r = remesh_with(d, locator, h, 3, RemeshPlacement::kParametric);
+    RemeshOptions options;
+    options.geometric_levels = 3;
+    options.stretch_iterations = 20;
+    auto rr = remesh(d, locator, h, identity_face_map(d.base.triangles.size()), options);
+    REQUIRE(rr.is_ok());
+    const Remesh& r = rr.value();
     const TriMesh level = remesh_level(r, h, 5);
     DistanceOptions o;
     o.samples = 100000;
