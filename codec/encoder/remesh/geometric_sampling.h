@@ -25,8 +25,8 @@ struct GeometricSamplingStats {
 // vertices are the corners of the charts. `positions` is resized to the finest level.
 // stretch_iterations > 0: each base chart (boundary fixed) and each region's own map is then
 // relaxed towards least L2 stretch (Yoshizawa et al. 2004, that many re-weighted solves, the
-// best kept), so parts of the surface
-// its convex-combination map collapses (horns, ears, limbs inside a region) get their share.
+// best kept), so parts of the surface a convex-combination map collapses (horns, ears, limbs
+// inside a region) get their share of the samples.
 // Preconditions: as remesh() (face_map relates the hierarchy's base faces to domain faces,
 // with the same orientation). Errors: kInternal if a level's vertex is not reached.
 Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
