@@ -35,6 +35,8 @@ struct EncodeArgs {
   double step = 0, psnr = 0;
   std::string transform = "butterfly-normal", param = "shape-preserving", update = "none";
   int geometric = stream::kDefaultGeometricLevels;
+  int stretch_iterations = stream::kDefaultStretchIterations;
+  double stretch_threshold = stream::kDefaultStretchThreshold;
   unsigned chunk_vertices = 0;
   int zstd_level = stream::kDefaultZstdLevel;
   int coefficient_coding = stream::WriterOptions{}.coefficient_coding;
@@ -47,6 +49,8 @@ int run_encode(const EncodeArgs& a) {
   EncodeMeshOptions o;
   o.base_faces = a.base_faces;
   o.geometric_levels = a.geometric;
+  o.stretch_iterations = a.stretch_iterations;
+  o.stretch_threshold = a.stretch_threshold;
   o.psnr = a.psnr;
   o.stream.levels = a.levels;
   // The measured best setting for each step: tangential step 2x the normal one, deadzone 0.2.
@@ -173,6 +177,15 @@ void setup_encode(CLI::App& app) {
       ->check(CLI::IsMember({"none", "edge-eighth", "loop-vertex"}));
   cmd->add_option("--param", a->param, "parameterization weights")
       ->check(CLI::IsMember({"shape-preserving", "harmonic", "mean-value"}));
+  cmd->add_option("--stretch-iterations", a->stretch_iterations,
+                  "remesh: re-weighted solves relaxing each geometric level's maps towards least "
+                  "stretch (0: Floater's maps as they are)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--stretch-threshold", a->stretch_threshold,
+                  "remesh: relax only maps whose scale-free L2 stretch exceeds this")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--geometric", a->geometric,
                   "levels sampled geometrically (remesh; capped at --levels)")
       ->check(CLI::NonNegativeNumber)

@@ -37,6 +37,8 @@ struct RdArgs {
   int base_faces = 0;  // 0: the encoder's automatic choice
   int base_bits = 0;   // 0: the encoder's default
   int geometric = stream::kDefaultGeometricLevels;
+  int stretch_iterations = stream::kDefaultStretchIterations;
+  double stretch_threshold = stream::kDefaultStretchThreshold;
   double tangent_ratio = 0;  // 0: the encoder's recommended ratio
   bool no_predicted = false;
   std::vector<std::string> codecs = {"draco", "simplify", "lod", "semiwave"};
@@ -88,6 +90,8 @@ int run_rd_command(const RdArgs& args) {
     semiwave.base_faces = args.base_faces;
     if (args.base_bits > 0) semiwave.base_coder.quantization_bits = args.base_bits;
     semiwave.geometric_levels = args.geometric;
+    semiwave.stretch_iterations = args.stretch_iterations;
+    semiwave.stretch_threshold = args.stretch_threshold;
     semiwave.tangent_ratio = args.tangent_ratio;
     semiwave.predicted = !args.no_predicted;
     if (!args.steps.empty()) semiwave.steps = args.steps;
@@ -197,6 +201,14 @@ void setup_rd(CLI::App& app) {
                   "Semiwave: Draco position bits of the base mesh (0: from each step)")
       ->check(CLI::Range(0, 30));
   cmd->add_option("--geometric", args->geometric, "Semiwave: levels sampled geometrically")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--stretch-threshold", args->stretch_threshold,
+                  "Semiwave: relax only maps whose scale-free L2 stretch exceeds this")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--stretch-iterations", args->stretch_iterations,
+                  "Semiwave: stretch relaxation of the geometric levels' maps (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--tangent-ratio", args->tangent_ratio,

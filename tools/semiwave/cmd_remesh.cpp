@@ -27,6 +27,8 @@ struct RemeshArgs {
   std::string input, output;
   int levels = 4;
   int geometric = 0;
+  int stretch_iterations = 0;
+  double stretch_threshold = 0;
   int base_faces = 0;
   size_t samples = 100000;
   bool json = false;
@@ -56,6 +58,8 @@ int run_remesh(const RemeshArgs& args) {
   if (!hierarchy.is_ok()) return report_error(hierarchy.status());
   RemeshOptions options;
   options.geometric_levels = args.geometric;
+  options.stretch_iterations = args.stretch_iterations;
+  options.stretch_threshold = args.stretch_threshold;
   t0 = std::chrono::steady_clock::now();
   Result<Remesh> remeshed =
       remesh(d, locator, hierarchy.value(), identity_face_map(d.base.triangles.size()), options);
@@ -148,6 +152,7 @@ int run_remesh(const RemeshArgs& args) {
                                 {"base_vertices", d.base.positions.size()},
                                 {"base_faces", d.base.triangles.size()},
                                 {"geometric_levels", args.geometric},
+                                {"stretch_iterations", args.stretch_iterations},
                                 {"subcharts", remeshed.value().subcharts},
                                 {"affine_fallbacks", remeshed.value().affine_fallbacks},
                                 {"levels", levels},
@@ -191,6 +196,12 @@ void setup_remesh(CLI::App& app) {
   sub->add_option("--levels,-J", args->levels, "Subdivision levels J")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  sub->add_option("--stretch-iterations", args->stretch_iterations,
+                  "Re-weighted solves relaxing the geometric levels' maps towards least stretch")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--stretch-threshold", args->stretch_threshold,
+                  "Relax only maps whose scale-free L2 stretch exceeds this")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--geometric,-G", args->geometric,
                   "Levels sampled geometrically (arclength midpoints) before parametric")
       ->check(CLI::Range(0, 8))

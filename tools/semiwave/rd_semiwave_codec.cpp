@@ -138,6 +138,8 @@ stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& o) {
   encode.base_faces = o.base_faces;
   encode.weights = o.weights;
   encode.geometric_levels = o.geometric_levels;
+  encode.stretch_iterations = o.stretch_iterations;
+  encode.stretch_threshold = o.stretch_threshold;
   encode.stream = o.stream;
   encode.base_coder = o.base_coder;
   return encode;

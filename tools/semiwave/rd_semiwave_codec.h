@@ -22,6 +22,8 @@ struct SemiwaveRdOptions {
   param::Weights weights = param::Weights::kShapePreserving;
   // remesh: levels sampled geometrically before parametric ones
   int geometric_levels = stream::kDefaultGeometricLevels;
+  int stretch_iterations = stream::kDefaultStretchIterations;
+  double stretch_threshold = stream::kDefaultStretchThreshold;
   // levels (kAutomaticLevels: stream::levels_for_mesh), transform, update; quantization.step
   // is replaced by the sweep's
   stream::StreamOptions stream = stream::EncodeMeshOptions::automatic_levels();

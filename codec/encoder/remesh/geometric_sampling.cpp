@@ -127,7 +127,10 @@ double map_stretch(const Chart& piece, const std::vector<Vec2>& uv,
 // by its vertex stretch, `iterations` times, keeping the map of least L2 stretch. Weights start
 // at inverse edge lengths; every map is a convex combination with the boundary fixed, so none
 // flips (checked anyway). Vertices with fixed[v] keep their uv.
-void reduce_stretch(const std::vector<char>& fixed, int iterations, Chart* piece) {
+void reduce_stretch(const std::vector<char>& fixed, const StretchRelaxation& relaxation,
+                    Chart* piece) {
+  const int iterations = relaxation.iterations;
+  if (iterations <= 0) return;
   const size_t n = piece->uv.size();
   std::vector<std::vector<uint32_t>> ring(n);
   for (const Triangle& t : piece->triangles) {
@@ -147,6 +150,15 @@ void reduce_stretch(const std::vector<char>& fixed, int iterations, Chart* piece
   std::vector<double> stretch(n, 1.0), scale(n, 1.0);
   double best = map_stretch(*piece, piece->uv, &stretch);
   if (!(best < HUGE_VAL)) return;
+  double uv_area = 0, surface_area2 = 0;  // both doubled
+  for (const Triangle& t : piece->triangles) {
+    uv_area += cross(piece->uv[t[1]] - piece->uv[t[0]], piece->uv[t[2]] - piece->uv[t[0]]);
+    surface_area2 +=
+        norm(cross(piece->xyz[t[1]] - piece->xyz[t[0]], piece->xyz[t[2]] - piece->xyz[t[0]]));
+  }
+  if (!(surface_area2 > 0) || best * std::sqrt(uv_area / surface_area2) <= relaxation.threshold) {
+    return;
+  }
   for (int it = 0; it < iterations; ++it) {
     double largest = 0;
     for (size_t v = 0; v < n; ++v) {
@@ -193,7 +205,8 @@ void reduce_stretch(const std::vector<char>& fixed, int iterations, Chart* piece
 // Re-parameterizes the clipped piece onto the canonical triangle with its sides spaced by
 // surface chord length and its corners at the region's corners; false (piece left affine) when
 // the piece is not a clean disc or its own map would flip a triangle.
-bool reparameterize(const std::array<Vec2, 3>& region, int stretch_iterations, Chart* piece) {
+bool reparameterize(const std::array<Vec2, 3>& region, const StretchRelaxation& relaxation,
+                    Chart* piece) {
   auto adjacency = HalfedgeConnectivity::build(piece->uv.size(), piece->triangles);
   if (!adjacency.is_ok()) return false;
   const auto loops = adjacency.value().boundary_loops();
@@ -221,10 +234,10 @@ bool reparameterize(const std::array<Vec2, 3>& region, int stretch_iterations, C
   Chart mapped = *piece;
   mapped.uv = std::move(solved.value().uv);
   if (has_flips(mapped)) return false;
-  if (stretch_iterations > 0) {
+  if (relaxation.iterations > 0) {
     std::vector<char> fixed_vertex(mapped.uv.size(), 0);
     for (uint32_t v : loop) fixed_vertex[v] = 1;
-    reduce_stretch(fixed_vertex, stretch_iterations, &mapped);
+    reduce_stretch(fixed_vertex, relaxation, &mapped);
   }
   *piece = std::move(mapped);
   return true;
@@ -239,7 +252,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
                         const BaseFaceMap& face_map, int geometric_levels,
                         std::vector<Vec3>* positions, std::vector<double>* level_seconds,
-                        GeometricSamplingStats* stats, int stretch_iterations) {
+                        GeometricSamplingStats* stats, const StretchRelaxation& relaxation) {
   const int levels = hierarchy.levels();
   const int g = std::min(std::max(geometric_levels, 0), levels);
   const int64_t resolution = int64_t{1} << g;  // lattice of level g
@@ -292,7 +305,7 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
   for (uint32_t f = 0; f < faces; ++f) {
     cells[f].face = f;
     cells[f].chart = base_cell_chart(domain, face_map, f);
-    if (stretch_iterations > 0) {  // the base chart too: its inner splits follow the surface
+    if (relaxation.iterations > 0) {  // the base chart too: its inner splits follow the surface
       auto adjacency =
           HalfedgeConnectivity::build(cells[f].chart.uv.size(), cells[f].chart.triangles);
       if (adjacency.is_ok()) {
@@ -300,7 +313,7 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
         for (const auto& loop : adjacency.value().boundary_loops()) {
           for (uint32_t v : loop) fixed_vertex[v] = 1;
         }
-        reduce_stretch(fixed_vertex, stretch_iterations, &cells[f].chart);
+        reduce_stretch(fixed_vertex, relaxation, &cells[f].chart);
       }
     }
     const ChartGrid grid(cells[f].chart);
@@ -363,7 +376,7 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
         // Re-parameterize the child's region on its own (clip, then map by arclength).
         Chart piece = without_unused_vertices(clip_chart(grid, child.region));
         ++stats->subcharts;
-        if (!reparameterize(child.region, stretch_iterations, &piece)) {
+        if (!reparameterize(child.region, relaxation, &piece)) {
           ++stats->affine_fallbacks;
           piece = without_unused_vertices(clip_chart(grid, child.region));
           map_affinely(child.region, &piece);

@@ -20,18 +20,26 @@ struct GeometricSamplingStats {
   size_t affine_fallbacks = 0;  // regions whose own map failed or flipped: kept affine instead
 };
 
+// Stretch relaxation of the geometric levels' maps (Yoshizawa et al. 2004).
+struct StretchRelaxation {
+  int iterations = 0;  // re-weighted solves, the best kept (0: none)
+  // Only maps whose scale-free L2 stretch (Sander's, over that of the similarity with the same
+  // areas: 1 for a map that only scales) exceeds this are relaxed.
+  double threshold = 0.0;
+};
+
 // Positions of every vertex of `hierarchy`: levels 1..G by geometric splitting, levels G+1..J
 // parametrically inside the level-G regions' maps (G = min(geometric_levels, J)). Level 0
 // vertices are the corners of the charts. `positions` is resized to the finest level.
-// stretch_iterations > 0: each base chart (boundary fixed) and each region's own map is then
-// relaxed towards least L2 stretch (Yoshizawa et al. 2004, that many re-weighted solves, the
-// best kept), so parts of the surface a convex-combination map collapses (horns, ears, limbs
-// inside a region) get their share of the samples.
-// Preconditions: as remesh() (face_map relates the hierarchy's base faces to domain faces,
+// relaxation.iterations > 0: each base chart (boundary fixed) and each region's own map whose
+// scale-free L2 stretch exceeds relaxation.threshold is then relaxed towards least L2 stretch
+// (Yoshizawa et al. 2004, that many re-weighted solves, the best kept), so parts of the surface a
+// convex-combination map collapses (horns, ears, limbs inside a region) get their share of the
+// samples. Preconditions: as remesh() (face_map relates the hierarchy's base faces to domain faces,
 // with the same orientation). Errors: kInternal if a level's vertex is not reached.
 Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
                         const BaseFaceMap& face_map, int geometric_levels,
                         std::vector<Vec3>* positions, std::vector<double>* level_seconds,
-                        GeometricSamplingStats* stats, int stretch_iterations = 0);
+                        GeometricSamplingStats* stats, const StretchRelaxation& relaxation = {});
 
 }  // namespace semiwave

@@ -53,9 +53,9 @@ Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
   Remesh out;
   if (options.geometric_levels > 0) {
     GeometricSamplingStats stats;
-    SEMIWAVE_RETURN_IF_ERROR(sample_geometric(domain, hierarchy, face_map, options.geometric_levels,
-                                              &out.positions, &out.level_seconds, &stats,
-                                              options.stretch_iterations));
+    SEMIWAVE_RETURN_IF_ERROR(sample_geometric(
+        domain, hierarchy, face_map, options.geometric_levels, &out.positions, &out.level_seconds,
+        &stats, StretchRelaxation{options.stretch_iterations, options.stretch_threshold}));
     out.subcharts = stats.subcharts;
     out.affine_fallbacks = stats.affine_fallbacks;
   } else {

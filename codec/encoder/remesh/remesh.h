@@ -43,6 +43,8 @@ struct RemeshOptions {
   // convex-combination map collapses a horn or a limb, parametric and geometric samples miss
   // it (G = 5 does not help); 20 brings camel's J = 5 remesh from 70.0 to 84.5 dB.
   int stretch_iterations = 0;
+  // Only maps whose scale-free L2 stretch exceeds this are relaxed (geometric_sampling.h).
+  double stretch_threshold = 0.0;
 };
 
 struct Remesh {

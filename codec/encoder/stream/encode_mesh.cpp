@@ -109,6 +109,8 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   const SurfaceLocator locator(d);
   RemeshOptions remesh_options;
   remesh_options.geometric_levels = std::min(options.geometric_levels, stream_options.levels);
+  remesh_options.stretch_iterations = options.stretch_iterations;
+  remesh_options.stretch_threshold = options.stretch_threshold;
   // The remesh over a decoded base (its order is the hierarchy's) that stands for the domain
   // through `map`.
   auto remesh_over = [&](const TriMesh& base, const BaseFaceMap& map) -> Result<Remesh> {

@@ -22,6 +22,16 @@ namespace semiwave::stream {
 // 78.1 -> 78.5, bunny00 77 -> 78.2; it costs about 2x the remesh time (bunny00: 5 s in all).
 inline constexpr int kDefaultGeometricLevels = 3;
 
+// Stretch relaxation of the geometric levels' maps (RemeshOptions::stretch_iterations). Measured
+// with `semiwave remesh -J 5 -G 3` on the 9 dev meshes (tests/codec/encoder/remesh
+// "[.bench]"): 20 iterations lift camel 70.0 -> 84.5 dB (Hausdorff 1.00 -> 0.28 % of the
+// diagonal), cow 54.1 -> 68.9, bones 69.2 -> 72.5, elephant 75.1 -> 76.5, and move the other five
+// by at most 0.04 dB, at no measurable cost in time; rate-distortion in tools/rd.sh.
+inline constexpr int kDefaultStretchIterations = 20;
+// Only maps whose scale-free L2 stretch exceeds this are relaxed: relaxing every map cost
+// bunny00 5 % more bytes at the default step (-2.1 dB at 1 bpv in `semiwave rd`) for no PSNR.
+inline constexpr double kDefaultStretchThreshold = 1.5;
+
 // Draco position bits for the base mesh at normal step `step` (relative to the diagonal):
 // clamp(ceil(log2(1 / step)) - 1, 8, 16). Base vertices are a few hundred of the finest
 // level's vertices, so their error barely shows: `semiwave rd --base-bits 8|9|10|12` on camel
@@ -56,6 +66,8 @@ struct EncodeMeshOptions {
   param::Weights weights = param::Weights::kShapePreserving;
   // remesh: levels sampled geometrically before parametric ones (capped at J)
   int geometric_levels = kDefaultGeometricLevels;
+  int stretch_iterations = kDefaultStretchIterations;  // remesh: geometric maps' stretch relaxation
+  double stretch_threshold = kDefaultStretchThreshold;  // ... of maps stretched beyond this
   double psnr = 0;  // > 0: derive the step from this PSNR target (dB) instead
   StreamOptions stream = automatic_levels();  // levels kAutomaticLevels: levels_for_mesh
   // quantization_bits 0 (the default here): base_bits_for_step(stream.quantization.step).
