@@ -20,12 +20,7 @@
 namespace semiwave {
 namespace {
 
-SemiRegularHierarchy hierarchy_of(const BaseDomain& d, int levels) {
-  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
-                                       d.base.triangles, levels);
-  REQUIRE(h.is_ok());
-  return std::move(h).value();
-}
+using test::hierarchy_of;
 
 Remesh remesh_with(const BaseDomain& domain, const SurfaceLocator& locator,
                    const SemiRegularHierarchy& h, int geometric, RemeshPlacement placement) {
@@ -92,20 +87,8 @@ TEST_CASE("normal placement: counts, determinism, on the surface, the prefix pro
     for (size_t i = 0; i < b.positions.size(); ++i) REQUIRE(b.positions[i] == again.positions[i]);
     for (size_t i = 0; i < a.positions.size(); ++i) REQUIRE(a.positions[i] == b.positions[i]);
     // Every vertex on the input surface.
-    Chart input;
-    input.xyz = f.input.positions;
-    input.uv.assign(f.input.positions.size(), Vec2{});
-    input.triangles = f.input.triangles;
-    const ChartBvh bvh(input);
     const double diagonal = bounding_box(f.input.positions).diagonal();
-    double worst = 0;
-    for (const Vec3& p : b.positions) {
-      REQUIRE(is_finite(p));
-      double d2 = 0;
-      bvh.closest(p, &d2);
-      worst = std::max(worst, std::sqrt(d2));
-    }
-    CHECK(worst <= 1e-9 * diagonal);
+    CHECK(test::worst_distance_to_input(f, b.positions) <= 1e-9 * diagonal);
   }
 }
 
@@ -150,19 +133,8 @@ TEST_CASE("stretch-reduced region maps: determinism, on the surface, the prefix 
     for (size_t i = 0; i < a.value().positions.size(); ++i) {
       REQUIRE(a.value().positions[i] == b.value().positions[i]);
     }
-    Chart input;
-    input.xyz = f.input.positions;
-    input.uv.assign(f.input.positions.size(), Vec2{});
-    input.triangles = f.input.triangles;
-    const ChartBvh bvh(input);
     const double diagonal = bounding_box(f.input.positions).diagonal();
-    double worst = 0;
-    for (const Vec3& p : b.value().positions) {
-      double d2 = 0;
-      bvh.closest(p, &d2);
-      worst = std::max(worst, std::sqrt(d2));
-    }
-    CHECK(worst <= 1e-9 * diagonal);
+    CHECK(test::worst_distance_to_input(f, b.value().positions) <= 1e-9 * diagonal);
     if (std::string(name) == "bunny00.off") {
       const size_t plain = folds(remesh_level(
           remesh_with(f.domain, f.locator, fine, 2, RemeshPlacement::kParametric), fine, 4));

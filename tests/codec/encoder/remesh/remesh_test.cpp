@@ -16,12 +16,7 @@
 namespace semiwave {
 namespace {
 
-SemiRegularHierarchy hierarchy_of(const BaseDomain& d, int levels) {
-  auto h = SemiRegularHierarchy::build(static_cast<uint32_t>(d.base.positions.size()),
-                                       d.base.triangles, levels);
-  REQUIRE(h.is_ok());
-  return std::move(h).value();
-}
+using test::hierarchy_of;
 
 Remesh remesh_of(const test::DomainFixture& f, const SemiRegularHierarchy& h, int geometric) {
   RemeshOptions options;
