@@ -40,9 +40,11 @@ inline constexpr double kDefaultStretchThreshold = 1.5;
 int base_bits_for_step(double step);
 
 // Extra Draco bits when a component is its own base mesh (identity fallback): there the base
-// vertices are a quarter of the finest level's vertices (J = 1), so their Draco error is not
-// negligible next to the coefficients' step; 2 more bits put Draco's cell (diagonal / 2^bits)
-// near the normal step.
+// vertices are a quarter of the finest level's vertices (J = 1), so their Draco error shows.
+// No dev mesh takes that path; measured on the corpus's identity meshes at the default step
+// (`semiwave encode --base-bits 10|12`, then decode and `semiwave compare`): anchor 77.6 -> 79.8
+// dB for 1.06x the bytes, joint 79.7 -> 79.9 (1.06x), pipe 78.1 -> 79.2 (1.03x), u 76.9 -> 80.3
+// (1.10x).
 inline constexpr int kIdentityBaseExtraBits = 2;
 bool has_identity_component(const BaseDomain& domain);
 
