@@ -26,7 +26,11 @@ inline constexpr int kDefaultGeometricLevels = 3;
 // with `semiwave remesh -J 5 -G 3` on the 9 dev meshes (tests/codec/encoder/remesh
 // "[.bench]"): 20 iterations lift camel 70.0 -> 84.5 dB (Hausdorff 1.00 -> 0.28 % of the
 // diagonal), cow 54.1 -> 68.9, bones 69.2 -> 72.5, elephant 75.1 -> 76.5, and move the other five
-// by at most 0.04 dB, at no measurable cost in time; rate-distortion in tools/rd.sh.
+// by at most 0.04 dB, at no measurable cost in time. `semiwave rd` on the 9 dev meshes (with the
+// threshold below) against none, gain over the best alternative at 4 / 8 / 16 bpv: camel +4.1 /
+// +6.7 / +7.4 dB, cow +2.0 / +5.7 / +7.7, elephant +1.6 / +0.3 / +0.5, bones 0 / +0.4 / +0.7;
+// knot1, ChineseDragon-10kv unchanged (within 0.04); mushroom -1.5 at 8 bpv, bunny00 -0.76 at
+// 2 bpv, fandisk -2.1 at 16 bpv.
 inline constexpr int kDefaultStretchIterations = 20;
 // Only maps whose scale-free L2 stretch exceeds this are relaxed: relaxing every map cost
 // bunny00 5 % more bytes at the default step (-2.1 dB at 1 bpv in `semiwave rd`) for no PSNR.
