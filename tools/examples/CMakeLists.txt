@@ -7,6 +7,15 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
                          $<$<BOOL:${SEMIWAVE_WERROR}>:-Werror>)
 endif()
 
+# The native side of the WebAssembly tests and benchmarks (tests/wasm, tools/viewer_test.sh,
+# tools/bench_wasm.sh): level hashes, the C library's messages, decode timings.
+add_executable(native_decode native_decode.c)
+target_link_libraries(native_decode PRIVATE semiwave_decoder)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(native_decode PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${SEMIWAVE_WERROR}>:-Werror>)
+endif()
+
 # The check that the decoder-only configuration builds and links (configures the project in a
 # temporary directory with the encoder off; see check_decoder_only.cmake).
 if(SEMIWAVE_BUILD_ENCODER AND SEMIWAVE_BUILD_TESTS)

@@ -1,0 +1,51 @@
+// Types of semiwave_loader.js: the three.js loader for Semiwave streams.
+import { BufferGeometry, Loader, LoadingManager } from 'three';
+import { SemiwaveMesh, WasmSource } from './semiwave_decoder.js';
+
+export interface SemiwaveLevelEvent {
+  /** the level this geometry shows (J for a prediction) */
+  level: number;
+  /** true: level J predicted from the ready levels, missing coefficients taken as zero */
+  predicted: boolean;
+  geometry: BufferGeometry;
+  mesh: SemiwaveMesh;
+  vertexCount: number;
+  triangleCount: number;
+  bytesReceived: number;
+  /** Content-Length, or 0 when unknown */
+  bytesTotal: number;
+  /** J + 1 */
+  levelCount: number;
+  /** decoding time of this level: the feed that completed it plus the mesh copy */
+  decodeMs: number;
+  /** since the stream started */
+  elapsedMs: number;
+}
+
+export interface SemiwaveProgress {
+  loaded: number;
+  total: number;
+  lengthComputable: boolean;
+}
+
+export function geometryFromMesh(mesh: SemiwaveMesh): BufferGeometry;
+
+export class SemiwaveLoader extends Loader<BufferGeometry> {
+  constructor(manager?: LoadingManager);
+  predict: boolean;
+  throttleBitsPerSecond: number;
+  onLevel: ((event: SemiwaveLevelEvent) => void) | null;
+  setPredict(predict: boolean): this;
+  setThrottle(bitsPerSecond: number): this;
+  setWasm(source: WasmSource): this;
+  load(url: string, onLoad?: (geometry: BufferGeometry) => void,
+       onProgress?: (event: SemiwaveProgress) => void, onError?: (error: unknown) => void,
+       onLevel?: (event: SemiwaveLevelEvent) => void): void;
+  loadAsync(url: string, onProgress?: (event: SemiwaveProgress) => void,
+            onLevel?: (event: SemiwaveLevelEvent) => void): Promise<BufferGeometry>;
+  loadStream(stream: ReadableStream<Uint8Array>, options?: {
+    total?: number;
+    onProgress?: (event: SemiwaveProgress) => void;
+    onLevel?: (event: SemiwaveLevelEvent) => void;
+  }): Promise<BufferGeometry>;
+}
