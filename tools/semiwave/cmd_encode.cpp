@@ -18,6 +18,7 @@
 #include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
 #include "tools/semiwave/domain_report.h"
+#include "tools/semiwave/fidelity_options.h"
 #include "tools/semiwave/repair_json.h"
 
 namespace semiwave::cli {
@@ -37,6 +38,7 @@ struct EncodeArgs {
   int geometric = stream::kDefaultGeometricLevels;
   int stretch_iterations = stream::kDefaultStretchIterations;
   double stretch_threshold = stream::kDefaultStretchThreshold;
+  FidelityOptions fidelity = stream::default_fidelity();
   unsigned chunk_vertices = 0;
   int zstd_level = stream::kDefaultZstdLevel;
   int coefficient_coding = stream::WriterOptions{}.coefficient_coding;
@@ -51,6 +53,7 @@ int run_encode(const EncodeArgs& a) {
   o.geometric_levels = a.geometric;
   o.stretch_iterations = a.stretch_iterations;
   o.stretch_threshold = a.stretch_threshold;
+  o.fidelity = a.fidelity;
   o.psnr = a.psnr;
   o.stream.levels = a.levels;
   // The measured best setting for each step: tangential step 2x the normal one, deadzone 0.2.
@@ -177,6 +180,7 @@ void setup_encode(CLI::App& app) {
       ->check(CLI::IsMember({"none", "edge-eighth", "loop-vertex"}));
   cmd->add_option("--param", a->param, "parameterization weights")
       ->check(CLI::IsMember({"shape-preserving", "harmonic", "mean-value"}));
+  add_fidelity_options(cmd, &a->fidelity);
   cmd->add_option("--stretch-iterations", a->stretch_iterations,
                   "remesh: re-weighted solves relaxing each geometric level's maps towards least "
                   "stretch (0: Floater's maps as they are)")

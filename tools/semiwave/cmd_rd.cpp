@@ -18,6 +18,7 @@
 #include "codec/encoder/rd/rd_codec.h"
 #include "codec/encoder/rd/rd_suite.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/fidelity_options.h"
 #include "tools/semiwave/rd_semiwave_codec.h"
 
 namespace semiwave::cli {
@@ -25,6 +26,7 @@ namespace {
 
 struct RdArgs {
   std::vector<std::string> meshes;
+  FidelityOptions fidelity = stream::default_fidelity();
   std::string out = "rd-out";
   bool json = false;
   // 50k metric samples per surface: PSNR within +-0.03 dB across seeds on bunny00 and cow
@@ -91,6 +93,7 @@ int run_rd_command(const RdArgs& args) {
     if (args.base_bits > 0) semiwave.base_coder.quantization_bits = args.base_bits;
     semiwave.geometric_levels = args.geometric;
     semiwave.stretch_iterations = args.stretch_iterations;
+    semiwave.fidelity = args.fidelity;
     semiwave.stretch_threshold = args.stretch_threshold;
     semiwave.tangent_ratio = args.tangent_ratio;
     semiwave.predicted = !args.no_predicted;
@@ -203,6 +206,7 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--geometric", args->geometric, "Semiwave: levels sampled geometrically")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  add_fidelity_options(cmd, &args->fidelity);
   cmd->add_option("--stretch-threshold", args->stretch_threshold,
                   "Semiwave: relax only maps whose scale-free L2 stretch exceeds this")
       ->check(CLI::NonNegativeNumber)

@@ -18,7 +18,9 @@
 #include "codec/encoder/metric/surface_distance.h"
 #include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/remesh/remesh_quality.h"
+#include "codec/encoder/stream/encode_mesh.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/fidelity_options.h"
 
 namespace semiwave::cli {
 namespace {
@@ -30,6 +32,7 @@ struct RemeshArgs {
   int stretch_iterations = 0;
   double stretch_threshold = 0;
   int base_faces = 0;
+  FidelityOptions fidelity = stream::default_fidelity();  // the encoder's domain by default
   size_t samples = 100000;
   bool json = false;
 };
@@ -46,6 +49,7 @@ int run_remesh(const RemeshArgs& args) {
 
   BaseDomainOptions base_options;
   base_options.target_base_faces = args.base_faces;
+  base_options.fidelity = args.fidelity;
   Result<BaseDomain> domain = build_base_domain_for_any_mesh(input.value(), base_options);
   if (!domain.is_ok()) return report_error(domain.status());
   const BaseDomain& d = domain.value();
@@ -151,6 +155,8 @@ int run_remesh(const RemeshArgs& args) {
                                 {"output", args.output},
                                 {"base_vertices", d.base.positions.size()},
                                 {"base_faces", d.base.triangles.size()},
+                                {"fidelity_rounds", d.stats.fidelity_rounds},
+                                {"fidelity_sites", d.stats.fidelity_sites},
                                 {"geometric_levels", args.geometric},
                                 {"stretch_iterations", args.stretch_iterations},
                                 {"subcharts", remeshed.value().subcharts},
@@ -206,6 +212,7 @@ void setup_remesh(CLI::App& app) {
                   "Levels sampled geometrically (arclength midpoints) before parametric")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  add_fidelity_options(sub, &args->fidelity);
   sub->add_option("--base-faces", args->base_faces, "Target base face count (0: automatic)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--samples", args->samples, "Distance samples per surface")

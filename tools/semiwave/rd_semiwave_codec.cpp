@@ -137,6 +137,7 @@ stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& o) {
   stream::EncodeMeshOptions encode;
   encode.base_faces = o.base_faces;
   encode.weights = o.weights;
+  encode.fidelity = o.fidelity;
   encode.geometric_levels = o.geometric_levels;
   encode.stretch_iterations = o.stretch_iterations;
   encode.stretch_threshold = o.stretch_threshold;

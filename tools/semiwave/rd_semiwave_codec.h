@@ -20,6 +20,7 @@ namespace semiwave::cli {
 struct SemiwaveRdOptions {
   int base_faces = 0;  // 0: automatic
   param::Weights weights = param::Weights::kShapePreserving;
+  FidelityOptions fidelity = stream::default_fidelity();
   // remesh: levels sampled geometrically before parametric ones
   int geometric_levels = stream::kDefaultGeometricLevels;
   int stretch_iterations = stream::kDefaultStretchIterations;

@@ -4,12 +4,14 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <unordered_map>
 #include <utility>
 
 #include "codec/common/halfedge.h"
+#include "codec/encoder/base_domain/chart_stretch.h"
 #include "codec/encoder/base_domain/cut_mesh.h"
 #include "codec/encoder/base_domain/patch.h"
 #include "codec/encoder/base_domain/segment_insertion.h"
@@ -471,22 +473,12 @@ Result<HalfedgeConnectivity> validate_base_domain_input(const TriMesh& input) {
   return adjacency;
 }
 
-Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options) {
-  if (options.target_base_faces < 0 || options.straightening_passes < 0) {
-    return Status(StatusCode::kInvalidArgument,
-                  "base domain: target_base_faces and straightening_passes must be >= 0");
-  }
-  auto adjacency = validate_base_domain_input(input);
-  if (!adjacency.is_ok()) return adjacency.status();
-  BaseDomain domain;
-  auto start = std::chrono::steady_clock::now();
-  TilingOptions tiling_options = options.tiling;
-  if (options.target_base_faces > 0) tiling_options.target_base_faces = options.target_base_faces;
-  auto tiling = build_voronoi_tiling(input, adjacency.value(), tiling_options);
-  if (!tiling.is_ok()) return tiling.status();
-  const Tiling& tl = tiling.value();
-  domain.seconds.tiling = seconds_since(start);
+namespace {
 
+// Curves, straightening and patch maps over a finished tiling.
+Result<BaseDomain> domain_from_tiling(const TriMesh& input, const HalfedgeConnectivity& adjacency,
+                                      const Tiling& tl, const BaseDomainOptions& options) {
+  BaseDomain domain;
   domain.base.triangles = tl.base_triangles;
   auto base_adjacency = HalfedgeConnectivity::build(tl.sites.size(), tl.base_triangles);
   if (!base_adjacency.is_ok()) {
@@ -497,14 +489,14 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
       tl.face_tile.size() != input.face_count()) {
     return internal("base domain: tiling arrays have inconsistent sizes");
   }
-  domain.vertex_tile = vertex_tiles(input, adjacency.value(), tl);
+  domain.vertex_tile = vertex_tiles(input, adjacency, tl);
 
-  start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   Builder b{input,
             options,
             tl,
             base_adjacency.value(),
-            base_domain::make_cut_mesh(input, adjacency.value()),
+            base_domain::make_cut_mesh(input, adjacency),
             {},
             {},
             {},
@@ -528,6 +520,92 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
   domain.seconds.parameterization = seconds_since(start);
   b.stats.cut_vertices = b.mesh.vertex_count();
   domain.stats = b.stats;
+  return domain;
+}
+
+// Per base face whose chart misses the fidelity limits, the input vertices that map into it,
+// worst first (by how far past its limit the chart is); at most `limit` faces.
+std::vector<std::vector<uint32_t>> unfaithful_charts(const BaseDomain& domain, double input_area,
+                                                     const FidelityOptions& fidelity,
+                                                     size_t limit) {
+  const size_t faces = domain.charts.size();
+  std::vector<std::pair<double, uint32_t>> bad;
+  for (uint32_t f = 0; f < faces; ++f) {
+    const ChartStretch s = chart_stretch(domain.charts[f]);
+    const double area_share = s.surface_area * static_cast<double>(faces) / input_area;
+    const double excess =
+        std::max(s.l2 / fidelity.max_stretch, area_share / fidelity.max_area_share);
+    if (excess > 1) bad.emplace_back(excess, f);
+  }
+  std::sort(bad.begin(), bad.end(), std::greater<>());
+  if (bad.size() > limit) bad.resize(limit);
+  constexpr uint32_t kNoSlot = 0xffffffffu;
+  std::vector<uint32_t> slot(faces, kNoSlot);
+  std::vector<std::vector<uint32_t>> regions(bad.size());
+  for (uint32_t i = 0; i < bad.size(); ++i) slot[bad[i].second] = i;
+  for (uint32_t v = 0; v < domain.vertex_map.size(); ++v) {
+    const uint32_t f = domain.vertex_map[v].face;
+    if (f < faces && slot[f] != kNoSlot) regions[slot[f]].push_back(v);
+  }
+  return regions;
+}
+
+}  // namespace
+
+Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options) {
+  if (options.target_base_faces < 0 || options.straightening_passes < 0 ||
+      options.fidelity.rounds < 0 || !(options.fidelity.max_stretch > 0) ||
+      !(options.fidelity.max_area_share > 0) || !(options.fidelity.max_added_sites >= 0)) {
+    return Status(StatusCode::kInvalidArgument,
+                  "base domain: target_base_faces, straightening_passes and fidelity rounds must "
+                  "be >= 0, fidelity limits > 0");
+  }
+  auto adjacency = validate_base_domain_input(input);
+  if (!adjacency.is_ok()) return adjacency.status();
+  auto start = std::chrono::steady_clock::now();
+  TilingOptions tiling_options = options.tiling;
+  if (options.target_base_faces > 0) tiling_options.target_base_faces = options.target_base_faces;
+  auto tiling = build_voronoi_tiling(input, adjacency.value(), tiling_options);
+  if (!tiling.is_ok()) return tiling.status();
+  double tiling_seconds = seconds_since(start);
+  auto domain = domain_from_tiling(input, adjacency.value(), tiling.value(), options);
+  if (!domain.is_ok()) return domain;
+
+  // Fidelity rounds: a site in each chart that stretches the surface too much or holds too much
+  // of it, then the domain again (Eck et al. add sites until their conditions hold; these make
+  // fidelity one of them). A round whose tiling or domain fails keeps the previous domain.
+  double input_area = 0;
+  for (const Triangle& t : input.triangles) {
+    input_area += 0.5 * norm(cross(input.positions[t[1]] - input.positions[t[0]],
+                                   input.positions[t[2]] - input.positions[t[0]]));
+  }
+  const size_t first_sites = tiling.value().sites.size();
+  const auto budget = static_cast<size_t>(options.fidelity.max_added_sites * first_sites);
+  size_t added = 0;
+  for (int round = 0; round < options.fidelity.rounds && added < budget; ++round) {
+    const auto regions =
+        unfaithful_charts(domain.value(), input_area, options.fidelity, budget - added);
+    if (regions.empty()) break;
+    start = std::chrono::steady_clock::now();
+    auto refined =
+        refine_voronoi_tiling(input, adjacency.value(), tiling.value(), regions, tiling_options);
+    tiling_seconds += seconds_since(start);
+    if (!refined.is_ok()) break;
+    auto next = domain_from_tiling(input, adjacency.value(), refined.value(), options);
+    if (!next.is_ok()) {
+      if (next.status().code() == StatusCode::kInternal) return next;
+      break;
+    }
+    const size_t sites = refined.value().sites.size();
+    if (sites <= tiling.value().sites.size()) break;  // the repair pruned what was added
+    added = sites - first_sites;
+    const size_t rounds = domain.value().stats.fidelity_rounds + 1;
+    tiling = std::move(refined);
+    domain = std::move(next);
+    domain.value().stats.fidelity_rounds = rounds;
+    domain.value().stats.fidelity_sites = added;
+  }
+  domain.value().seconds.tiling = tiling_seconds;
   return domain;
 }
 

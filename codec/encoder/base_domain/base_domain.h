@@ -78,7 +78,24 @@ struct BaseDomain {
     size_t straightening_skipped = 0;  // interior base edges left as they were (degenerate diamond)
     size_t param_fallbacks = 0;        // patch maps re-solved (direct solver / mean-value weights)
                                        // because the first solve flipped a triangle
+    size_t fidelity_rounds = 0;        // fidelity rounds that changed the domain
+    size_t fidelity_sites = 0;         // sites they added (net of pruning)
   } stats;
+};
+
+// Fidelity rounds (build_base_domain): after the domain is built, every chart whose map
+// stretches the surface beyond max_stretch (ChartStretch::l2, chart_stretch.h: 1 = isometric) or
+// holds more than max_area_share times the mean chart area (a remesh samples every chart
+// alike, so a large chart is sampled coarsely) gets a site (refine_voronoi_tiling: at its input
+// vertex farthest from every site, e.g. the tip of a limb squeezed into a chart), and the domain
+// is built again; at most `rounds` times. The rounds ask for at most max_added_sites times the
+// first tiling's sites in all, worst charts first when that budget runs out (the tiling's repair
+// may add a few sites of its own to keep Eck's conditions).
+struct FidelityOptions {
+  int rounds = 0;  // 0: the seed's domain as it is
+  double max_stretch = 3;
+  double max_area_share = 3;
+  double max_added_sites = 0.25;
 };
 
 struct BaseDomainOptions {
@@ -86,6 +103,7 @@ struct BaseDomainOptions {
   param::Weights weights = param::Weights::kShapePreserving;  // for every patch map
   int straightening_passes = 1;                               // 0 keeps the initial curves
   TilingOptions tiling;
+  FidelityOptions fidelity;
 };
 
 // Builds the base domain of `input`.

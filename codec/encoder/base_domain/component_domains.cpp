@@ -105,6 +105,8 @@ void append_domain(const BaseDomain& part, const std::vector<uint32_t>& input_ve
   whole->stats.straightened_edges += part.stats.straightened_edges;
   whole->stats.straightening_skipped += part.stats.straightening_skipped;
   whole->stats.param_fallbacks += part.stats.param_fallbacks;
+  whole->stats.fidelity_rounds = std::max(whole->stats.fidelity_rounds, part.stats.fidelity_rounds);
+  whole->stats.fidelity_sites += part.stats.fidelity_sites;
 }
 
 // The first path of component_domains.h that succeeds for one component. `as_is_failure`: the

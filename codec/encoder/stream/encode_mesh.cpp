@@ -47,10 +47,17 @@ int levels_for_mesh(size_t input_faces, size_t base_faces) {
   return levels;
 }
 
+FidelityOptions default_fidelity() {
+  FidelityOptions f;
+  f.rounds = 0;
+  return f;
+}
+
 Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOptions& options) {
   BaseDomainOptions domain_options;
   domain_options.target_base_faces = options.base_faces;
   domain_options.weights = options.weights;
+  domain_options.fidelity = options.fidelity;
   return build_base_domain_for_any_mesh(input, domain_options);
 }
 

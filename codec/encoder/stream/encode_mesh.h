@@ -52,6 +52,9 @@ int base_bits_for_step(double step);
 inline constexpr int kIdentityBaseExtraBits = 2;
 bool has_identity_component(const BaseDomain& domain);
 
+// The base domain's fidelity rounds (base_domain.h FidelityOptions) the encoder runs.
+FidelityOptions default_fidelity();
+
 // EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.
 inline constexpr int kAutomaticLevels = -1;
 
@@ -70,6 +73,7 @@ int levels_for_mesh(size_t input_faces, size_t base_faces);
 struct EncodeMeshOptions {
   int base_faces = 0;  // 0: automatic
   param::Weights weights = param::Weights::kShapePreserving;
+  FidelityOptions fidelity = default_fidelity();  // base domain: sites where charts are poor
   // remesh: levels sampled geometrically before parametric ones (capped at J)
   int geometric_levels = kDefaultGeometricLevels;
   int stretch_iterations = kDefaultStretchIterations;  // remesh: geometric maps' stretch relaxation

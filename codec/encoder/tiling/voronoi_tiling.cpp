@@ -373,8 +373,11 @@ double smallest_relative_area(const MeshGraph& graph, const Tiling& tiling) {
 // Repair rounds can leave slivers (a site added to cut a thin handle or a short second chain).
 // Drops the site of the smallest tiles one at a time and repairs again; keeps the result when it
 // is valid and has fewer sites, or as many and a larger smallest tile.
-void prune_small_tiles(const MeshGraph& graph, int target, uint32_t seed, Tiling* tiling) {
+// Sites in `keep` (per vertex, may be empty) are never dropped.
+void prune_small_tiles(const MeshGraph& graph, int target, uint32_t seed, Tiling* tiling,
+                       const std::vector<uint8_t>& keep = {}) {
   std::vector<uint8_t> tried(graph.vertex_count(), 0);
+  for (size_t v = 0; v < keep.size(); ++v) tried[v] = tried[v] || keep[v];
   for (int attempt = 0; attempt < kPruneAttempts; ++attempt) {
     const std::vector<double> area = tile_areas(graph, *tiling);
     std::vector<uint32_t> count(graph.component_count, 0);
@@ -460,23 +463,9 @@ Result<Tiling> tile_with_sites_for(const MeshGraph& graph, int placement_target,
   return result;
 }
 
-}  // namespace
-
-Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
-                                    const TilingOptions& options) {
-  if (options.target_base_faces < 0 || options.relaxation_rounds < 0) {
-    return Status(StatusCode::kInvalidArgument,
-                  "target_base_faces and relaxation_rounds must not be negative");
-  }
-  if (mesh.face_count() == 0) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
-  if (adjacency.face_count() != mesh.face_count() ||
-      adjacency.vertex_count() != mesh.vertex_count()) {
-    return Status(StatusCode::kInvalidArgument, "the adjacency was not built from this mesh");
-  }
-  for (const Vec3& p : mesh.positions) {
-    if (!is_finite(p)) return Status(StatusCode::kInvalidMesh, "a vertex position is not finite");
-  }
-  const MeshGraph graph = build_mesh_graph(mesh, adjacency);
+// What build_voronoi_tiling refuses before tiling (its contract's kInvalidMesh cases).
+Status check_tiling_input(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                          const MeshGraph& graph) {
   for (uint32_t c = 0; c < graph.component_count; ++c) {
     if (graph.component_faces[c] < kMinComponentFaces) {
       return Status(StatusCode::kInvalidMesh,
@@ -513,6 +502,33 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
                                                   " has no interior vertex, so no base triangle");
     }
   }
+  return Status::ok();
+}
+
+// The mesh, adjacency and positions agree (checked before building the graph).
+Status check_adjacency(const TriMesh& mesh, const HalfedgeConnectivity& adjacency) {
+  if (adjacency.face_count() != mesh.face_count() ||
+      adjacency.vertex_count() != mesh.vertex_count()) {
+    return Status(StatusCode::kInvalidArgument, "the adjacency was not built from this mesh");
+  }
+  for (const Vec3& p : mesh.positions) {
+    if (!is_finite(p)) return Status(StatusCode::kInvalidMesh, "a vertex position is not finite");
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                                    const TilingOptions& options) {
+  if (options.target_base_faces < 0 || options.relaxation_rounds < 0) {
+    return Status(StatusCode::kInvalidArgument,
+                  "target_base_faces and relaxation_rounds must not be negative");
+  }
+  if (mesh.face_count() == 0) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
+  SEMIWAVE_RETURN_IF_ERROR(check_adjacency(mesh, adjacency));
+  const MeshGraph graph = build_mesh_graph(mesh, adjacency);
+  SEMIWAVE_RETURN_IF_ERROR(check_tiling_input(mesh, adjacency, graph));
   const int target =
       options.target_base_faces > 0
           ? options.target_base_faces
@@ -532,6 +548,51 @@ Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectiv
     }
   }
   return tiling;
+}
+
+Result<Tiling> refine_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                                     const Tiling& tiling,
+                                     const std::vector<std::vector<uint32_t>>& regions,
+                                     const TilingOptions& options) {
+  if (mesh.face_count() == 0) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
+  SEMIWAVE_RETURN_IF_ERROR(check_adjacency(mesh, adjacency));
+  if (tiling.face_tile.size() != mesh.face_count()) {
+    return Status(StatusCode::kInvalidArgument, "the tiling is not one of this mesh");
+  }
+  const MeshGraph graph = build_mesh_graph(mesh, adjacency);
+  SEMIWAVE_RETURN_IF_ERROR(check_tiling_input(mesh, adjacency, graph));
+  SiteSet set;
+  set.site_of.assign(graph.vertex_count(), kNone);
+  for (uint32_t s : tiling.sites) {
+    if (s >= graph.vertex_count() || set.site_of[s] != kNone) {
+      return Status(StatusCode::kInvalidArgument, "the tiling's sites are not distinct vertices");
+    }
+    set.add(s);
+  }
+  VertexDistances distances(graph);
+  distances.add_sources(set.sites);
+  std::vector<uint8_t> added(graph.vertex_count(), 0);
+  for (const std::vector<uint32_t>& region : regions) {
+    uint32_t best = kNone;
+    for (uint32_t v : region) {
+      if (v >= graph.vertex_count() || !graph.vertex_used[v]) continue;
+      if (best != kNone && distances[v] <= distances[best]) continue;
+      if (eligible(graph, set, v, graph.boundary_vertex[v] != 0)) best = v;
+    }
+    if (best == kNone) continue;
+    set.add(best);
+    added[best] = 1;
+    distances.add_source(best);
+  }
+  if (set.sites.size() == tiling.sites.size()) return tiling;
+  const int target = static_cast<int>(2 * set.sites.size());  // only for fresh starts: none here
+  Result<Tiling> repaired =
+      repair_tiling(graph, target, options.seed, std::move(set), kMaxRepairRounds, false);
+  if (!repaired.is_ok()) return repaired;
+  Tiling result = std::move(repaired).value();
+  prune_small_tiles(graph, target, options.seed, &result, added);
+  move_sites_inside(graph, &result);
+  return result;
 }
 
 }  // namespace semiwave

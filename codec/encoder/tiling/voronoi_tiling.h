@@ -92,6 +92,24 @@ struct TilingOptions {
 Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
                                     const TilingOptions& options);
 
+// Adds one site inside each of `regions` (each a set of input vertices, e.g. the vertices that
+// map into a badly stretched base face) to an existing tiling and repairs it: the site goes to
+// the region's vertex farthest (geodesically) from every site so far, among those that can take
+// a site (interior sites off the boundary strip and not next to another site; boundary sites on
+// the boundary; a region with no such vertex adds none). The old sites stay where they are (no
+// relaxation), so the tiles away from the regions keep their shape; then the repair rounds,
+// pruning of slivers (never of a new site) and moving sites inside run as in
+// build_voronoi_tiling. When no region adds a site the tiling comes back as it was. This is Eck's
+// site insertion driven by a criterion of the caller's (base_domain.h's fidelity rounds).
+// Preconditions: as build_voronoi_tiling; `tiling` is a valid tiling of this mesh (e.g. its
+// result); region vertices are < mesh.vertex_count() (others are ignored).
+// Errors: those of build_voronoi_tiling (kLimitExceeded when the repair fails: the caller keeps
+// the old tiling).
+Result<Tiling> refine_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
+                                     const Tiling& tiling,
+                                     const std::vector<std::vector<uint32_t>>& regions,
+                                     const TilingOptions& options);
+
 // Independent check of conditions (0)-(6) above on any tiling (it shares no bookkeeping with the
 // builder). Returns ok or the first violation found, naming the tiles / vertices involved.
 Status check_eck_conditions(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
