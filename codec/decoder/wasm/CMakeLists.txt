@@ -38,7 +38,8 @@ set(exports swv_limits_default swv_decoder_create swv_decoder_destroy swv_decode
     swv_decoder_header_info swv_decoder_complete swv_decoder_mesh swv_decoder_mesh_double
     swv_decoder_predicted_mesh swv_decoder_predicted_mesh_double swv_decoder_error
     swv_decoder_error_message swv_decoder_error_name malloc free)
-add_executable(semiwave_decoder_wasm ${CMAKE_CURRENT_SOURCE_DIR}/module.c)
+add_executable(semiwave_decoder_wasm ${CMAKE_CURRENT_SOURCE_DIR}/module.c
+               ${CMAKE_CURRENT_SOURCE_DIR}/correctly_rounded_cos.c)
 target_link_libraries(semiwave_decoder_wasm PRIVATE semiwave_decoder)
 set_target_properties(semiwave_decoder_wasm PROPERTIES OUTPUT_NAME semiwave_decoder SUFFIX .wasm
                       LINKER_LANGUAGE CXX)

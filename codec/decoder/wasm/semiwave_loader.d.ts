@@ -34,18 +34,19 @@ export class SemiwaveLoader extends Loader<BufferGeometry> {
   constructor(manager?: LoadingManager);
   predict: boolean;
   throttleBitsPerSecond: number;
-  onLevel: ((event: SemiwaveLevelEvent) => void) | null;
+  /** may return a promise: the stream waits for it */
+  onLevel: ((event: SemiwaveLevelEvent) => void | Promise<unknown>) | null;
   setPredict(predict: boolean): this;
   setThrottle(bitsPerSecond: number): this;
   setWasm(source: WasmSource): this;
   load(url: string, onLoad?: (geometry: BufferGeometry) => void,
        onProgress?: (event: SemiwaveProgress) => void, onError?: (error: unknown) => void,
-       onLevel?: (event: SemiwaveLevelEvent) => void): void;
+       onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>): void;
   loadAsync(url: string, onProgress?: (event: SemiwaveProgress) => void,
-            onLevel?: (event: SemiwaveLevelEvent) => void): Promise<BufferGeometry>;
+            onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>): Promise<BufferGeometry>;
   loadStream(stream: ReadableStream<Uint8Array>, options?: {
     total?: number;
     onProgress?: (event: SemiwaveProgress) => void;
-    onLevel?: (event: SemiwaveLevelEvent) => void;
+    onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>;
   }): Promise<BufferGeometry>;
 }

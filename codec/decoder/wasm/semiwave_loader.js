@@ -49,7 +49,8 @@ export class SemiwaveLoader extends Loader {
    * three.js convention: onLoad(geometry of the last level), onProgress({loaded, total,
    * lengthComputable}), onError(error). onLevel(event) (or this.onLevel) fires for every
    * new level: {level, predicted, geometry, vertexCount, triangleCount, bytesReceived,
-   * bytesTotal, levelCount, decodeMs, elapsedMs, mesh}.
+   * bytesTotal, levelCount, decodeMs, elapsedMs, mesh}. If onLevel returns a promise, the
+   * stream waits for it (a viewer's "pause at each level"); elapsedMs leaves the wait out.
    */
   load(url, onLoad, onProgress, onError, onLevel) {
     const fullUrl = this.manager.resolveURL(this.path + url);
@@ -86,7 +87,8 @@ export class SemiwaveLoader extends Loader {
     let last = null;
     let received = 0;
     let predictedAfter = 0;  // the number of ready levels the last prediction came from
-    const emit = (level, predicted, decodeMs) => {
+    let pausedMs = 0;  // time spent waiting for onLevel's promises: not link time
+    const emit = async (level, predicted, decodeMs) => {
       const t0 = performance.now();
       const mesh = predicted ? decoder.predictedMesh(level) : decoder.mesh(level);
       const geometry = geometryFromMesh(mesh);
@@ -94,10 +96,16 @@ export class SemiwaveLoader extends Loader {
         level, predicted, geometry, mesh,
         vertexCount: mesh.vertexCount, triangleCount: mesh.triangleCount,
         bytesReceived: received, bytesTotal: total, levelCount: decoder.levelCount,
-        decodeMs: decodeMs + (performance.now() - t0), elapsedMs: performance.now() - start,
+        decodeMs: decodeMs + (performance.now() - t0),
+        elapsedMs: performance.now() - start - pausedMs,
       };
       if (!predicted) last = geometry;
-      if (onLevel) onLevel(event);
+      const wait = onLevel ? onLevel(event) : undefined;
+      if (wait && typeof wait.then === 'function') {
+        const t1 = performance.now();
+        await wait;
+        pausedMs += performance.now() - t1;
+      }
     };
     try {
       for (;;) {
@@ -105,16 +113,16 @@ export class SemiwaveLoader extends Loader {
         if (done) break;
         for (let offset = 0; offset < value.length; offset += PIECE_BYTES) {
           const piece = value.subarray(offset, offset + PIECE_BYTES);
-          await this._pace(start, received + piece.length);
+          await this._pace(start + pausedMs, received + piece.length);
           const t0 = performance.now();
           const ready = decoder.feed(piece);
           const feedMs = performance.now() - t0;
           received += piece.length;
-          while (shown < ready) emit(shown++, false, feedMs);
+          while (shown < ready) await emit(shown++, false, feedMs);
           const finest = decoder.levelCount - 1;
           if (this.predict && shown > predictedAfter && shown - 1 < finest) {
             predictedAfter = shown;
-            emit(finest, true, 0);
+            await emit(finest, true, 0);
           }
         }
         if (onProgress) onProgress({ loaded: received, total, lengthComputable: total > 0 });
