@@ -4,5 +4,7 @@
 // and the decoder checks every size against its limits before allocating.
 #pragma once
 #pragma clang diagnostic ignored "-Wkeyword-macro"
+// clang-format off: `catch(...)` must stay a function-like macro
 #define try if (true)
 #define catch(...) else if (false)
+// clang-format on
