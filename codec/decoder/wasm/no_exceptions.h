@@ -4,7 +4,8 @@
 // and the decoder checks every size against its limits before allocating.
 #pragma once
 #pragma clang diagnostic ignored "-Wkeyword-macro"
-// clang-format off: `catch(...)` must stay a function-like macro
+// `catch(...)` must stay a function-like macro:
+// clang-format off
 #define try if (true)
 #define catch(...) else if (false)
 // clang-format on
