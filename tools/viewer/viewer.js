@@ -1,0 +1,191 @@
+// The Semiwave viewer: streams a .swv (?url=, or a dropped file) through SemiwaveLoader and
+// swaps in each level as it completes. ?throttle=KBITS simulates a slow link, ?predict=1
+// shows the finest level predicted from each level, ?step=1 pauses at each level.
+// window.semiwaveViewer holds what a test reads: the levels seen, the final hash, errors.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { SemiwaveLoader } from 'semiwave-decoder/three';
+
+const params = new URLSearchParams(location.search);
+const $ = (id) => document.getElementById(id);
+const canvas = $('view');
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+renderer.setPixelRatio(window.devicePixelRatio);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x20242a);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.2));
+const sun = new THREE.DirectionalLight(0xffffff, 2.0);
+sun.position.set(1, 2, 3);
+scene.add(sun);
+const camera = new THREE.PerspectiveCamera(35, 1, 0.001, 1000);
+const controls = new OrbitControls(camera, canvas);
+controls.enableDamping = true;
+const material = new THREE.MeshStandardMaterial({ color: 0xd8c8b0, roughness: 0.6, metalness: 0.0 });
+const mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
+scene.add(mesh);
+
+const state = {
+  levels: [],        // one entry per onLevel: {level, predicted, triangleCount, bytesReceived, ...}
+  done: false,
+  error: null,
+  finalHash: null,   // FNV-1a 64 of the last level's float32 positions then uint32 indices
+  bytesTotal: 0,
+  resume: () => {},  // with ?step=1: continues past the current level
+};
+window.semiwaveViewer = state;
+
+function resize() {
+  const { clientWidth: w, clientHeight: h } = canvas;
+  renderer.setSize(w, h, false);
+  camera.aspect = w / Math.max(1, h);
+  camera.updateProjectionMatrix();
+}
+window.addEventListener('resize', resize);
+resize();
+renderer.setAnimationLoop(() => {
+  controls.update();
+  renderer.render(scene, camera);
+});
+
+function frame(geometry) {
+  const { center, radius } = geometry.boundingSphere;
+  controls.target.copy(center);
+  camera.position.copy(center).add(new THREE.Vector3(0.25, 0.35, 1).normalize().multiplyScalar(radius * 3.2));
+  camera.near = radius / 100;
+  camera.far = radius * 100;
+  camera.updateProjectionMatrix();
+}
+
+function fnv1a(bytes, lo = 0x84222325, hi = 0xcbf29ce4) {
+  for (let i = 0; i < bytes.length; ++i) {
+    lo = (lo ^ bytes[i]) >>> 0;
+    const loMul = lo * 0x1b3;
+    hi = (Math.imul(hi, 0x1b3) + Math.imul(lo, 0x100) + Math.floor(loMul / 0x100000000)) >>> 0;
+    lo = loMul >>> 0;
+  }
+  return [lo, hi];
+}
+function meshHash({ positions, indices }) {
+  const bytes = (a) => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
+  const [lo, hi] = fnv1a(bytes(indices), ...fnv1a(bytes(positions)));
+  return hi.toString(16).padStart(8, '0') + lo.toString(16).padStart(8, '0');
+}
+
+const formatBytes = (n) => (n < 10240 ? `${n} B` : `${(n / 1024).toFixed(1)} KiB`);
+
+function showStatus(text) {
+  $('status').textContent = text;
+}
+
+function addRow(event) {
+  const row = document.createElement('tr');
+  if (event.predicted) row.className = 'predicted';
+  const cells = [event.predicted ? `${event.level}*` : event.level, event.triangleCount.toLocaleString('en'),
+    formatBytes(event.bytesReceived), event.elapsedMs.toFixed(0), event.decodeMs.toFixed(1)];
+  for (const c of cells) {
+    const td = document.createElement('td');
+    td.textContent = c;
+    row.append(td);
+  }
+  $('levels').tBodies[0].append(row);
+}
+
+let lastMesh = null;
+function onLevel(event) {
+  const first = state.levels.length === 0;
+  mesh.geometry.dispose();
+  mesh.geometry = event.geometry;
+  if (first) frame(event.geometry);
+  if (!event.predicted) lastMesh = event.mesh;
+  const { geometry, mesh: _, ...numbers } = event;
+  state.levels.push(numbers);
+  addRow(event);
+  const share = event.bytesTotal ? ` (${((100 * event.bytesReceived) / event.bytesTotal).toFixed(1)} %)` : '';
+  showStatus(`${event.predicted ? 'predicted ' : ''}level ${event.level} of ${event.levelCount - 1}: `
+    + `${event.triangleCount.toLocaleString('en')} triangles, ${formatBytes(event.bytesReceived)}`
+    + `${event.bytesTotal ? ` of ${formatBytes(event.bytesTotal)}` : ''}${share} in ${event.elapsedMs.toFixed(0)} ms`);
+  if (!$('step').checked) return undefined;
+  $('resume').disabled = false;
+  return new Promise((resolve) => {
+    state.resume = () => {
+      $('resume').disabled = true;
+      state.resume = () => {};
+      resolve();
+    };
+  });
+}
+
+function onDone(geometry) {
+  state.done = true;
+  state.finalHash = lastMesh ? meshHash(lastMesh) : null;
+  if (geometry && geometry !== mesh.geometry) {
+    mesh.geometry.dispose();
+    mesh.geometry = geometry;
+  }
+  showStatus(`${$('status').textContent} — complete`);
+  $('restart').disabled = false;
+}
+
+function onError(error) {
+  state.error = String(error?.message ?? error);
+  state.done = true;
+  showStatus(`error: ${state.error}`);
+  $('restart').disabled = false;
+}
+
+function newLoader() {
+  $('levels').tBodies[0].replaceChildren();
+  state.levels = [];
+  state.done = false;
+  state.error = null;
+  $('restart').disabled = true;
+  return new SemiwaveLoader()
+    .setThrottle(Number($('throttle').value))
+    .setPredict($('predict').checked);
+}
+
+let source = null;  // what restart streams again: {url} or {file}
+function start() {
+  if (!source) return;
+  const loader = newLoader();
+  if (source.file) {
+    state.bytesTotal = source.file.size;
+    loader.loadStream(source.file.stream(), { total: source.file.size, onLevel })
+      .then(onDone, onError);
+  } else {
+    loader.load(source.url, onDone, (p) => { state.bytesTotal = p.total; }, onError, onLevel);
+  }
+}
+
+const throttle = params.get('throttle');
+if (throttle !== null) {
+  const bps = String(Number(throttle) * 1000);
+  if (![...$('throttle').options].some((o) => o.value === bps)) $('throttle').add(new Option(`${throttle} kbit/s`, bps));
+  $('throttle').value = bps;
+} else {
+  $('throttle').value = '256000';
+}
+$('predict').checked = params.get('predict') === '1';
+$('step').checked = params.get('step') === '1';
+$('resume').addEventListener('click', () => state.resume());
+$('restart').addEventListener('click', start);
+
+window.addEventListener('dragover', (e) => {
+  e.preventDefault();
+  document.body.classList.add('dragging');
+});
+window.addEventListener('dragleave', () => document.body.classList.remove('dragging'));
+window.addEventListener('drop', (e) => {
+  e.preventDefault();
+  document.body.classList.remove('dragging');
+  const file = e.dataTransfer.files[0];
+  if (file) {
+    source = { file };
+    start();
+  }
+});
+
+if (params.get('url')) {
+  source = { url: params.get('url') };
+  start();
+}
