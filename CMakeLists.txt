@@ -41,6 +41,7 @@ find_package(zstd CONFIG REQUIRED)
 add_subdirectory(format)
 add_subdirectory(codec)
 add_subdirectory(tools/examples)  # decode_example.c: the decoder from C, alone
+include(cmake/SemiwaveInstall.cmake)  # cmake --install: the decoder, find_package, pkg-config
 if(SEMIWAVE_FUZZ)
   add_subdirectory(tools/fuzz)  # libFuzzer targets over the decoder (tools/fuzz.sh)
 endif()

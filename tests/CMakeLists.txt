@@ -23,3 +23,10 @@ find_package(nlohmann_json CONFIG REQUIRED)  # test_tools parses `semiwave info 
 # test_rd parses `semiwave rd --json` (Semiwave against the baselines).
 semiwave_test(test_rd codec/encoder/rd DEPS semiwave_rd semiwave_mesh nlohmann_json::nlohmann_json)
 semiwave_test(test_tools tools DEPS semiwave_mesh nlohmann_json::nlohmann_json)
+
+# The installed decoder alone (cmake --install; find_package(Semiwave) and pkg-config).
+add_test(NAME install_tree_example
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_tree
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install_tree_example PROPERTIES TIMEOUT 300)
