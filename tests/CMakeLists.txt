@@ -30,3 +30,9 @@ add_test(NAME install_tree_example
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install_tree_example PROPERTIES TIMEOUT 300)
+
+# The WebAssembly decoder in Node, bit for bit against native_decode (tests/wasm).
+add_test(NAME wasm_decoder_node
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/wasm/run_node_tests.sh ${PROJECT_SOURCE_DIR}/build-wasm
+                 $<TARGET_FILE:native_decode>)
+set_tests_properties(wasm_decoder_node PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)

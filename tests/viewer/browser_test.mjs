@@ -2,17 +2,11 @@
 // puppeteer-core: streams a .swv through the throttle and checks what the page shows against
 // the native decoder. Run by tools/viewer_test.sh, which builds and serves everything.
 //   node tests/viewer/browser_test.mjs --base URL --stream NAME --native FILE --out DIR
-//        [--corrupt NAME --corrupt-native FILE] [--bench RUNS]
+//        [--corrupt NAME --corrupt-native FILE]
 // --native: native_decode's report of the stream (level counts and hashes).
-import { createRequire } from 'node:module';
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const require = createRequire(path.join(root, 'tools/viewer/package.json'));
-const puppeteer = require('puppeteer-core');
+import { launchChromium } from './chromium.mjs';
 
 const args = {};
 for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].slice(2)] = process.argv[i + 1];
@@ -41,15 +35,7 @@ function check(ok, what, detail = '') {
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
 }
 
-const userDataDir = mkdtempSync(path.join(tmpdir(), 'semiwave-chromium-'));
-const browser = await puppeteer.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  headless: true,
-  userDataDir,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--window-size=1024,768'],
-});
+const browser = await launchChromium();
 
 async function openPage(query, consoleErrors) {
   const page = await browser.newPage();
@@ -187,35 +173,10 @@ try {
       `${v.levels.length}`);
     await page.close();
   }
-
-  // 6. Optional benchmark: decode the whole stream in the page, best of N runs.
-  if (args.bench) {
-    const page = await openPage('', []);
-    const result = await page.evaluate(async (name, runs) => {
-      const { SemiwaveDecoder, initSemiwave } = await import(new URL('semiwave-decoder/semiwave_decoder.js', location.href).href);
-      await initSemiwave();
-      const bytes = new Uint8Array(await (await fetch(name)).arrayBuffer());
-      let best = Infinity;
-      let triangles = 0;
-      for (let r = 0; r < runs; ++r) {
-        const t0 = performance.now();
-        const d = await SemiwaveDecoder.create();
-        d.feed(bytes);
-        triangles = 0;
-        for (let k = 0; k < d.levelsReady; ++k) triangles += d.mesh(k).triangleCount;
-        d.dispose();
-        best = Math.min(best, performance.now() - t0);
-      }
-      return { best, triangles };
-    }, args.stream, Number(args.bench));
-    console.log(`bench chromium ${result.best.toFixed(3)} ${result.triangles}`);
-    await page.close();
-  }
 } catch (e) {
   check(false, 'browser test ran to the end', String(e?.stack ?? e));
 } finally {
   await browser.close();
-  rmSync(userDataDir, { recursive: true, force: true });
 }
 console.log(`browser: ${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
