@@ -48,21 +48,21 @@ site="$wasm_build/site"
   --step 0.00005 > "$out/encode.log"
 "$semiwave" encode "${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}/bunny00.off" \
   "$site/bunny_default.swv" >> "$out/encode.log"
-# A damaged copy: one byte flipped in the level-3 layer.
-python3 - "$site/bunny.swv" "$site/bunny_corrupt.swv" <<'EOF'
+# Damaged copies: one byte flipped in the level-3 layer; the first 60 % of the stream.
+python3 - "$site/bunny.swv" "$site/bunny_corrupt.swv" "$site/bunny_cut.swv" <<'EOF'
 import sys
 data = bytearray(open(sys.argv[1], 'rb').read())
+open(sys.argv[3], 'wb').write(data[:len(data) * 3 // 5])
 data[len(data) // 5] ^= 0x5A
 open(sys.argv[2], 'wb').write(data)
 EOF
-"$native_decode" "$site/bunny.swv" > "$out/native_bunny.txt"
-"$native_decode" "$site/bunny_corrupt.swv" > "$out/native_bunny_corrupt.txt"
+for s in bunny bunny_corrupt bunny_cut; do "$native_decode" "$site/$s.swv" > "$out/native_$s.txt"; done
 
 echo "viewer_test: Node tests (tests/wasm)"
 node_log="$out/node_test.log"
 set +e
 SEMIWAVE_WASM_PACKAGE="$wasm_build/npm/semiwave-decoder" SEMIWAVE_NATIVE_DECODE="$native_decode" \
-  SEMIWAVE_EXTRA_STREAMS="$site/bunny.swv:$site/bunny_default.swv:$site/bunny_corrupt.swv" \
+  SEMIWAVE_EXTRA_STREAMS="$site/bunny.swv:$site/bunny_default.swv:$site/bunny_corrupt.swv:$site/bunny_cut.swv" \
   node --test --test-reporter=spec "$root/tests/wasm/" > "$node_log" 2>&1
 node_rc=$?
 set -e
@@ -79,8 +79,9 @@ for _ in $(seq 50); do grep -q "http://" "$out/serve.log" && break; sleep 0.1; d
 base="$(grep -o 'http://[^ ]*' "$out/serve.log" | head -1)"
 set +e
 node "$root/tests/viewer/browser_test.mjs" --base "$base" --stream bunny.swv \
-  --native "$out/native_bunny.txt" --corrupt bunny_corrupt.swv \
-  --corrupt-native "$out/native_bunny_corrupt.txt" --out "$out" | tee "$out/browser_test.log"
+  --native "$out/native_bunny.txt" --out "$out" \
+  --bad "bunny_corrupt.swv=$out/native_bunny_corrupt.txt,bunny_cut.swv=$out/native_bunny_cut.txt" |
+  tee "$out/browser_test.log"
 set -e
 browser_pass=$(sed -n 's/^browser: \([0-9]*\) passed, \([0-9]*\) failed$/\1/p' "$out/browser_test.log")
 browser_fail=$(sed -n 's/^browser: \([0-9]*\) passed, \([0-9]*\) failed$/\2/p' "$out/browser_test.log")

@@ -2,7 +2,7 @@
 // puppeteer-core: streams a .swv through the throttle and checks what the page shows against
 // the native decoder. Run by tools/viewer_test.sh, which builds and serves everything.
 //   node tests/viewer/browser_test.mjs --base URL --stream NAME --native FILE --out DIR
-//        [--corrupt NAME --corrupt-native FILE]
+//        [--bad NAME=NATIVE_REPORT,...]
 // --native: native_decode's report of the stream (level counts and hashes).
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
@@ -160,17 +160,19 @@ try {
     await page.close();
   }
 
-  // 5. A corrupt stream: the page shows the C library's message, as the native decoder says.
-  if (args.corrupt) {
+  // 5. Damaged streams (NAME=NATIVE_REPORT,...): the page keeps the levels before the damage
+  //    and shows the C library's message, as the native decoder says.
+  for (const item of (args.bad ?? '').split(',').filter(Boolean)) {
+    const [name, report] = item.split('=');
     const errors = [];
-    const want = nativeReport(args['corrupt-native']);
-    const page = await openPage(`?url=${args.corrupt}&throttle=0`, errors);
+    const want = nativeReport(report);
+    const page = await openPage(`?url=${name}&throttle=0`, errors);
     await waitFor(page, () => window.semiwaveViewer.done);
     const v = await viewer(page);
-    check(v.error === want.status.message, 'corrupt stream: the native decoder\'s message',
+    check(v.error === want.status.message, `${name}: the native decoder's message`,
       `"${v.error}" vs "${want.status.message}"`);
-    check(v.levels.length === want.levels.length, 'corrupt stream: the levels before the damage are shown',
-      `${v.levels.length}`);
+    check(v.levels.length === want.levels.length, `${name}: the levels before the damage are shown`,
+      `${v.levels.length} of ${want.levels.length}`);
     await page.close();
   }
 } catch (e) {
