@@ -3,7 +3,7 @@
 #   1. installs Debian's chromium (and node/npm if absent); npm packages from the lockfile;
 #   2. builds the wasm decoder (tools/build_wasm.sh), the native CLI and native_decode;
 #   3. encodes the bunny, runs the Node tests (tests/wasm: bit-identical to native on every
-#      golden stream and on the bunny, prefixes, errors);
+#      golden stream and on the bunny, prefixes, errors) and type-checks the declarations;
 #   4. assembles the viewer page, serves it with `semiwave serve` on 127.0.0.1 and drives
 #      headless Chromium through it (tests/viewer/browser_test.mjs): screenshots in OUT_DIR.
 # Ends with "N passed, M failed". Env: SEMIWAVE_BUILD_DIR (native, default build),
@@ -71,6 +71,24 @@ node_pass=$(sed -n 's/^ℹ pass \([0-9]*\)$/\1/p' "$node_log")
 node_fail=$(sed -n 's/^ℹ fail \([0-9]*\)$/\1/p' "$node_log")
 [ "$node_rc" -eq 0 ] || { cat "$node_log"; node_fail=$((${node_fail:-0} > 0 ? node_fail : 1)); }
 
+echo "viewer_test: TypeScript declarations (tests/viewer/types_check.ts, tsc --strict)"
+modules="$root/tools/viewer/node_modules"
+package="$wasm_build/npm/semiwave-decoder"
+cat > "$out/tsconfig.json" <<EOF
+{ "compilerOptions": { "noEmit": true, "strict": true, "target": "es2020", "lib": ["es2020", "dom"],
+    "module": "nodenext", "moduleResolution": "nodenext", "types": [],
+    "paths": { "semiwave-decoder": ["$package/semiwave_decoder.d.ts"],
+               "semiwave-decoder/three": ["$package/semiwave_loader.d.ts"],
+               "three": ["$modules/@types/three/index.d.ts"] } },
+  "files": ["$root/tests/viewer/types_check.ts"] }
+EOF
+if "$modules/.bin/tsc" -p "$out/tsconfig.json"; then
+  echo "  ✔ the declarations type-check a viewer's calls"
+  types_pass=1 types_fail=0
+else
+  types_pass=0 types_fail=1
+fi
+
 echo "viewer_test: the viewer page in Chromium"
 "$semiwave" serve "$site" --port 0 > "$out/serve.log" 2>&1 &
 server=$!
@@ -87,8 +105,8 @@ browser_pass=$(sed -n 's/^browser: \([0-9]*\) passed, \([0-9]*\) failed$/\1/p' "
 browser_fail=$(sed -n 's/^browser: \([0-9]*\) passed, \([0-9]*\) failed$/\2/p' "$out/browser_test.log")
 [ -n "$browser_pass" ] || browser_fail=1
 
-passed=$((${node_pass:-0} + ${browser_pass:-0}))
-failed=$((${node_fail:-0} + ${browser_fail:-0}))
+passed=$((${node_pass:-0} + types_pass + ${browser_pass:-0}))
+failed=$((${node_fail:-0} + types_fail + ${browser_fail:-0}))
 echo "screenshots: $(cd "$out" && ls viewer_*.png 2> /dev/null | tr '\n' ' ')"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -22,12 +22,6 @@ export interface SemiwaveLevelEvent {
   elapsedMs: number;
 }
 
-export interface SemiwaveProgress {
-  loaded: number;
-  total: number;
-  lengthComputable: boolean;
-}
-
 export function geometryFromMesh(mesh: SemiwaveMesh): BufferGeometry;
 
 export class SemiwaveLoader extends Loader<BufferGeometry> {
@@ -40,13 +34,13 @@ export class SemiwaveLoader extends Loader<BufferGeometry> {
   setThrottle(bitsPerSecond: number): this;
   setWasm(source: WasmSource): this;
   load(url: string, onLoad?: (geometry: BufferGeometry) => void,
-       onProgress?: (event: SemiwaveProgress) => void, onError?: (error: unknown) => void,
+       onProgress?: (event: ProgressEvent) => void, onError?: (error: unknown) => void,
        onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>): void;
-  loadAsync(url: string, onProgress?: (event: SemiwaveProgress) => void,
+  loadAsync(url: string, onProgress?: (event: ProgressEvent) => void,
             onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>): Promise<BufferGeometry>;
   loadStream(stream: ReadableStream<Uint8Array>, options?: {
     total?: number;
-    onProgress?: (event: SemiwaveProgress) => void;
+    onProgress?: (event: ProgressEvent) => void;
     onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>;
   }): Promise<BufferGeometry>;
 }

@@ -8,6 +8,12 @@ import { SemiwaveDecoder } from './semiwave_decoder.js';
 const PIECE_BYTES = 64;
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
+// three.js loaders report a ProgressEvent; Node has none, so a look-alike there.
+function progressEvent(loaded, total) {
+  const init = { loaded, total, lengthComputable: total > 0 };
+  return typeof ProgressEvent === 'function' ? new ProgressEvent('progress', init) : init;
+}
+
 /** A BufferGeometry from a decoded mesh ({positions, indices}). */
 export function geometryFromMesh(mesh) {
   const geometry = new BufferGeometry();
@@ -46,8 +52,8 @@ export class SemiwaveLoader extends Loader {
   }
 
   /**
-   * three.js convention: onLoad(geometry of the last level), onProgress({loaded, total,
-   * lengthComputable}), onError(error). onLevel(event) (or this.onLevel) fires for every
+   * three.js convention: onLoad(geometry of the last level), onProgress(ProgressEvent:
+   * loaded, total, lengthComputable), onError(error). onLevel(event) (or this.onLevel) fires for every
    * new level: {level, predicted, geometry, vertexCount, triangleCount, bytesReceived,
    * bytesTotal, levelCount, decodeMs, elapsedMs, mesh}. If onLevel returns a promise, the
    * stream waits for it (a viewer's "pause at each level"); elapsedMs leaves the wait out.
@@ -125,7 +131,7 @@ export class SemiwaveLoader extends Loader {
             await emit(finest, true, 0);
           }
         }
-        if (onProgress) onProgress({ loaded: received, total, lengthComputable: total > 0 });
+        if (onProgress) onProgress(progressEvent(received, total));
       }
       decoder.finish();
       return last;
