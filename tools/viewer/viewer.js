@@ -145,15 +145,19 @@ function newLoader() {
 }
 
 let source = null;  // what restart streams again: {url} or {file}
+let generation = 0;  // a stream started before the current one (a second drop) is ignored
 function start() {
   if (!source) return;
   const loader = newLoader();
+  const mine = ++generation;
+  const current = (fn) => (arg) => (mine === generation ? fn(arg) : undefined);
   if (source.file) {
     state.bytesTotal = source.file.size;
-    loader.loadStream(source.file.stream(), { total: source.file.size, onLevel })
-      .then(onDone, onError);
+    loader.loadStream(source.file.stream(), { total: source.file.size, onLevel: current(onLevel) })
+      .then(current(onDone), current(onError));
   } else {
-    loader.load(source.url, onDone, (p) => { state.bytesTotal = p.total; }, onError, onLevel);
+    loader.load(source.url, current(onDone), current((p) => { state.bytesTotal = p.total; }),
+      current(onError), current(onLevel));
   }
 }
 
