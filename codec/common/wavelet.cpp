@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "codec/common/butterfly_stencil.h"
+
 namespace semiwave {
 namespace {
 
@@ -56,7 +58,7 @@ class LevelAdjacency {
   const std::vector<Triangle>& triangles_;
   std::vector<uint32_t> start_, halfedges_, twin_, outgoing_;
 };
-constexpr double kPi = 3.14159265358979323846;
+using butterfly::kPi;
 
 // The coordinate axis least aligned with unit vector n (ties: lowest axis), a deterministic
 // helper for degenerate frames.
@@ -104,85 +106,23 @@ uint32_t interior_valence(const LevelAdjacency& c, uint32_t h) {
   return k;
 }
 
-// Zorin et al.'s stencil around interior vertex from_vertex(h) of valence k: 3/4 of the
-// vertex, s_j of its ring starting at to_vertex(h); scaled by `scale` (1/2 when averaged).
-void add_irregular(const LevelAdjacency& c, uint32_t h, uint32_t k, double scale,
-                   StencilWriter* out) {
-  out->add(c.from_vertex(h), 0.75 * scale);
-  uint32_t g = h;
-  for (uint32_t j = 0; j < k; ++j, g = c.rotate_ccw(g)) {
-    double s;
-    if (k == 3) {
-      s = j == 0 ? 5.0 / 12.0 : -1.0 / 12.0;
-    } else if (k == 4) {
-      s = j == 0 ? 3.0 / 8.0 : (j == 2 ? -1.0 / 8.0 : 0.0);
-    } else {
-      const double x = 2.0 * kPi * j / k;
-      s = (0.25 + std::cos(x) + 0.5 * std::cos(2.0 * x)) / k;
-    }
-    if (s != 0.0) out->add(c.to_vertex(g), s * scale);
-  }
-}
-
-// Butterfly wing: the vertex across the edge `g` of a wing triangle, or the parallelogram
-// reflection (p + q - r: r is the wing's apex-opposite vertex) when g is on the boundary.
-void add_wing(const LevelAdjacency& c, uint32_t g, uint32_t reflect_from, double w,
-              StencilWriter* out) {
-  const uint32_t t = c.twin(g);
-  if (t != kInvalid) {
-    out->add(opposite(c, t), w);
-  } else {
-    out->add(c.from_vertex(g), w);
-    out->add(c.to_vertex(g), w);
-    out->add(reflect_from, -w);
-  }
-}
-
-void add_butterfly(const LevelAdjacency& c, uint32_t h, StencilWriter* out) {
-  const uint32_t a = c.from_vertex(h), b = c.to_vertex(h);
-  const uint32_t t = c.twin(h);
-  if (t == kInvalid) {  // boundary: four-point rule along the boundary
-    // Boundary halfedge a -> b (face on its left): the boundary continues at b with
-    // outgoing(b) and arrives at a from the last vertex of a's ring.
-    const uint32_t next_b = c.to_vertex(c.outgoing(b));
-    uint32_t g = c.outgoing(a);
-    while (c.rotate_ccw(g) != kInvalid) g = c.rotate_ccw(g);
-    const uint32_t prev_a = c.from_vertex(LevelAdjacency::prev(g));
-    out->add(a, 9.0 / 16.0);
-    out->add(b, 9.0 / 16.0);
-    out->add(prev_a, -1.0 / 16.0);
-    out->add(next_b, -1.0 / 16.0);
-    return;
-  }
-  const bool a_inner = !c.is_boundary_vertex(a), b_inner = !c.is_boundary_vertex(b);
-  const uint32_t ka = a_inner ? interior_valence(c, h) : 0;
-  const uint32_t kb = b_inner ? interior_valence(c, t) : 0;
-  const bool a_irregular = a_inner && ka != 6, b_irregular = b_inner && kb != 6;
-  if (a_irregular && b_irregular) {
-    add_irregular(c, h, ka, 0.5, out);
-    add_irregular(c, t, kb, 0.5, out);
-    return;
-  }
-  if (a_irregular || (a_inner && !b_inner)) {
-    add_irregular(c, h, ka, 1.0, out);
-    return;
-  }
-  if (b_irregular || (b_inner && !a_inner)) {
-    add_irregular(c, t, kb, 1.0, out);
-    return;
-  }
-  // Regular 10-point stencil (both ends interior of valence 6, or both on the boundary).
-  const uint32_t cv = opposite(c, h), dv = opposite(c, t);
-  out->add(a, 0.5);
-  out->add(b, 0.5);
-  out->add(cv, 0.125);
-  out->add(dv, 0.125);
-  using H = LevelAdjacency;
-  add_wing(c, H::next(h), a, -1.0 / 16.0, out);  // across (b, c)
-  add_wing(c, H::prev(h), b, -1.0 / 16.0, out);  // across (c, a)
-  add_wing(c, H::next(t), b, -1.0 / 16.0, out);  // across (a, d)
-  add_wing(c, H::prev(t), a, -1.0 / 16.0, out);  // across (d, b)
-}
+// LevelAdjacency seen through butterfly_stencil.h's interface (same answers as before the
+// stencil was shared: outgoing(v) is v's only outgoing boundary halfedge on a manifold).
+struct ExplicitAdjacency {
+  using Halfedge = uint32_t;
+  const LevelAdjacency& c;
+  static bool is_valid(uint32_t h) { return h != kInvalid; }
+  uint32_t twin(uint32_t h) const { return c.twin(h); }
+  static uint32_t next(uint32_t h) { return LevelAdjacency::next(h); }
+  static uint32_t prev(uint32_t h) { return LevelAdjacency::prev(h); }
+  uint32_t rotate_ccw(uint32_t h) const { return c.rotate_ccw(h); }
+  uint32_t from_vertex(uint32_t h) const { return c.from_vertex(h); }
+  uint32_t to_vertex(uint32_t h) const { return c.to_vertex(h); }
+  bool is_boundary_from(uint32_t h) const { return c.is_boundary_vertex(c.from_vertex(h)); }
+  uint32_t valence_from(uint32_t h) const { return interior_valence(c, h); }
+  uint32_t boundary_out_of_start(uint32_t h) const { return c.outgoing(c.from_vertex(h)); }
+  uint32_t boundary_out_of_end(uint32_t h) const { return c.outgoing(c.to_vertex(h)); }
+};
 
 // Loop's vertex rule lists (LevelStencil::vertex_weights) from the update lists, which hold
 // every new vertex on an edge incident to e in increasing o; a new vertex is on a boundary
@@ -386,7 +326,7 @@ Result<LevelStencil> build_level_stencil(WaveletTransform transform,
       case WaveletTransform::kButterfly:
       case WaveletTransform::kButterflyNormal:
       case WaveletTransform::kButterflyNormalCrease:
-        add_butterfly(c, h, &out);
+        butterfly::add_butterfly(ExplicitAdjacency{c}, h, &out);
         break;
     }
     out.finish();

@@ -15,24 +15,12 @@ struct swv_decoder {
 namespace {
 
 template <typename T>
-swv_status copy_positions(const std::vector<semiwave::Vec3>& positions,
-                          const std::vector<semiwave::Triangle>& triangles, T* vertices,
-                          uint32_t* indices) {
-  if (vertices) {
-    for (const semiwave::Vec3& p : positions) {
-      *vertices++ = static_cast<T>(p.x);
-      *vertices++ = static_cast<T>(p.y);
-      *vertices++ = static_cast<T>(p.z);
-    }
+void copy_positions(const std::vector<semiwave::Vec3>& positions, T* vertices) {
+  for (const semiwave::Vec3& p : positions) {
+    *vertices++ = static_cast<T>(p.x);
+    *vertices++ = static_cast<T>(p.y);
+    *vertices++ = static_cast<T>(p.z);
   }
-  if (indices) {
-    for (const semiwave::Triangle& t : triangles) {
-      *indices++ = t[0];
-      *indices++ = t[1];
-      *indices++ = t[2];
-    }
-  }
-  return SWV_OK;
 }
 
 // Sizes first (written even when the buffers are too small), then the copy.
@@ -56,11 +44,17 @@ swv_status copy_mesh(const swv_decoder* d, int level, T* vertices, size_t vertex
   if (d == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
   if (level < 0 || level >= d->impl.levels_ready()) return SWV_ERROR_LEVEL_NOT_READY;
   const auto& positions = d->impl.positions(level);
-  const auto& triangles = d->impl.triangles(level);
-  const swv_status s = check_capacity(positions.size(), triangles.size(), vertices, vertex_capacity,
-                                      indices, index_capacity, vertex_count, triangle_count);
+  const swv_status s =
+      check_capacity(positions.size(), d->impl.triangle_count(level), vertices, vertex_capacity,
+                     indices, index_capacity, vertex_count, triangle_count);
   if (s != SWV_OK) return s;
-  return copy_positions(positions, triangles, vertices, indices);
+  try {
+    if (indices) d->impl.write_triangles(level, indices);
+  } catch (const std::bad_alloc&) {
+    return SWV_ERROR_OUT_OF_MEMORY;
+  }
+  if (vertices) copy_positions(positions, vertices);
+  return SWV_OK;
 }
 
 template <typename T>
@@ -72,18 +66,19 @@ swv_status copy_predicted_mesh(const swv_decoder* d, int level, T* vertices, siz
   if (impl.levels_ready() == 0 || level < 0 || level >= impl.level_count()) {
     return SWV_ERROR_LEVEL_NOT_READY;
   }
-  const auto& triangles = impl.triangles(level);
   const swv_status s =
-      check_capacity(impl.vertex_count(level), triangles.size(), vertices, vertex_capacity, indices,
-                     index_capacity, vertex_count, triangle_count);
-  if (s != SWV_OK || vertices == nullptr) {
-    if (s == SWV_OK) copy_positions({}, triangles, vertices, indices);
-    return s;
-  }
+      check_capacity(impl.vertex_count(level), impl.triangle_count(level), vertices,
+                     vertex_capacity, indices, index_capacity, vertex_count, triangle_count);
   try {
+    if (s != SWV_OK || vertices == nullptr) {
+      if (s == SWV_OK && indices) impl.write_triangles(level, indices);
+      return s;
+    }
     std::vector<semiwave::Vec3> positions;
     if (!impl.predicted_positions(level, &positions).is_ok()) return SWV_ERROR_INTERNAL;
-    return copy_positions(positions, triangles, vertices, indices);
+    copy_positions(positions, vertices);
+    if (indices) impl.write_triangles(level, indices);
+    return SWV_OK;
   } catch (const std::bad_alloc&) {
     return SWV_ERROR_OUT_OF_MEMORY;
   } catch (...) {
@@ -113,6 +108,12 @@ swv_decoder* swv_decoder_create(const swv_limits* limits) {
 }
 
 void swv_decoder_destroy(swv_decoder* decoder) { delete decoder; }
+
+swv_status swv_decoder_set_threads(swv_decoder* decoder, int threads) {
+  if (decoder == nullptr || threads < 1) return SWV_ERROR_INVALID_ARGUMENT;
+  decoder->impl.set_threads(threads);
+  return SWV_OK;
+}
 
 swv_status swv_decoder_feed(swv_decoder* decoder, const uint8_t* data, size_t size) {
   if (decoder == nullptr) return SWV_ERROR_INVALID_ARGUMENT;

@@ -3,7 +3,6 @@
 #include <string>
 #include <vector>
 
-#include "codec/common/wavelet.h"
 #include "codec/decoder/stream_decoder.h"
 
 namespace semiwave::decoder {
@@ -19,14 +18,11 @@ Status StreamDecoder::predicted_positions(int level, std::vector<Vec3>* out) con
     *out = positions_[level];
     return Status::ok();
   }
-  const auto transform = static_cast<WaveletTransform>(header_.transform);
-  const auto update = static_cast<WaveletUpdate>(header_.update);
-  std::vector<Vec3> coarse = positions_.back(), zeros;
+  std::vector<Vec3> coarse = positions_.back();
   for (int j = ready; j <= level; ++j) {
-    Result<LevelStencil> stencil = build_level_stencil(transform, *hierarchy_, j, update);
-    if (!stencil.is_ok()) return stencil.status();
-    zeros.assign(stencil.value().new_count(), Vec3{});
-    SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencil.value(), update, coarse, zeros, out));
+    const Status s = synthesize(j, coarse, nullptr, out);
+    // Zero details from finite positions stay finite unless the prediction overflows.
+    if (!s.is_ok() && s.code() != StatusCode::kMalformedInput) return s;
     if (j < level) coarse.swap(*out);
   }
   return Status::ok();

@@ -8,9 +8,10 @@
  * Contract, for every call:
  *   - Never reads outside the buffers passed in, whatever the bytes (fuzzed).
  *   - Every count and length in the stream is checked against the swv_limits BEFORE
- *     anything is allocated from it; memory stays within O(limits): about 120 bytes per
- *     finest-level vertex plus the largest chunk (the current chunk is buffered only while
- *     it is incomplete).
+ *     anything is allocated from it; memory stays within O(limits): the positions of every
+ *     decoded level (about 32 bytes per finest-level vertex) plus the level being decoded's
+ *     coefficients (12 bytes per new vertex) and the largest chunk (the current chunk is
+ *     buffered only while it is incomplete).
  *   - Errors are sticky: after the first error, feed() does nothing and returns it; levels
  *     completed before the error stay readable. swv_decoder_error_message() names the
  *     chunk (index, type, byte offset) and the problem.
@@ -18,8 +19,9 @@
  *     complete so far are readable either way.
  * Cost: refining level j-1 to level j happens inside the feed() that completes level j's
  * last coefficient chunk, in time linear in level j's size; it reuses level j-1 and never
- * redoes work. The connectivity of all levels is built once, when the base mesh arrives
- * (linear in the finest level; bounded by max_faces). Not thread-safe per context;
+ * redoes work. The connectivity is implicit: it follows from the base mesh (checked once,
+ * when it arrives) and the regular grid inside each base face, and a level's triangles are
+ * written straight into the caller's buffer by swv_decoder_mesh. Not thread-safe per context;
  * distinct contexts are independent. */
 #ifndef SEMIWAVE_DECODER_H_
 #define SEMIWAVE_DECODER_H_
@@ -79,6 +81,11 @@ void swv_limits_default(swv_limits* limits);
 swv_decoder* swv_decoder_create(const swv_limits* limits);
 /* Frees everything; NULL is a no-op. */
 void swv_decoder_destroy(swv_decoder* decoder);
+/* Threads (>= 1) for the synthesis of each level, split by groups of base faces; default 1
+ * (the caller's thread only). The output is bit-identical for any count; a build without
+ * thread support (e.g. wasm32-wasi) accepts the call and stays on one thread. Returns
+ * SWV_ERROR_INVALID_ARGUMENT for a NULL decoder or threads < 1. */
+swv_status swv_decoder_set_threads(swv_decoder* decoder, int threads);
 
 /* Appends the next `size` bytes of the stream (data may be NULL when size is 0). Decodes
  * every chunk these bytes complete. Returns SWV_OK (also when a chunk is still incomplete)

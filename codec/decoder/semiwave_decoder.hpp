@@ -23,6 +23,7 @@ class Decoder {
   swv_status feed(const uint8_t* data, size_t size) { return swv_decoder_feed(d_, data, size); }
   swv_status feed(const std::vector<uint8_t>& bytes) { return feed(bytes.data(), bytes.size()); }
   swv_status finish() { return swv_decoder_finish(d_); }
+  swv_status set_threads(int threads) { return swv_decoder_set_threads(d_, threads); }
   int levels_ready() const { return swv_decoder_levels_ready(d_); }
   int level_count() const { return swv_decoder_level_count(d_); }
   bool complete() const { return swv_decoder_complete(d_) != 0; }

@@ -231,17 +231,17 @@ swv_status StreamDecoder::handle_base(const format::ChunkView& chunk) {
                     " faces, the header says " + std::to_string(header_.base_vertex_count) +
                     " and " + std::to_string(header_.base_face_count));
   }
-  auto hierarchy = SemiRegularHierarchy::build(header_.base_vertex_count, mesh.triangles,
-                                               header_.levels, limits_.max_faces);
-  if (!hierarchy.is_ok()) {
-    return fail(hierarchy.status().code() == StatusCode::kLimitExceeded ? SWV_ERROR_LIMIT_EXCEEDED
-                                                                        : SWV_ERROR_BASE_MESH,
-                label + ": " + hierarchy.status().message());
+  auto layout = SemiRegularLayout::build(header_.base_vertex_count, mesh.triangles, header_.levels,
+                                         limits_.max_faces);
+  if (!layout.is_ok()) {
+    return fail(layout.status().code() == StatusCode::kLimitExceeded ? SWV_ERROR_LIMIT_EXCEEDED
+                                                                     : SWV_ERROR_BASE_MESH,
+                label + ": " + layout.status().message());
   }
-  hierarchy_ = std::make_unique<SemiRegularHierarchy>(std::move(hierarchy).value());
-  if (hierarchy_->vertex_count(header_.levels) > limits_.max_vertices) {
+  layout_ = std::make_unique<SemiRegularLayout>(std::move(layout).value());
+  if (layout_->vertex_count(header_.levels) > limits_.max_vertices) {
     return fail(SWV_ERROR_LIMIT_EXCEEDED,
-                label + ": " + std::to_string(hierarchy_->vertex_count(header_.levels)) +
+                label + ": " + std::to_string(layout_->vertex_count(header_.levels)) +
                     " vertices at level " + std::to_string(header_.levels) + " above max_vertices");
   }
   positions_.reserve(header_.levels + 1);
@@ -271,7 +271,7 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
     return fail(SWV_ERROR_MALFORMED, label + ": holds level " + std::to_string(h.level) +
                                          ", expected level " + std::to_string(level));
   }
-  const uint32_t new_count = hierarchy_->vertex_count(level) - hierarchy_->vertex_count(level - 1);
+  const uint32_t new_count = layout_->vertex_count(level) - layout_->vertex_count(level - 1);
   if (next_part_ == 0) {
     part_count_ = h.part_count;
     next_vertex_ = 0;
@@ -316,25 +316,17 @@ swv_status StreamDecoder::refine() {
   const int level = levels_ready();
   const std::string label = chunk_label(format::kChunkLevel);
   quantized_.steps = {header_.steps[level - 1][0], header_.steps[level - 1][1]};
-  Status s = dequantize_level(quantized_, &local_details_);
+  Status s = validate_steps(quantized_.steps);
   if (!s.is_ok()) return fail(SWV_ERROR_MALFORMED, label + ": " + s.message());
-  Result<LevelStencil> stencil =
-      build_level_stencil(static_cast<WaveletTransform>(header_.transform), *hierarchy_, level,
-                          static_cast<WaveletUpdate>(header_.update));
-  if (!stencil.is_ok()) return fail(SWV_ERROR_INTERNAL, label + ": " + stencil.status().message());
   std::vector<Vec3> fine;
-  s = synthesize_level(stencil.value(), static_cast<WaveletUpdate>(header_.update),
-                       positions_.back(), local_details_, &fine);
-  if (!s.is_ok()) return fail(SWV_ERROR_INTERNAL, label + ": " + s.message());
-  for (const Vec3& p : fine) {
-    if (!is_finite(p)) {
-      return fail(SWV_ERROR_MALFORMED, label + ": coefficients give non-finite positions");
-    }
+  s = synthesize(level, positions_.back(), &quantized_, &fine);
+  if (s.code() == StatusCode::kMalformedInput) {
+    return fail(SWV_ERROR_MALFORMED, label + ": coefficients give non-finite positions");
   }
+  if (!s.is_ok()) return fail(SWV_ERROR_INTERNAL, label + ": " + s.message());
   positions_.push_back(std::move(fine));
   // The next level is larger: give the memory back rather than keep this level's size.
   quantized_ = QuantizedLevel{};
-  local_details_ = std::vector<Vec3>{};
   return SWV_OK;
 }
 

@@ -12,6 +12,7 @@
 
 #include "codec/common/quantization.h"
 #include "codec/common/semi_regular.h"
+#include "codec/common/semi_regular_layout.h"
 #include "codec/common/tri_mesh.h"
 #include "codec/common/wavelet.h"
 #include "codec/decoder/semiwave_decoder.h"
@@ -44,9 +45,17 @@ class StreamDecoder {
 
   // Preconditions: level < levels_ready().
   const std::vector<Vec3>& positions(int level) const { return positions_[level]; }
-  const std::vector<Triangle>& triangles(int level) const { return hierarchy_->triangles(level); }
-  // Vertex count of any level 0..J once the base mesh is in (levels_ready() > 0).
-  size_t vertex_count(int level) const { return hierarchy_->vertex_count(level); }
+  // Vertex and triangle counts of any level 0..J once the base mesh is in
+  // (levels_ready() > 0), and its triangles (3 indices each) written into out: the index
+  // buffer is not kept, it is written once, where the caller wants it.
+  size_t vertex_count(int level) const { return layout_->vertex_count(level); }
+  size_t triangle_count(int level) const { return layout_->face_count(level); }
+  void write_triangles(int level, uint32_t* out) const { layout_->write_triangles(level, out); }
+  const SemiRegularLayout& layout() const { return *layout_; }
+
+  // Threads for the synthesis of each level (1, the default, runs on the caller's thread;
+  // the output does not depend on it; a build without threads ignores it).
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
 
   // Positions of level `level` (0..J) as the decoder can show them now: a ready level as
   // decoded; a later one synthesized from the finest ready level with the missing
@@ -70,6 +79,9 @@ class StreamDecoder {
   swv_status handle_base(const format::ChunkView& chunk);
   swv_status handle_level(const format::ChunkView& chunk);
   swv_status refine();  // level positions_.size() from the one before
+  // Level `level` from `coarse` (the stream's transform and update; coefficients null: zero).
+  Status synthesize(int level, const std::vector<Vec3>& coarse, const QuantizedLevel* quantized,
+                    std::vector<Vec3>* fine) const;
   swv_status fail(swv_status code, const std::string& what);
   std::string chunk_label(uint32_t type) const;
 
@@ -87,7 +99,10 @@ class StreamDecoder {
   format::Preamble preamble_;
   format::StreamHeader header_;
   bool have_header_ = false;
-  std::unique_ptr<SemiRegularHierarchy> hierarchy_;
+  std::unique_ptr<SemiRegularLayout> layout_;
+  // Explicit per-level lists, built only for the lifting updates (their rules need them).
+  mutable std::unique_ptr<SemiRegularHierarchy> hierarchy_;
+  int threads_ = 1;
   std::vector<std::vector<Vec3>> positions_;  // one per ready level
 
   // The level being assembled from its parts.
@@ -96,7 +111,6 @@ class StreamDecoder {
   uint16_t next_part_ = 0;
   uint32_t next_vertex_ = 0;
   std::vector<uint8_t> scratch_;
-  std::vector<Vec3> local_details_;
   ZSTD_DCtx_s* zstd_ = nullptr;
 };
 
