@@ -24,7 +24,9 @@ file(GLOB_RECURSE draco_sources "${draco_src}/draco/*.cc")
 list(FILTER draco_sources EXCLUDE REGEX
      "_test(_utils)?\\.cc$|/(io|tools|javascript|maya|unity|animation|scene|material|texture)/|encod")
 set(draco_generated "${CMAKE_CURRENT_BINARY_DIR}/draco_generated")
-file(WRITE "${draco_generated}/draco/draco_features.h"
+# Written through configure_file so that a reconfigure leaves its timestamp (and Draco's
+# objects) alone when nothing changed.
+file(WRITE "${draco_generated}/draco_features.h.new"
      "#ifndef DRACO_FEATURES_H_\n#define DRACO_FEATURES_H_\n"
      "#define DRACO_POINT_CLOUD_COMPRESSION_SUPPORTED\n#define DRACO_MESH_COMPRESSION_SUPPORTED\n"
      "#define DRACO_NORMAL_ENCODING_SUPPORTED\n#define DRACO_STANDARD_EDGEBREAKER_SUPPORTED\n"
@@ -32,6 +34,8 @@ file(WRITE "${draco_generated}/draco/draco_features.h"
      "#define DRACO_BACKWARDS_COMPATIBILITY_SUPPORTED\n"
      "#define DRACO_ATTRIBUTE_INDICES_DEDUPLICATION_SUPPORTED\n"
      "#define DRACO_ATTRIBUTE_VALUES_DEDUPLICATION_SUPPORTED\n#endif\n")
+configure_file("${draco_generated}/draco_features.h.new" "${draco_generated}/draco/draco_features.h"
+               COPYONLY)
 add_library(draco_wasm STATIC ${draco_sources})
 target_include_directories(draco_wasm SYSTEM PUBLIC "${draco_src}" "${draco_generated}")
 target_compile_options(draco_wasm PRIVATE -w)  # third-party code: its warnings are not ours
