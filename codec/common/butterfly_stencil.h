@@ -20,6 +20,28 @@ namespace semiwave::butterfly {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
+// s_j of the k >= 5 stencil, (1/4 + cos(2 pi j/k) + 1/2 cos(4 pi j/k)) / k, exactly as the
+// spec computes it.
+inline double irregular_weight_uncached(uint32_t k, uint32_t j) {
+  const double x = 2.0 * kPi * j / k;
+  return (0.25 + std::cos(x) + 0.5 * std::cos(2.0 * x)) / k;
+}
+
+// The same values from a table for k < 32 (the same expression, evaluated once per process:
+// a decoder meets the same valences at every level).
+inline double irregular_weight(uint32_t k, uint32_t j) {
+  constexpr uint32_t kTable = 32;
+  struct Table {
+    double s[kTable][kTable] = {};
+    Table() {
+      for (uint32_t kk = 5; kk < kTable; ++kk)
+        for (uint32_t jj = 0; jj < kk; ++jj) s[kk][jj] = irregular_weight_uncached(kk, jj);
+    }
+  };
+  static const Table table;  // thread-safe initialization
+  return k < kTable ? table.s[k][j] : irregular_weight_uncached(k, j);
+}
+
 template <class A>
 uint32_t opposite(const A& c, typename A::Halfedge h) {
   return c.to_vertex(c.next(h));
@@ -38,8 +60,7 @@ void add_irregular(const A& c, typename A::Halfedge h, uint32_t k, double scale,
     } else if (k == 4) {
       s = j == 0 ? 3.0 / 8.0 : (j == 2 ? -1.0 / 8.0 : 0.0);
     } else {
-      const double x = 2.0 * kPi * j / k;
-      s = (0.25 + std::cos(x) + 0.5 * std::cos(2.0 * x)) / k;
+      s = irregular_weight(k, j);
     }
     if (s != 0.0) out->add(c.to_vertex(g), s * scale);
   }

@@ -84,6 +84,9 @@ class FaceSynthesizer {
         fine_(fine),
         adjacency_(layout, level - 1) {
     grid_.assign(size_t{stride_} * stride_, kNone);
+    special_.assign(grid_.size(), 1);
+    lattice_.resize(size_t{n_ + 1} * (n_ + 2) / 2);
+    for (int d = 0; d < 6; ++d) step_[d] = kDir[d][1] * int(stride_) + kDir[d][0];
     uint32_t max_valence = 6;
     for (uint32_t v = 0; v < layout.base_vertex_count(); ++v)
       max_valence = std::max(max_valence, layout.base_valence(v));
@@ -96,8 +99,8 @@ class FaceSynthesizer {
   bool all_finite() const { return finite_; }
 
  private:
-  uint32_t& cell(int i, int k) { return grid_[size_t(k + 1) * stride_ + size_t(i + 1)]; }
-  uint32_t at(int i, int k) const { return grid_[size_t(k + 1) * stride_ + size_t(i + 1)]; }
+  int offset(int i, int k) const { return (k + 1) * int(stride_) + (i + 1); }
+  uint32_t& cell(int i, int k) { return grid_[offset(i, k)]; }
 
   // Whether lattice point (i, k) of the current face is a base vertex or on a boundary
   // side: there the flat-lattice neighbourhood does not hold.
@@ -112,10 +115,16 @@ class FaceSynthesizer {
   // neighbouring face next to it (its vertices opposite the side's lattice edges).
   void fill_grid(uint32_t f) {
     const int n = static_cast<int>(n_);
-    for (int k = 0; k <= n; ++k)
-      for (int i = 0; i + k <= n; ++i) cell(i, k) = layout_.vertex(f, i, k, coarse_level_);
+    for (uint32_t s = 0; s < 3; ++s) boundary_side_[s] = layout_.base_twin(3 * f + s) == kNone;
+    layout_.face_lattice(f, coarse_level_, lattice_.data());
+    const uint32_t* from = lattice_.data();
+    for (int k = 0; k <= n; ++k) {
+      for (int i = 0; i + k <= n; ++i) {
+        cell(i, k) = *from++;
+        special_[offset(i, k)] = is_special(i, k) ? 1 : 0;
+      }
+    }
     for (uint32_t s = 0; s < 3; ++s) {
-      boundary_side_[s] = layout_.base_twin(3 * f + s) == kNone;
       if (boundary_side_[s]) continue;
       for (int p = 0; p < n; ++p) {
         // The side's lattice edge at parameter p, as a halfedge of face f, and its twin.
@@ -163,17 +172,17 @@ class FaceSynthesizer {
   // New vertex `index` on the coarse edge from lattice point (xi, xk) of face f in
   // direction d (its parents in the hierarchy's order; the triangle on the left is f's).
   void new_vertex(uint32_t f, uint32_t index, int xi, int xk, int d) {
-    const int yi = xi + kDir[d][0], yk = xk + kDir[d][1];
-    const int* left = kDir[(d + 1) % 6];
-    const int* right = kDir[(d + 5) % 6];
+    const uint32_t* g = grid_.data();
+    const int at_x = offset(xi, xk), at_y = at_x + step_[d];
+    const int left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
     uint32_t x, y, c, e;  // e: the twin face's third vertex (d in the spec)
     Vec3 p;
-    const bool flat = !is_special(xi, xk) && !is_special(yi, yk);
+    const bool flat = (special_[at_x] | special_[at_y]) == 0;
     if (flat) {
-      x = at(xi, xk);
-      y = at(yi, yk);
-      c = at(xi + left[0], xk + left[1]);
-      e = at(xi + right[0], xk + right[1]);
+      x = g[at_x];
+      y = g[at_y];
+      c = g[at_x + left];
+      e = g[at_x + right];
     } else {
       const LatticeHalfedge h = adjacency_.leaving(f, xi, xk, d);
       const LatticeHalfedge t = adjacency_.twin(h);
@@ -192,7 +201,7 @@ class FaceSynthesizer {
       p = 0.5 * (px + py);
     } else {
       if (flat) {
-        p = flat_prediction(xi, xk, d, px, py, pc, *pe);
+        p = flat_prediction(at_x, d, px, py, pc, *pe);
       } else {
         p = general_prediction(f, xi, xk, d, x, y, c, e);
       }
@@ -215,7 +224,7 @@ class FaceSynthesizer {
 
   // Both ends regular and inner: the rule's stencil from the grid, terms in the spec's
   // order (P = 0; P += w_i v_i).
-  Vec3 flat_prediction(int xi, int xk, int d, const Vec3& px, const Vec3& py, const Vec3& pc,
+  Vec3 flat_prediction(int at_x, int d, const Vec3& px, const Vec3& py, const Vec3& pc,
                        const Vec3& pe) const {
     Vec3 p;
     if (plan_.rule == Rule::kLinear) {
@@ -230,15 +239,12 @@ class FaceSynthesizer {
       p += 0.125 * pe;
       return p;
     }
-    const int* dir = kDir[d];
-    const int* left = kDir[(d + 1) % 6];
-    const int* right = kDir[(d + 5) % 6];
-    const int* left2 = kDir[(d + 2) % 6];
-    const int* right2 = kDir[(d + 4) % 6];
-    const Vec3& w1 = coarse_[at(xi + dir[0] + left[0], xk + dir[1] + left[1])];    // across y-c
-    const Vec3& w2 = coarse_[at(xi + left2[0], xk + left2[1])];                    // across c-x
-    const Vec3& w3 = coarse_[at(xi + right2[0], xk + right2[1])];                  // across x-d
-    const Vec3& w4 = coarse_[at(xi + dir[0] + right[0], xk + dir[1] + right[1])];  // across d-y
+    const uint32_t* g = grid_.data();
+    const int dir = step_[d], left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
+    const Vec3& w1 = coarse_[g[at_x + dir + left]];          // across y-c
+    const Vec3& w2 = coarse_[g[at_x + step_[(d + 2) % 6]]];  // across c-x
+    const Vec3& w3 = coarse_[g[at_x + step_[(d + 4) % 6]]];  // across x-d
+    const Vec3& w4 = coarse_[g[at_x + dir + right]];         // across d-y
     p += 0.5 * px;
     p += 0.5 * py;
     p += 0.125 * pc;
@@ -279,7 +285,10 @@ class FaceSynthesizer {
   const LevelCoefficients q_;
   Vec3* fine_;
   LatticeAdjacency adjacency_;
-  std::vector<uint32_t> grid_;
+  std::vector<uint32_t> grid_;        // coarse vertex of each padded lattice cell
+  std::vector<uint32_t> lattice_;     // face_lattice's output, copied into grid_
+  std::vector<uint8_t> special_;      // 1: a base vertex or on a boundary side (or no point)
+  int step_[6] = {0, 0, 0, 0, 0, 0};  // cell offset of each lattice direction
   bool boundary_side_[3] = {false, false, false};
   TermList fallback_;
   bool finite_ = true;

@@ -72,6 +72,15 @@ Result<SemiRegularLayout> SemiRegularLayout::build(uint32_t base_vertex_count,
     out.vertex_counts_.push_back(static_cast<uint32_t>(
         semi_regular_vertex_count(base_vertex_count, out.edge_count_, base_triangles.size(), j)));
   }
+  // With at most 2^30 faces (checked above) every index fits 32 bits.
+  out.interior_start_.assign(levels + 1, 0);
+  out.interior_per_face_.assign(levels + 1, 0);
+  for (int l = 1; l <= levels; ++l) {
+    const uint64_t start = static_cast<uint64_t>(out.vertex_counts_[l - 1]) +
+                           (static_cast<uint64_t>(out.edge_count_) << (l - 1));
+    out.interior_start_[l] = static_cast<uint32_t>(start);
+    out.interior_per_face_[l] = static_cast<uint32_t>(interior_points(l) - interior_points(l - 1));
+  }
   out.row_start_.resize(levels + 1);
   for (int l = 1; l <= levels; ++l) {
     const uint32_t n = 1u << l;
@@ -88,9 +97,7 @@ Result<SemiRegularLayout> SemiRegularLayout::build(uint32_t base_vertex_count,
 }
 
 uint32_t SemiRegularLayout::first_interior_vertex(int level, uint32_t f) const {
-  const uint64_t per_face = interior_points(level) - interior_points(level - 1);
-  return static_cast<uint32_t>(uint64_t{vertex_counts_[level - 1]} +
-                               uint64_t{edge_count_} * (uint64_t{1} << (level - 1)) + per_face * f);
+  return interior_start_[level] + interior_per_face_[level] * f;
 }
 
 uint32_t SemiRegularLayout::edge_vertex(uint32_t h, uint32_t s, int level) const {
@@ -129,9 +136,16 @@ void SemiRegularLayout::face_lattice(uint32_t f, int level, uint32_t* grid) cons
     grid[row_offset(n, s) + n - s] = edge_vertex(3 * f + 1, s, level);
     grid[row_offset(n, n - s)] = edge_vertex(3 * f + 2, s, level);
   }
+  // Interior points new at this level come in the spec's row-major order: a running index;
+  // the older ones (both coordinates even) from the coarser level.
+  uint32_t next_new = level > 0 ? first_interior_vertex(level, f) : 0;
   for (uint32_t k = 1; k + 1 < n; ++k) {
     uint32_t* row = grid + row_offset(n, k);
-    for (uint32_t i = 1; i + k < n; ++i) row[i] = vertex(f, i, k, level);
+    if (k % 2 == 1) {
+      for (uint32_t i = 1; i + k < n; ++i) row[i] = next_new++;
+      continue;
+    }
+    for (uint32_t i = 1; i + k < n; ++i) row[i] = i % 2 == 1 ? next_new++ : vertex(f, i, k, level);
   }
 }
 

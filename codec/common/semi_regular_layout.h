@@ -67,6 +67,8 @@ class SemiRegularLayout {
   uint32_t edge_count_ = 0;
   std::vector<uint32_t> twin_, edge_of_, valence_;
   std::vector<uint8_t> canonical_, boundary_vertex_;
+  // Per level l: the first vertex new inside a face (face 0), the count per face.
+  std::vector<uint32_t> interior_start_, interior_per_face_;
   // Per level l: rank inside a face of the first new interior point of row k.
   std::vector<std::vector<uint32_t>> row_start_;
 };

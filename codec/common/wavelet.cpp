@@ -60,15 +60,6 @@ class LevelAdjacency {
 };
 using butterfly::kPi;
 
-// The coordinate axis least aligned with unit vector n (ties: lowest axis), a deterministic
-// helper for degenerate frames.
-Vec3 least_aligned_axis(const Vec3& n) {
-  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-  if (ax <= ay && ax <= az) return {1, 0, 0};
-  if (ay <= az) return {0, 1, 0};
-  return {0, 0, 1};
-}
-
 // Accumulates one new vertex's prediction stencil.
 class StencilWriter {
  public:
@@ -203,60 +194,6 @@ double loop_vertex_weight(uint32_t valence) {
   const double n = static_cast<double>(valence);
   const double t = 0.375 + 0.25 * std::cos(2.0 * kPi / n);
   return (8.0 * ((0.625 - t * t) / n)) / 5.0;
-}
-
-// The unit normals of faces (x, y, c) and (y, x, d) as local_frame and is_crease_edge use them.
-Vec3 first_face_normal(const Vec3& x, const Vec3& y, const Vec3& c) {
-  return normalized(cross(y - x, c - x));
-}
-Vec3 second_face_normal(const Vec3& x, const Vec3& y, const Vec3& d) {
-  return normalized(cross(x - y, d - y));
-}
-
-LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d) {
-  const Vec3 edge = y - x;
-  const Vec3 n1 = first_face_normal(x, y, c);
-  const Vec3 n2 = d ? second_face_normal(x, y, *d) : Vec3{};
-  Vec3 n = n1 + n2;
-  const double len = norm(n);
-  bool have_normal = true;
-  if (len > 1e-6 && std::isfinite(len)) {
-    n = (1.0 / len) * n;
-  } else if (squared_norm(n1) > 0.0) {  // folded pair or boundary: one face decides
-    n = n1;
-  } else if (squared_norm(n2) > 0.0) {
-    n = n2;
-  } else {
-    have_normal = false;
-  }
-  LocalFrame f;
-  if (!have_normal) {
-    const Vec3 t = normalized(edge);
-    if (squared_norm(t) == 0.0 || !is_finite(t)) {
-      f.normal = {0, 0, 1};
-      f.tangent = {1, 0, 0};
-    } else {
-      f.tangent = t;
-      f.normal = normalized(cross(t, least_aligned_axis(t)));
-    }
-  } else {
-    f.normal = n;
-    Vec3 t = edge - dot(edge, n) * n;
-    const double tl = norm(t);
-    if (!(tl > 1e-12 * norm(edge)) || !std::isfinite(tl)) {
-      const Vec3 axis = least_aligned_axis(n);
-      t = axis - dot(axis, n) * n;
-      f.tangent = normalized(t);
-    } else {
-      f.tangent = (1.0 / tl) * t;
-    }
-  }
-  f.bitangent = cross(f.normal, f.tangent);
-  return f;
-}
-
-bool is_crease_edge(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3& d) {
-  return dot(first_face_normal(x, y, c), second_face_normal(x, y, d)) < kCreaseCosine;
 }
 
 Result<LevelStencil> build_level_stencil(WaveletTransform transform,

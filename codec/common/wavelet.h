@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "codec/common/local_frame.h"
 #include "codec/common/semi_regular.h"
 #include "codec/common/status.h"
 #include "codec/common/vec3.h"
@@ -74,32 +75,6 @@ bool is_valid_wavelet_pair(WaveletTransform transform, WaveletUpdate update);
 // (1 - n beta) v + beta sum v_i.) 1 - n w_n = 8/5 t^2 is 0.1 at n = 3, 0.4 at n = 6 and
 // tends to 0.625: always in (0, 1), so the step is invertible. Precondition: n >= 1.
 double loop_vertex_weight(uint32_t valence);
-
-// Orthonormal frame of one detail vector: local (x, y, z) = (normal, tangent, bitangent).
-struct LocalFrame {
-  Vec3 normal, tangent, bitangent;
-};
-inline Vec3 to_world(const LocalFrame& f, const Vec3& local) {
-  return local.x * f.normal + local.y * f.tangent + local.z * f.bitangent;
-}
-inline Vec3 to_local(const LocalFrame& f, const Vec3& world) {
-  return {dot(world, f.normal), dot(world, f.tangent), dot(world, f.bitangent)};
-}
-
-// Frame of a new vertex on coarse halfedge x -> y of face (x, y, c); d is the vertex
-// opposite in the twin face (y, x, d), or nullptr on a boundary edge. normal = normalized sum
-// of the two unit face normals; tangent = x -> y made orthogonal to it; bitangent = n x t.
-// Degenerate input falls back deterministically (one face's normal; then a coordinate axis).
-LocalFrame local_frame(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d);
-
-// Crease threshold: cos(45 degrees) as the double nearest sqrt(1/2) (frozen, spec/FORMAT.md 6;
-// 20, 30 and 60 degrees measured in section 9.6).
-inline constexpr double kCreaseCosine = 0.7071067811865476;
-
-// Whether interior coarse edge x -> y between faces (x, y, c) and (y, x, d) is a crease: with
-// n1, n2 the unit face normals exactly as local_frame computes them,
-// dot(n1, n2) < kCreaseCosine (a degenerate face, normal 0, makes a crease).
-bool is_crease_edge(const Vec3& x, const Vec3& y, const Vec3& c, const Vec3& d);
 
 // Connectivity-only data to go from level j-1 to level j: built once per level, reused for
 // every synthesis/analysis of that level (cost and memory linear in level j's size).
