@@ -1,14 +1,16 @@
-// `semiwave bench-decode [INPUT] [--levels J] [--repeat R] [--json] [--layout-study]`:
-// decode throughput of the finest level (output triangles per thread-CPU second) and the
-// decoder's peak memory, next to Draco's decoder on the Draco-encoded input mesh, in one run.
+// `semiwave bench-decode [INPUT...] [--levels J] [--repeat R] [--threads T] [--node-wasm DIR]
+// [--json] [--layout-study]`: one row per input: decode throughput of the finest level
+// (its triangles per CPU second, the whole stream fed and the finest mesh read out as float
+// positions and indices, as a viewer does), Draco's decoder on the Draco-coded input mesh in
+// the same run, and the decoder's peak heap over the finest mesh's size.
 // INPUT: a mesh (encoded first with the full pipeline) or a .swv stream (then --mesh gives the
 // Draco reference); no INPUT: a procedural stream (icosphere base, displaced sphere).
+// --node-wasm: also the WebAssembly decoder and draco3d in Node (tests/wasm/bench_node.mjs).
 // --layout-study also measures the coefficient byte layouts, zstd levels and base coder
 // options the format chose between (spec/FORMAT.md rationale).
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
-#include <malloc.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -31,6 +33,8 @@
 #include "codec/encoder/stream/procedural.h"
 #include "format/coefficient_layout.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/heap_counter.h"
+#include "tools/semiwave/node_wasm_bench.h"
 
 namespace semiwave::cli {
 namespace {
@@ -38,37 +42,29 @@ namespace {
 using stream::EncodeMeshOptions;
 
 struct BenchArgs {
-  std::string input, mesh;
+  std::vector<std::string> inputs;
+  std::string mesh, node_wasm;
   int levels = 5;
   int base_faces = 0;
   int procedural_splits = 2;  // 320 base faces
   int repeat = 5;
+  int threads = 1;
   bool json = false;
   bool layout_study = false;
 };
 
-// Thread CPU time: the machine is shared, so wall time measures the neighbours' load too.
+// Process CPU time (every thread's): the machine is shared, so wall time measures the
+// neighbours' load too, and decoder threads must not hide their cost.
 double cpu_now() {
   timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
-
-// Resident set in KiB from /proc/self/status ("VmRSS" now, "VmHWM" peak since the reset).
-long proc_status_kib(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(key, 0) == 0) return std::stol(line.substr(line.find(':') + 1));
-  }
-  return -1;
+double wall_now() {
+  timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
-// Heap bytes in use (glibc: arena blocks plus mmap-ed large blocks).
-size_t heap_in_use() {
-  const struct mallinfo2 m = mallinfo2();
-  return m.uordblks + m.hblkhd;
-}
-void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 std::vector<uint8_t> draco_encode_mesh(const TriMesh& m, int bits) {
   draco::Mesh dm;
@@ -96,21 +92,65 @@ std::vector<uint8_t> draco_encode_mesh(const TriMesh& m, int bits) {
   return std::vector<uint8_t>(buf.data(), buf.data() + buf.size());
 }
 
-// Best-of-R time of decoding `bytes` completely (finest level ready).
-double time_semiwave(const std::vector<uint8_t>& bytes, int repeat, int* levels) {
-  double best = 1e30;
-  for (int r = 0; r < repeat; ++r) {
-    const double t0 = cpu_now();
-    Decoder d;
-    const swv_status s = d.feed(bytes);
-    const double t1 = cpu_now();
-    if (s != SWV_OK) return -1;
-    *levels = d.levels_ready();
-    best = std::min(best, t1 - t0);
+struct SemiwaveRun {
+  double cpu = 1e30, wall = 1e30, first_cpu = 0;  // best CPU and wall seconds, the first one
+  int levels = 0;
+  size_t vertices = 0, triangles = 0;
+  size_t peak_bytes = 0;  // heap the decoder held at its peak (output buffers not included)
+  size_t held_bytes = 0;  // heap it holds with every level decoded
+  std::string error;
+};
+
+// One decode as a viewer runs it: every byte fed, then the finest level copied out as float
+// positions and indices into buffers the caller owns (allocated once, outside the timing).
+bool decode_once(const std::vector<uint8_t>& bytes, int threads, std::vector<float>* xyz,
+                 std::vector<uint32_t>* indices, SemiwaveRun* run) {
+  Decoder d;
+  if (threads > 1) d.set_threads(threads);
+  if (d.feed(bytes) != SWV_OK || d.finish() != SWV_OK) {
+    run->error = d.error_message();
+    return false;
   }
-  return best;
+  run->levels = d.levels_ready();
+  size_t v = 0, t = 0;
+  swv_decoder_mesh(d.get(), run->levels - 1, nullptr, 0, nullptr, 0, &v, &t);
+  run->vertices = v;
+  run->triangles = t;
+  if (xyz->size() < 3 * v) xyz->resize(3 * v);
+  if (indices->size() < 3 * t) indices->resize(3 * t);
+  if (swv_decoder_mesh(d.get(), run->levels - 1, xyz->data(), v, indices->data(), 3 * t, nullptr,
+                       nullptr) != SWV_OK) {
+    run->error = "reading the finest level failed";
+    return false;
+  }
+  run->held_bytes = std::max(run->held_bytes, heap_live_bytes());
+  return true;
 }
 
+SemiwaveRun time_semiwave(const std::vector<uint8_t>& bytes, int repeat, int threads) {
+  SemiwaveRun run;
+  std::vector<float> xyz;
+  std::vector<uint32_t> indices;
+  // Sizes and memory first (the output buffers exist before the measured decode).
+  if (!decode_once(bytes, threads, &xyz, &indices, &run)) return run;
+  const size_t live = heap_live_bytes();
+  heap_reset_peak();
+  run.held_bytes = 0;
+  if (!decode_once(bytes, threads, &xyz, &indices, &run)) return run;
+  run.peak_bytes = heap_peak_bytes() - live;
+  run.held_bytes -= live;
+  for (int r = 0; r < repeat; ++r) {
+    const double c0 = cpu_now(), w0 = wall_now();
+    if (!decode_once(bytes, threads, &xyz, &indices, &run)) return run;
+    const double c1 = cpu_now(), w1 = wall_now();
+    if (r == 0) run.first_cpu = c1 - c0;
+    run.cpu = std::min(run.cpu, c1 - c0);
+    run.wall = std::min(run.wall, w1 - w0);
+  }
+  return run;
+}
+
+// Best-of-R CPU seconds of Draco decoding `bytes` into its mesh.
 double time_draco(const std::vector<uint8_t>& bytes, int repeat) {
   double best = 1e30;
   for (int r = 0; r < repeat; ++r) {
@@ -235,125 +275,174 @@ nlohmann::json base_coder_study(const TriMesh& base, const stream::StreamOptions
   return rows;
 }
 
-int run_bench(const BenchArgs& a) {
-  std::vector<uint8_t> stream_bytes;
-  TriMesh reference;  // the mesh Draco codes for comparison
+// One input: its stream, the mesh Draco codes for comparison, and (when encoded here) the
+// quantized levels for the layout study.
+struct Prepared {
+  std::string name, source;
+  std::vector<uint8_t> stream;
+  TriMesh reference;
   std::vector<QuantizedLevel> quantized;
-  std::string source;
-  stream::StreamOptions procedural_options;
-  procedural_options.levels = a.levels;
   TriMesh procedural_base;
-  const bool is_stream = a.input.size() > 4 && a.input.substr(a.input.size() - 4) == ".swv";
-  if (a.input.empty()) {
-    source = "procedural icosphere (" + std::to_string(20 << (2 * a.procedural_splits)) +
-             " base faces), J = " + std::to_string(a.levels);
-    auto input = stream::procedural_stream_input(procedural_options, a.procedural_splits);
-    if (!input.is_ok()) return report_error(input.status());
-    auto e = stream::encode_stream(input.value());
-    if (!e.is_ok()) return report_error(e.status());
-    stream_bytes = e.value().bytes;
-    quantized = e.value().levels;
-    procedural_base = input.value().base.decoded;
-    auto h = SemiRegularHierarchy::build(uint32_t(procedural_base.positions.size()),
-                                         procedural_base.triangles, a.levels);
-    if (!h.is_ok()) return report_error(h.status());
-    reference.positions = input.value().target;
-    reference.triangles = h.value().triangles(a.levels);
-  } else if (is_stream) {
-    source = a.input;
-    std::ifstream in(a.input, std::ios::binary);
-    if (!in) return report_error(Status(StatusCode::kIoError, "cannot open '" + a.input + "'"));
-    stream_bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  stream::StreamOptions procedural_options;
+};
+
+std::string base_name(const std::string& path) {
+  std::string n = path.substr(path.find_last_of('/') + 1);
+  return n.substr(0, n.find('.'));
+}
+
+Status prepare(const BenchArgs& a, const std::string& input, Prepared* p) {
+  p->procedural_options.levels = a.levels;
+  const bool is_stream = input.size() > 4 && input.substr(input.size() - 4) == ".swv";
+  if (input.empty()) {
+    p->name = "procedural";
+    p->source = "procedural icosphere (" + std::to_string(20 << (2 * a.procedural_splits)) +
+                " base faces), J = " + std::to_string(a.levels);
+    auto in = stream::procedural_stream_input(p->procedural_options, a.procedural_splits);
+    if (!in.is_ok()) return in.status();
+    auto e = stream::encode_stream(in.value());
+    if (!e.is_ok()) return e.status();
+    p->stream = e.value().bytes;
+    p->quantized = e.value().levels;
+    p->procedural_base = in.value().base.decoded;
+    auto h = SemiRegularHierarchy::build(uint32_t(p->procedural_base.positions.size()),
+                                         p->procedural_base.triangles, a.levels);
+    if (!h.is_ok()) return h.status();
+    p->reference.positions = in.value().target;
+    p->reference.triangles = h.value().triangles(a.levels);
+    return Status::ok();
+  }
+  p->name = base_name(input);
+  if (is_stream) {
+    p->source = input;
+    std::ifstream in(input, std::ios::binary);
+    if (!in) return Status(StatusCode::kIoError, "cannot open '" + input + "'");
+    p->stream.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (!a.mesh.empty()) {
       auto m = read_mesh_for_codec(a.mesh);
-      if (!m.is_ok()) return report_error(m.status());
-      reference = std::move(m).value();
+      if (!m.is_ok()) return m.status();
+      p->reference = std::move(m).value();
     }
-  } else {
-    source = a.input + ", J = " + std::to_string(a.levels);
-    EncodeMeshOptions o;
-    o.stream.levels = a.levels;
-    o.base_faces = a.base_faces;
-    auto e = stream::encode_mesh_file(a.input, "", o);
-    if (!e.is_ok()) return report_error(e.status());
-    stream_bytes = e.value().stream.bytes;
-    quantized = e.value().stream.levels;
-    auto m = read_mesh_for_codec(a.input);
-    if (!m.is_ok()) return report_error(m.status());
-    reference = std::move(m).value();
+    return Status::ok();
   }
+  p->source = input + ", J = " + std::to_string(a.levels);
+  EncodeMeshOptions o;
+  o.stream.levels = a.levels;
+  o.base_faces = a.base_faces;
+  auto e = stream::encode_mesh_file(input, "", o);
+  if (!e.is_ok()) return e.status();
+  p->stream = e.value().stream.bytes;
+  p->quantized = e.value().stream.levels;
+  auto m = read_mesh_for_codec(input);
+  if (!m.is_ok()) return m.status();
+  p->reference = std::move(m).value();
+  return Status::ok();
+}
 
-  // Peak memory of one decode, as the growth of the peak resident set over the current one.
-  reset_peak_rss();
-  const long rss_before = proc_status_kib("VmRSS:");
-  size_t finest_triangles = 0, finest_vertices = 0;
-  int levels = 0;
-  size_t heap_after = 0;
-  const size_t heap_before = heap_in_use();
-  {
-    Decoder d;
-    if (d.feed(stream_bytes) != SWV_OK) {
-      return report_error(Status(StatusCode::kMalformedInput, d.error_message()));
-    }
-    heap_after = heap_in_use();  // every level kept, as a viewer's decoder does
-    levels = d.levels_ready();
-    size_t v = 0, t = 0;
-    swv_decoder_mesh(d.get(), levels - 1, nullptr, 0, nullptr, 0, &v, &t);
-    finest_triangles = t;
-    finest_vertices = v;
-  }
-  const long peak = proc_status_kib("VmHWM:");
-  const double sw = time_semiwave(stream_bytes, a.repeat, &levels);
-
-  nlohmann::json j = {{"source", source},
-                      {"stream_bytes", stream_bytes.size()},
-                      {"levels", levels},
-                      {"finest_vertices", finest_vertices},
-                      {"finest_triangles", finest_triangles},
+// The row of one input; the finest mesh's size is as a viewer takes it: float xyz and
+// 3 uint32 indices per triangle.
+Result<nlohmann::json> bench_one(const BenchArgs& a, const std::string& input) {
+  Prepared p;
+  SEMIWAVE_RETURN_IF_ERROR(prepare(a, input, &p));
+  const SemiwaveRun sw = time_semiwave(p.stream, a.repeat, a.threads);
+  if (!sw.error.empty()) return Status(StatusCode::kMalformedInput, p.name + ": " + sw.error);
+  const size_t output_bytes = 12 * sw.vertices + 12 * sw.triangles;
+  nlohmann::json j = {{"mesh", p.name},
+                      {"source", p.source},
+                      {"stream_bytes", p.stream.size()},
+                      {"levels", sw.levels},
+                      {"threads", a.threads},
+                      {"finest_vertices", sw.vertices},
+                      {"finest_triangles", sw.triangles},
                       {"repeat", a.repeat},
-                      {"semiwave_decode_seconds", sw},
-                      {"semiwave_triangles_per_second", finest_triangles / sw},
-                      {"semiwave_peak_rss_growth_mib", (peak - rss_before) / 1024.0},
-                      {"semiwave_decoder_heap_mib", (heap_after - heap_before) / 1048576.0}};
-  if (!reference.triangles.empty()) {
-    const std::vector<uint8_t> draco = draco_encode_mesh(reference, 14);
+                      {"semiwave_decode_seconds", sw.cpu},
+                      {"semiwave_decode_wall_seconds", sw.wall},
+                      {"semiwave_first_decode_seconds", sw.first_cpu},
+                      {"semiwave_triangles_per_second", sw.triangles / sw.cpu},
+                      {"semiwave_peak_heap_bytes", sw.peak_bytes},
+                      {"semiwave_held_heap_bytes", sw.held_bytes},
+                      {"finest_output_bytes", output_bytes},
+                      {"peak_over_output", double(sw.peak_bytes) / double(output_bytes)}};
+  std::vector<uint8_t> draco;
+  if (!p.reference.triangles.empty()) {
+    draco = draco_encode_mesh(p.reference, 14);
     const double dt = time_draco(draco, a.repeat);
-    j["draco_input_triangles"] = reference.triangles.size();
+    j["draco_input_triangles"] = p.reference.triangles.size();
     j["draco_bytes"] = draco.size();
     j["draco_settings"] = "edgebreaker, 14-bit positions, speed 3 (compression level 7)";
     j["draco_decode_seconds"] = dt;
-    j["draco_triangles_per_second"] = reference.triangles.size() / dt;
+    j["draco_triangles_per_second"] = p.reference.triangles.size() / dt;
     j["semiwave_over_draco_throughput"] =
-        (finest_triangles / sw) / (reference.triangles.size() / dt);
+        (sw.triangles / sw.cpu) / (p.reference.triangles.size() / dt);
   }
-  if (a.layout_study && !quantized.empty()) {
-    j["layout_study"] = layout_study(quantized);
-    if (a.input.empty()) {
+  if (!a.node_wasm.empty() && !draco.empty()) {
+    auto node = node_wasm_bench(a.node_wasm, p.stream, draco, a.repeat, sw.triangles);
+    if (!node.is_ok()) return node.status();
+    j["node_wasm"] = node.value();
+  }
+  if (a.layout_study && !p.quantized.empty()) {
+    j["layout_study"] = layout_study(p.quantized);
+    if (input.empty()) {
       j["base_coder_study"] =
-          base_coder_study(procedural_base, procedural_options, a.procedural_splits);
+          base_coder_study(p.procedural_base, p.procedural_options, a.procedural_splits);
     }
   }
-  if (a.json) {
-    std::cout << j.dump(2) << "\n";
+  return j;
+}
+
+void print_row(const nlohmann::json& j) {
+  const double sw = j["semiwave_triangles_per_second"].get<double>() / 1e6;
+  std::printf("%-20s %11zu %10.1f", j["mesh"].get<std::string>().c_str(),
+              j["finest_triangles"].get<size_t>(), sw);
+  if (j.contains("draco_triangles_per_second")) {
+    std::printf(" %10.1f %7.2f", j["draco_triangles_per_second"].get<double>() / 1e6,
+                j["semiwave_over_draco_throughput"].get<double>());
   } else {
-    std::printf("%s: %zu bytes, %d levels, finest %zu triangles\n", source.c_str(),
-                stream_bytes.size(), levels, finest_triangles);
-    std::printf(
-        "semiwave decode: %.3f ms CPU (best of %d) = %.1f M triangles/s; decoder heap "
-        "with all levels %.1f MiB, peak RSS growth %.1f MiB\n",
-        1e3 * sw, a.repeat, finest_triangles / sw / 1e6, (heap_after - heap_before) / 1048576.0,
-        (peak - rss_before) / 1024.0);
-    if (j.contains("draco_decode_seconds")) {
-      std::printf(
-          "draco decode (%zu triangles, %zu bytes): %.3f ms CPU = %.1f M triangles/s; ratio %.2f\n",
-          reference.triangles.size(), size_t(j["draco_bytes"]),
-          1e3 * j["draco_decode_seconds"].get<double>(),
-          j["draco_triangles_per_second"].get<double>() / 1e6,
-          j["semiwave_over_draco_throughput"].get<double>());
-    }
-    if (j.contains("layout_study")) std::cout << j["layout_study"]["total"].dump(2) << "\n";
-    if (j.contains("base_coder_study")) std::cout << j["base_coder_study"].dump() << "\n";
+    std::printf(" %10s %7s", "-", "-");
   }
+  std::printf(" %6.2f (%.1f / %.1f MiB)", j["peak_over_output"].get<double>(),
+              j["semiwave_peak_heap_bytes"].get<double>() / 1048576.0,
+              j["finest_output_bytes"].get<double>() / 1048576.0);
+  if (j.contains("node_wasm")) {
+    const auto& n = j["node_wasm"];
+    std::printf("   node: semiwave %.1f, draco3d %.1f M/s, ratio %.2f",
+                n["semiwave_triangles_per_second"].get<double>() / 1e6,
+                n["draco3d_triangles_per_second"].get<double>() / 1e6,
+                n["semiwave_over_draco3d"].get<double>());
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+int run_bench(const BenchArgs& a) {
+  std::vector<std::string> inputs = a.inputs;
+  if (inputs.empty()) inputs.push_back("");
+  if (!a.mesh.empty() && inputs.size() != 1) {
+    return report_error(Status(StatusCode::kInvalidArgument, "--mesh goes with one .swv INPUT"));
+  }
+  if (!a.json) {
+    std::printf(
+        "finest level decoded and read out (float xyz + indices), best of %d, %d thread%s;"
+        " Draco: the input mesh\n",
+        a.repeat, a.threads, a.threads == 1 ? "" : "s");
+    std::printf("%-20s %11s %10s %10s %7s %s\n", "mesh", "triangles", "Semiwave", "Draco", "ratio",
+                "peak heap / output");
+    std::printf("%-20s %11s %10s %10s %7s\n", "", "(finest)", "M tri/s", "M tri/s", "");
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::string& input : inputs) {
+    auto row = bench_one(a, input);
+    if (!row.is_ok()) return report_error(row.status());
+    if (!a.json) {
+      print_row(row.value());
+      if (row.value().contains("layout_study"))
+        std::cout << row.value()["layout_study"]["total"].dump(2) << "\n";
+      if (row.value().contains("base_coder_study"))
+        std::cout << row.value()["base_coder_study"].dump() << "\n";
+    }
+    rows.push_back(std::move(row).value());
+  }
+  if (a.json) std::cout << (rows.size() == 1 ? rows[0] : rows).dump(2) << "\n";
   return 0;
 }
 
@@ -361,10 +450,11 @@ void setup_bench_decode(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand(
       "bench-decode",
-      "Decoder throughput (finest-level triangles/s, one core) and peak memory, next to Draco's "
-      "decoder on the Draco-encoded input mesh in the same run");
-  cmd->add_option("INPUT", a->input, "a mesh (encoded first) or a .swv stream; none: procedural");
-  cmd->add_option("--mesh", a->mesh, "with a .swv INPUT: the input mesh for the Draco reference");
+      "Decoder throughput (finest-level triangles per CPU second) and peak heap, one row per "
+      "input, next to Draco's decoder on the Draco-encoded input mesh in the same run");
+  cmd->add_option("INPUT", a->inputs,
+                  "meshes (encoded first) or .swv streams; none: a procedural stream");
+  cmd->add_option("--mesh", a->mesh, "with one .swv INPUT: the input mesh for the Draco reference");
   cmd->add_option("--levels", a->levels, "levels J when encoding")->check(CLI::Range(0, 12));
   cmd->add_option("--base-faces", a->base_faces, "base faces when encoding a mesh");
   cmd->add_option("--procedural-splits", a->procedural_splits,
@@ -372,10 +462,15 @@ void setup_bench_decode(CLI::App& app) {
       ->check(CLI::Range(0, 4));
   cmd->add_option("--repeat", a->repeat, "timed repetitions (best kept)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", a->threads, "decoder threads (swv_decoder_set_threads)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--node-wasm", a->node_wasm,
+                  "the WebAssembly package directory (build-wasm/npm/semiwave-decoder): also "
+                  "time it and draco3d in Node");
   cmd->add_flag(
       "--layout-study", a->layout_study,
       "also measure coefficient layouts, zstd levels and (procedural) base coder options");
-  cmd->add_flag("--json", a->json, "print one JSON object");
+  cmd->add_flag("--json", a->json, "print one JSON object per input (an array for several)");
   cmd->callback([a] { exit_code() = run_bench(*a); });
 }
 
