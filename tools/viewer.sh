@@ -3,8 +3,8 @@
 # Usage: tools/viewer.sh [--port N]   (default 8080; after tools/quickstart.sh or tools/test.sh,
 # which build the CLI in build/ and fetch the meshes)
 #   Builds the wasm decoder (tools/build_wasm.sh) and the page (tools/viewer/build_site.sh),
-#   encodes bunny00 at a fine step (53 KB) and serves it all with `semiwave serve` on 127.0.0.1.
-#   The page streams at 64 kbit/s (about 7 s) so the refinement can be watched.
+#   encodes bunny00 at a fine step (72 KB) and serves it all with `semiwave serve` on 127.0.0.1.
+#   The page streams at 64 kbit/s (about 9 s) so the refinement can be watched.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 port=8080
@@ -24,6 +24,6 @@ mkdir -p "$wasm_build"
 "$root/tools/viewer/build_site.sh" "$wasm_build/site" "$wasm_build" > /dev/null
 "$root/tools/fetch_test_data.sh" > /dev/null
 "$build/tools/semiwave" encode "${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}/bunny00.off" \
-  "$wasm_build/site/bunny.swv" --step 0.00005 > /dev/null
+  "$wasm_build/site/bunny.swv" --step 0.00003 > /dev/null
 exec "$build/tools/semiwave" serve "$wasm_build/site" --port "$port" \
   --open "index.html?url=bunny.swv&throttle=64"

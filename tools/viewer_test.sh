@@ -40,12 +40,12 @@ semiwave="$build/tools/semiwave"
 native_decode="$build/tools/examples/native_decode"
 "$root/tools/fetch_test_data.sh" > /dev/null
 
-# The bunny at a fine step (53 KB, 11 bits per input vertex): its base mesh is 1.7 % of the
+# The bunny at a fine step (72 KB, 15 bits per input vertex): its base mesh is 1.3 % of the
 # stream. At the default step (9.5 KB) the header and base mesh alone are 7.6 %.
 site="$wasm_build/site"
 "$root/tools/viewer/build_site.sh" "$site" "$wasm_build"
 "$semiwave" encode "${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}/bunny00.off" "$site/bunny.swv" \
-  --step 0.00005 > "$out/encode.log"
+  --step 0.00003 > "$out/encode.log"
 "$semiwave" encode "${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}/bunny00.off" \
   "$site/bunny_default.swv" >> "$out/encode.log"
 # Damaged copies: one byte flipped in the level-3 layer; the first 60 % of the stream.
