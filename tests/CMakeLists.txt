@@ -36,3 +36,14 @@ add_test(NAME wasm_decoder_node
          COMMAND ${PROJECT_SOURCE_DIR}/tests/wasm/run_node_tests.sh ${PROJECT_SOURCE_DIR}/build-wasm
                  $<TARGET_FILE:native_decode>)
 set_tests_properties(wasm_decoder_node PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# glibc's cos is correctly rounded where the wasm module's is (tests/wasm/cos_check.c).
+find_library(SEMIWAVE_MPFR mpfr)
+find_library(SEMIWAVE_GMP gmp)
+if(SEMIWAVE_MPFR AND SEMIWAVE_GMP)
+  add_executable(wasm_cos_check wasm/cos_check.c)
+  target_link_libraries(wasm_cos_check PRIVATE ${SEMIWAVE_MPFR} ${SEMIWAVE_GMP} m)
+  target_compile_options(wasm_cos_check PRIVATE -fno-builtin -Wall -Wextra
+                         $<$<BOOL:${SEMIWAVE_WERROR}>:-Werror>)
+  add_test(NAME wasm_cos_agreement COMMAND wasm_cos_check)
+endif()
