@@ -138,7 +138,7 @@ SemiwaveRun time_semiwave(const std::vector<uint8_t>& bytes, int repeat, int thr
   run.held_bytes = 0;
   if (!decode_once(bytes, threads, &xyz, &indices, &run)) return run;
   run.peak_bytes = heap_peak_bytes() - live;
-  run.held_bytes -= live;
+  const size_t held = run.held_bytes - live;
   for (int r = 0; r < repeat; ++r) {
     const double c0 = cpu_now(), w0 = wall_now();
     if (!decode_once(bytes, threads, &xyz, &indices, &run)) return run;
@@ -147,6 +147,7 @@ SemiwaveRun time_semiwave(const std::vector<uint8_t>& bytes, int repeat, int thr
     run.cpu = std::min(run.cpu, c1 - c0);
     run.wall = std::min(run.wall, w1 - w0);
   }
+  run.held_bytes = held;  // the measured decode's, not the timed ones'
   return run;
 }
 
