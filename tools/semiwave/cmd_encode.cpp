@@ -132,6 +132,7 @@ int run_encode(const EncodeArgs& a) {
                         {"level_sizes", levels},
                         {"repairs", repairs_json(e.repairs)},
                         {"base_domain", domain_components_json(e.domain_components)},
+                        {"fidelity_sites", e.fidelity_sites},
                         {"seconds",
                          {{"read", s.read},
                           {"base_domain", s.base_domain},

@@ -30,12 +30,14 @@ struct SemiwaveRdOptions {
   stream::StreamOptions stream = stream::EncodeMeshOptions::automatic_levels();
   // quantization_bits 0: stream::base_bits_for_step of each step (as `semiwave encode`)
   stream::BaseMeshCoderOptions base_coder = stream::EncodeMeshOptions::automatic_base_bits();
-  // Normal-component steps relative to the bbox diagonal, one stream each.
   // Also report every prefix short of J as the decoder's prediction of level J from it.
   bool predicted = true;
   double tangent_ratio = 0;  // > 0: overrides recommended_quantization's tangential ratio
-  std::vector<double> steps = {1.0 / 256,  1.0 / 512,  1.0 / 1024,
-                               1.0 / 2048, 1.0 / 4096, 1.0 / 8192};
+  // Normal-component steps relative to the bbox diagonal, one stream each. Down to 1/32768 so
+  // the curve goes on rising at high rates (bunny00 at J = 5: 85.5 dB at 1/8192 and 5.8 bpv,
+  // 87.6 at 1/16384 and 9.8 bpv, 88.2 at 1/32768 and 15.2 bpv).
+  std::vector<double> steps = {1.0 / 256,  1.0 / 512,  1.0 / 1024,  1.0 / 2048,
+                               1.0 / 4096, 1.0 / 8192, 1.0 / 16384, 1.0 / 32768};
 };
 
 // The encoder options `semiwave encode` would use for these knobs.

@@ -573,7 +573,8 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
 
   // Fidelity rounds: a site in each chart that stretches the surface too much or holds too much
   // of it, then the domain again (Eck et al. add sites until their conditions hold; these make
-  // fidelity one of them). A round whose tiling or domain fails keeps the previous domain.
+  // fidelity one of them). A round whose tiling or domain fails (whatever the error) keeps the
+  // previous domain: the rounds only ever improve on a valid one.
   double input_area = 0;
   for (const Triangle& t : input.triangles) {
     input_area += 0.5 * norm(cross(input.positions[t[1]] - input.positions[t[0]],
@@ -592,10 +593,7 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
     tiling_seconds += seconds_since(start);
     if (!refined.is_ok()) break;
     auto next = domain_from_tiling(input, adjacency.value(), refined.value(), options);
-    if (!next.is_ok()) {
-      if (next.status().code() == StatusCode::kInternal) return next;
-      break;
-    }
+    if (!next.is_ok()) break;  // the previous domain is valid: keep it
     const size_t sites = refined.value().sites.size();
     if (sites <= tiling.value().sites.size()) break;  // the repair pruned what was added
     added = sites - first_sites;

@@ -91,11 +91,12 @@ struct BaseDomain {
 // is built again; at most `rounds` times. The rounds ask for at most max_added_sites times the
 // first tiling's sites in all, worst charts first when that budget runs out (the tiling's repair
 // may add a few sites of its own to keep Eck's conditions).
+// The limits below are the encoder's (stream::default_fidelity, where they are measured).
 struct FidelityOptions {
   int rounds = 0;  // 0: the seed's domain as it is
-  double max_stretch = 3;
-  double max_area_share = 3;
-  double max_added_sites = 0.25;
+  double max_stretch = 2;
+  double max_area_share = 2;
+  double max_added_sites = 1;
 };
 
 struct BaseDomainOptions {

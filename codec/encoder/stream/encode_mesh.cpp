@@ -40,8 +40,10 @@ bool has_identity_component(const BaseDomain& domain) {
 }
 
 int levels_for_mesh(size_t input_faces, size_t base_faces) {
+  if (base_faces >= input_faces) return 1;  // the input is its own base (identity fallback)
   int levels = 1;
-  while (levels < 5 && (uint64_t{base_faces} << (2 * levels)) < 4 * uint64_t{input_faces}) {
+  while (levels < kMaxAutomaticLevels && (uint64_t{base_faces} << (2 * levels)) <
+                                             kFinestFacesPerInputFace * uint64_t{input_faces}) {
     ++levels;
   }
   return levels;
@@ -49,7 +51,7 @@ int levels_for_mesh(size_t input_faces, size_t base_faces) {
 
 FidelityOptions default_fidelity() {
   FidelityOptions f;
-  f.rounds = 0;
+  f.rounds = kDefaultFidelityRounds;
   return f;
 }
 
@@ -82,6 +84,7 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   PreparedMesh out;
   out.base_domain_stages = d.seconds;
   out.domain_components = d.components;
+  out.fidelity_sites = d.stats.fidelity_sites;
 
   stage("base mesh (Draco)", 2);
   auto t0 = std::chrono::steady_clock::now();
@@ -179,6 +182,7 @@ Result<MeshEncoding> encode_mesh(const TriMesh& input, const EncodeMeshOptions& 
   out.input_faces = input.triangles.size();
   out.seconds = prepared.value().seconds;
   out.domain_components = prepared.value().domain_components;
+  out.fidelity_sites = prepared.value().fidelity_sites;
   out.base_bits = prepared.value().base_bits;
   out.levels = prepared.value().stream_input.options.levels;
 

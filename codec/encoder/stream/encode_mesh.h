@@ -3,6 +3,7 @@
 // memory (the rd suite, tests), encode_mesh_file files on both ends (`semiwave encode`).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -52,22 +53,35 @@ int base_bits_for_step(double step);
 inline constexpr int kIdentityBaseExtraBits = 2;
 bool has_identity_component(const BaseDomain& domain);
 
-// The base domain's fidelity rounds (base_domain.h FidelityOptions) the encoder runs.
+// The base domain's fidelity rounds (base_domain.h FidelityOptions) the encoder runs: up to 4
+// rounds, a site in each chart whose L2 stretch or area share exceeds 2, asking for at most as
+// many sites as the first tiling had. Measured with `semiwave rd` on the 9 dev meshes (J = 5,
+// steps 1/256 to 1/32768) against no rounds: best PSNR / Hausdorff (% of the diagonal) cow
+// 68.7 / 1.56 -> 83.6 / 0.27, elephant 76.3 / 0.39 -> 85.7 / 0.16, bones 72.2 / 0.48 -> 84.2 /
+// 0.16, camel 84.2 / 0.35 -> 91.2 / 0.19; gain over the best alternative at 4 / 8 / 16 bpv cow
+// +7.7 / +2.2 / +6.5 dB, bones +5.1 / +3.6 / +2.0, elephant +1.9 / +1.5 / +3.0; knot1,
+// mushroom and fandisk (a site or two) within 0.3 dB. The price is a larger base (camel 274 ->
+// 534 faces): camel -2.6 dB at 1 bpv, -0.7 at 4. Limits of 3 and half the sites: camel +0.5 dB
+// over the best alternative at 1 bpv (-3.3 here), but its Hausdorff 0.35 % and bones 71.7 dB.
+inline constexpr int kDefaultFidelityRounds = 4;
 FidelityOptions default_fidelity();
 
 // EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.
 inline constexpr int kAutomaticLevels = -1;
 
 // Refinement levels for an input of `input_faces` faces over a base of `base_faces`: the
-// smallest J in [1, 5] whose finest level has at least 4x the input's faces, so the remesh can
-// hold the input's detail. Measured with tools/rd.sh at J = 4 and 5 (same steps): J = 5 adds
-// +5.0 dB at 4 and 8 bpv on bunny00 (75k faces; 64k at J = 4) and +2.7 dB at 8 bpv on camel
-// (20k faces), and changes nothing below 4 bpv (a J = 4 stream is a prefix of the J = 5 one).
-// The rule gives J = 5 for bunny00, camel and ChineseDragon-10kv, J = 4 for the smaller dev
-// meshes (an automatic Voronoi base has about input / 40 faces, so J >= 4 there). A base that is
-// the input itself (identity fallback, component_domains.h) gets J = 1. A larger J costs
-// encoding time and decoder memory, not rate; J = 6 (1M faces from a 250-face base) is left to
-// --levels.
+// smallest J in [1, kMaxAutomaticLevels] whose finest level has at least
+// kFinestFacesPerInputFace times the input's faces, so the remesh can hold the input's detail;
+// J = 1 when the base is the input itself (identity fallback, component_domains.h). A larger J
+// costs encoding time and decoder memory, not rate (a J = 4 stream is a prefix of the J = 5
+// one, but for 16 header bytes); J = 6 (1M faces from a 250-face base) is left to --levels.
+// The rule gives J = 5 for every dev mesh. Measured (`semiwave remesh -G 3` with the encoder's
+// defaults, unquantized): bones 75.6 -> 84.4 dB from J = 4 to 5 (121k -> 485k faces over its
+// 474-face base, i.e. 28x -> 112x its 4.3k faces; the factor 4 used before gave J = 4 to every
+// mesh whose base had grown); `semiwave rd` at J = 5 instead of 4: best PSNR knot1 75.0 -> 84.1
+// dB, mushroom 78.1 -> 87.9, fandisk 75.4 -> 84.6, at 8 bpv +0.3 to +0.5 dB.
+inline constexpr int kMaxAutomaticLevels = 5;
+inline constexpr uint64_t kFinestFacesPerInputFace = 32;
 int levels_for_mesh(size_t input_faces, size_t base_faces);
 
 struct EncodeMeshOptions {
@@ -109,6 +123,7 @@ struct MeshEncoding {
   StageSeconds seconds;
   RepairReport repairs;  // encode_mesh_file: what repair_mesh changed in the file's mesh
   std::vector<ComponentDomain> domain_components;  // the base domain's path per component
+  size_t fidelity_sites = 0;  // sites the base domain's fidelity rounds added (BaseDomain::stats)
 };
 
 // Called at the start of each stage ("base domain", "remesh", ...) with its index and the
@@ -125,8 +140,9 @@ struct PreparedMesh {
   StreamInput stream_input;
   BaseDomain::Seconds base_domain_stages;          // the base domain's own split of its time
   std::vector<ComponentDomain> domain_components;  // the base domain's path per component
-  StageSeconds seconds;                            // base_domain, base_coding, remesh
-  int base_bits = 0;                               // Draco position bits the base was coded with
+  size_t fidelity_sites = 0;  // sites the base domain's fidelity rounds added (BaseDomain::stats)
+  StageSeconds seconds;       // base_domain, base_coding, remesh
+  int base_bits = 0;          // Draco position bits the base was coded with
 };
 Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
                                   const ProgressFunction& progress = {});

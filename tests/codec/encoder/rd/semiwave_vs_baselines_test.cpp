@@ -104,7 +104,9 @@ const Point& draco8(const std::vector<Point>& points) {
 // Issue #8: at Draco's 8-bit size, a complete Semiwave stream (J = 4, default encoder) is better.
 // The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 3
 // geometric levels, base bits from the step, coefficient coding 1):
-//   ChineseDragon-10kv step 1/1429: 14086 B, 67.50 dB vs Draco q8 14792 B, 65.40 dB (+2.1)
+//   ChineseDragon-10kv step 1/1000: 12725 B, 66.89 dB vs Draco q8 14792 B, 65.40 dB (+1.5); with
+//     the base domain's fidelity rounds (its base has 40 more faces) step 1/1429 gives 15008 B,
+//     over Draco's size (before them: 14086 B, 67.50 dB)
 //   fandisk step 1/625:              4364 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
 //   mushroom step 1/625:             1709 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9)
 // Camel is the dev mesh where this fails (64.1 dB at 7654 B vs 65.2 dB at 8161 B; J = 4 caps
@@ -116,7 +118,7 @@ TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size bea
     const char* step;
     double margin_db;
   };
-  for (const Case& c : {Case{"ChineseDragon-10kv.off", "0.0007", 1.0},
+  for (const Case& c : {Case{"ChineseDragon-10kv.off", "0.001", 1.0},
                         Case{"fandisk.off", "0.0016", 1.0}, Case{"mushroom.off", "0.0016", 0.4}}) {
     const std::vector<Point> points =
         run_rd({semiwave::test::real_mesh(c.mesh), "--codecs", "draco,semiwave", "--draco-bits",
@@ -134,7 +136,9 @@ TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size bea
 // Issue #8: at 2 bits per vertex the best Semiwave prefix (as decoded, or as the decoder's
 // prediction of level J from it) is not below the best simplify + Draco file (OpenMesh quadric
 // decimation to 1/64..1/8, Draco 8..12 bits). Measured (20k samples, tree of 2026-12-13):
-//   ChineseDragon-10kv, J = 4, step 1/500: 52.14 dB vs 49.65 dB (1/16, q10), +2.5
+//   ChineseDragon-10kv, J = 4, step 0.0028: 52.90 dB (level 2 predicted to 4, 1.93 bpv) vs
+//     49.65 dB (1/16, q10), +3.3 (2026-12-15, with the fidelity rounds; at step 1/500 that prefix
+//     now takes 2.2 bpv, and the best under 2 is level 1's, 45.0 dB)
 //   camel, default J (5), step 1/256: 57.91 dB (level 4 predicted to 5, 1.95 bpv) vs 56.87 dB
 //     (1/16, q11), +1.0; at J = 4 (steps 1/333, 1/500) it is -0.1 dB.
 // It fails on fandisk (-3.8 dB: the decimated mesh puts edges on the CAD creases, the uniform
@@ -148,7 +152,7 @@ TEST_CASE("small meshes: at 2 bpv Semiwave is not below the simplify+Draco front
     const char* step;
     double margin_db;
   };
-  for (const Case& c : {Case{"ChineseDragon-10kv.off", "4", "0.002", 1.0},
+  for (const Case& c : {Case{"ChineseDragon-10kv.off", "4", "0.0028", 1.0},
                         Case{"camel.off", "-1", "0.00390625", 0.3}}) {
     const std::vector<Point> points = run_rd(
         {semiwave::test::real_mesh(c.mesh), "--codecs", "simplify,semiwave", "--fractions",
