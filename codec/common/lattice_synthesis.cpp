@@ -68,8 +68,9 @@ struct TermList {
   void add(uint32_t v, double w) { terms.emplace_back(v, w); }
 };
 
-// The new vertices of a range of base faces at one level.
-class FaceSynthesizer {
+// The new vertices of a range of base faces at one level. One per thread, each on its own
+// cache lines (the workers sit side by side in a vector).
+class alignas(64) FaceSynthesizer {
  public:
   FaceSynthesizer(const SemiRegularLayout& layout, const Plan& plan, int level, const Vec3* coarse,
                   const LevelCoefficients& coefficients, Vec3* fine)
