@@ -583,7 +583,9 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
   const size_t first_sites = tiling.value().sites.size();
   const auto budget = static_cast<size_t>(options.fidelity.max_added_sites * first_sites);
   size_t added = 0;
-  for (int round = 0; round < options.fidelity.rounds && added < budget; ++round) {
+  // seconds.tiling sums every round's tiling; the other stage times are the last build's.
+  for (int round = 0; round < options.fidelity.rounds && added < budget && input_area > 0;
+       ++round) {
     const auto regions =
         unfaithful_charts(domain.value(), input_area, options.fidelity, budget - added);
     if (regions.empty()) break;
