@@ -41,12 +41,19 @@ bool has_identity_component(const BaseDomain& domain) {
 
 int levels_for_mesh(size_t input_faces, size_t base_faces) {
   if (base_faces >= input_faces) return 1;  // the input is its own base (identity fallback)
-  int levels = 1;
-  while (levels < kMaxAutomaticLevels && (uint64_t{base_faces} << (2 * levels)) <
-                                             kFinestFacesPerInputFace * uint64_t{input_faces}) {
-    ++levels;
+  auto finest = [&](int j) { return uint64_t{base_faces} << (2 * j); };
+  auto smallest_with = [&](uint64_t per_input_face) {
+    int j = 1;
+    while (j < kMaxAutomaticLevels && finest(j) < per_input_face * uint64_t{input_faces}) ++j;
+    return j;
+  };
+  const int wanted = smallest_with(kFinestFacesPerInputFace);
+  const int needed = smallest_with(kMinFinestFacesPerInputFace);
+  int affordable = 1;
+  while (affordable < kMaxAutomaticLevels && finest(affordable + 1) <= kMaxAutomaticFinestFaces) {
+    ++affordable;
   }
-  return levels;
+  return std::min(wanted, std::max(needed, affordable));
 }
 
 FidelityOptions default_fidelity() {

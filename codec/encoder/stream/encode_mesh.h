@@ -71,8 +71,11 @@ inline constexpr int kAutomaticLevels = -1;
 
 // Refinement levels for an input of `input_faces` faces over a base of `base_faces`: the
 // smallest J in [1, kMaxAutomaticLevels] whose finest level has at least
-// kFinestFacesPerInputFace times the input's faces, so the remesh can hold the input's detail;
-// J = 1 when the base is the input itself (identity fallback, component_domains.h). A larger J
+// kFinestFacesPerInputFace times the input's faces, so the remesh can hold the input's detail,
+// but not past kMaxAutomaticFinestFaces when kMinFinestFacesPerInputFace times the input fits
+// under it (the corpus's cheese.off, genus 133: a 6,500-face base gets J = 3, 416k faces, not
+// J = 4, 1.7M faces; the 4x rule before gave it J = 2); J = 1 when the base is the input itself
+// (identity fallback, component_domains.h). A larger J
 // costs encoding time and decoder memory, not rate (a J = 4 stream is a prefix of the J = 5
 // one, but for 16 header bytes); J = 6 (1M faces from a 250-face base) is left to --levels.
 // The rule gives J = 5 for every dev mesh. Measured (`semiwave remesh -G 3` with the encoder's
@@ -82,6 +85,8 @@ inline constexpr int kAutomaticLevels = -1;
 // dB, mushroom 78.1 -> 87.9, fandisk 75.4 -> 84.6, at 8 bpv +0.3 to +0.5 dB.
 inline constexpr int kMaxAutomaticLevels = 5;
 inline constexpr uint64_t kFinestFacesPerInputFace = 32;
+inline constexpr uint64_t kMinFinestFacesPerInputFace = 4;
+inline constexpr uint64_t kMaxAutomaticFinestFaces = uint64_t{1} << 20;
 int levels_for_mesh(size_t input_faces, size_t base_faces);
 
 struct EncodeMeshOptions {

@@ -1,0 +1,26 @@
+// levels_for_mesh: J from the input and base sizes (encode_mesh.h states the rule).
+#include <catch2/catch.hpp>
+
+#include "codec/encoder/stream/encode_mesh.h"
+
+using semiwave::stream::levels_for_mesh;
+
+TEST_CASE("levels_for_mesh: 32x the input's faces, at most J = 5 and about 1M faces", "[stream]") {
+  // The dev meshes' sizes (input faces, base faces with the fidelity rounds): J = 5.
+  CHECK(levels_for_mesh(75408, 256) == 5);  // bunny00: 262k faces, 3.5x (capped at 5)
+  CHECK(levels_for_mesh(19536, 534) == 5);  // camel
+  CHECK(levels_for_mesh(5804, 348) == 5);   // cow
+  CHECK(levels_for_mesh(4308, 474) == 5);   // bones: J = 4 would be 28x
+  // Small inputs over a base close to their size stop at 32x.
+  CHECK(levels_for_mesh(1000, 250) == 4);  // 4^3 * 250 = 16k = 16x; 4^4: 64k = 64x
+  CHECK(levels_for_mesh(1000, 500) == 3);  // 32k = 32x
+  // The input is its own base (identity fallback): J = 1.
+  CHECK(levels_for_mesh(12, 12) == 1);
+  CHECK(levels_for_mesh(500, 600) == 1);
+  // A large base (cheese.off: 17,786 faces, a 6,500-face base over its refined copy): J = 4
+  // would be 1.7M faces; J = 3 (416k) holds 4x the input, so the 1M-face cap applies.
+  CHECK(levels_for_mesh(17786, 6500) == 3);
+  // ... but never below 4x the input: 4M faces over a 300k-face base get J = 3 (19M faces).
+  CHECK(levels_for_mesh(4000000, 300000) == 3);
+  CHECK(levels_for_mesh(4000000, 30000) == 5);  // 31M faces: 7.7x, the cap on J
+}
