@@ -9,12 +9,6 @@ namespace {
 
 constexpr uint32_t kUnset = 0xffffffffu;
 
-// Number of lattice points strictly inside a face at level l: (2^l - 1)(2^l - 2) / 2.
-uint64_t interior_points(int l) {
-  const uint64_t n = uint64_t{1} << l;
-  return (n - 1) * (n - 2) / 2;
-}
-
 // Maps lattice points of one base face at one level to global vertex indices.
 class LatticeIndexer {
  public:
@@ -52,7 +46,7 @@ class LatticeIndexer {
       k /= 2;
       --l;
     }
-    const uint64_t per_face = interior_points(l) - interior_points(l - 1);
+    const uint64_t per_face = semi_regular_interior_points(l) - semi_regular_interior_points(l - 1);
     const uint32_t rank = row_start_[l][k] + ((k % 2 == 1) ? i - 1 : (i - 1) / 2);
     const uint64_t start = uint64_t{vertex_counts_[l - 1]} +
                            uint64_t{adjacency_.edge_count()} * (uint64_t{1} << (l - 1));
@@ -85,12 +79,17 @@ class LatticeIndexer {
 
 uint64_t semi_regular_vertex_count(uint64_t v0, uint64_t e0, uint64_t f0, int level) {
   const uint64_t n = uint64_t{1} << level;
-  return v0 + e0 * (n - 1) + f0 * interior_points(level);
+  return v0 + e0 * (n - 1) + f0 * semi_regular_interior_points(level);
 }
 
-Result<SemiRegularHierarchy> SemiRegularHierarchy::build(
-    uint32_t base_vertex_count, const std::vector<Triangle>& base_triangles, int levels,
-    uint64_t max_faces) {
+uint64_t semi_regular_interior_points(int level) {
+  const uint64_t n = uint64_t{1} << level;
+  return (n - 1) * (n - 2) / 2;
+}
+
+Result<HalfedgeConnectivity> check_semi_regular_base(uint32_t base_vertex_count,
+                                                     const std::vector<Triangle>& base_triangles,
+                                                     int levels, uint64_t max_faces) {
   if (levels < 0) {
     return Status(StatusCode::kInvalidArgument,
                   "semi-regular hierarchy: negative level count " + std::to_string(levels));
@@ -121,6 +120,15 @@ Result<SemiRegularHierarchy> SemiRegularHierarchy::build(
                                                   std::to_string(v) + " is in no triangle");
     }
   }
+  return adjacency_or;
+}
+
+Result<SemiRegularHierarchy> SemiRegularHierarchy::build(
+    uint32_t base_vertex_count, const std::vector<Triangle>& base_triangles, int levels,
+    uint64_t max_faces) {
+  auto adjacency_or = check_semi_regular_base(base_vertex_count, base_triangles, levels, max_faces);
+  if (!adjacency_or.is_ok()) return adjacency_or.status();
+  const HalfedgeConnectivity& adjacency = adjacency_or.value();
 
   SemiRegularHierarchy h;
   const uint64_t e0 = adjacency.edge_count();

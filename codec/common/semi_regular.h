@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "codec/common/domain_point.h"
+#include "codec/common/halfedge.h"
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
 
@@ -62,5 +63,17 @@ class SemiRegularHierarchy {
 // V_j and F_j of the formula above without building anything (64-bit, no overflow check
 // beyond the caller's; used for limits).
 uint64_t semi_regular_vertex_count(uint64_t v0, uint64_t e0, uint64_t f0, int level);
+
+// Lattice points strictly inside one base face at `level`: (2^l - 1)(2^l - 2) / 2.
+uint64_t semi_regular_interior_points(int level);
+
+// What SemiRegularHierarchy::build and SemiRegularLayout::build refuse, in this order:
+// kInvalidArgument for levels < 0, kInvalidMesh for an empty base, kLimitExceeded when level
+// `levels` would exceed min(max_faces, 2^30) faces (on 64-bit counts, before anything
+// level-sized exists), kInvalidMesh unless the base is an oriented 2-manifold in which every
+// vertex is in a triangle. Returns the base's adjacency.
+Result<HalfedgeConnectivity> check_semi_regular_base(uint32_t base_vertex_count,
+                                                     const std::vector<Triangle>& base_triangles,
+                                                     int levels, uint64_t max_faces);
 
 }  // namespace semiwave

@@ -1,18 +1,10 @@
 #include "codec/common/semi_regular_layout.h"
 
-#include <string>
-
 #include "codec/common/halfedge.h"
 #include "codec/common/semi_regular.h"
 
 namespace semiwave {
 namespace {
-
-// Lattice points strictly inside a face at level l: (2^l - 1)(2^l - 2) / 2.
-uint64_t interior_points(int l) {
-  const uint64_t n = uint64_t{1} << l;
-  return (n - 1) * (n - 2) / 2;
-}
 
 uint32_t row_offset(uint32_t n, uint32_t k) { return k * (n + 1) - k * (k - 1) / 2; }
 
@@ -23,37 +15,13 @@ uint32_t trailing_zeros(uint32_t x) { return static_cast<uint32_t>(__builtin_ctz
 Result<SemiRegularLayout> SemiRegularLayout::build(uint32_t base_vertex_count,
                                                    const std::vector<Triangle>& base_triangles,
                                                    int levels, uint64_t max_faces) {
-  if (levels < 0) {
-    return Status(StatusCode::kInvalidArgument,
-                  "semi-regular hierarchy: negative level count " + std::to_string(levels));
-  }
-  if (base_triangles.empty()) {
-    return Status(StatusCode::kInvalidMesh, "semi-regular hierarchy: base mesh has no triangles");
-  }
-  const uint64_t hard_limit = uint64_t{1} << 30;
-  const uint64_t limit = max_faces < hard_limit ? max_faces : hard_limit;
-  uint64_t faces = base_triangles.size();
-  for (int j = 0; j < levels && faces <= limit; ++j) faces *= 4;
-  if (faces > limit) {
-    return Status(StatusCode::kLimitExceeded,
-                  "semi-regular hierarchy: " + std::to_string(levels) + " levels of a " +
-                      std::to_string(base_triangles.size()) + "-face base exceed the limit of " +
-                      std::to_string(limit) + " faces");
-  }
-  auto adjacency_or = HalfedgeConnectivity::build(base_vertex_count, base_triangles);
-  if (!adjacency_or.is_ok()) {
-    return Status(StatusCode::kInvalidMesh,
-                  "semi-regular hierarchy: base mesh: " + adjacency_or.status().message());
-  }
+  auto adjacency_or = check_semi_regular_base(base_vertex_count, base_triangles, levels, max_faces);
+  if (!adjacency_or.is_ok()) return adjacency_or.status();
   const HalfedgeConnectivity& adjacency = adjacency_or.value();
   SemiRegularLayout out;
   out.valence_.assign(base_vertex_count, 0);
   out.boundary_vertex_.assign(base_vertex_count, 0);
   for (uint32_t v = 0; v < base_vertex_count; ++v) {
-    if (adjacency.outgoing(v) == HalfedgeConnectivity::kInvalid) {
-      return Status(StatusCode::kInvalidMesh, "semi-regular hierarchy: base vertex " +
-                                                  std::to_string(v) + " is in no triangle");
-    }
     out.boundary_vertex_[v] = adjacency.is_boundary_vertex(v) ? 1 : 0;
   }
   out.base_ = base_triangles;
@@ -79,7 +47,8 @@ Result<SemiRegularLayout> SemiRegularLayout::build(uint32_t base_vertex_count,
     const uint64_t start = static_cast<uint64_t>(out.vertex_counts_[l - 1]) +
                            (static_cast<uint64_t>(out.edge_count_) << (l - 1));
     out.interior_start_[l] = static_cast<uint32_t>(start);
-    out.interior_per_face_[l] = static_cast<uint32_t>(interior_points(l) - interior_points(l - 1));
+    out.interior_per_face_[l] = static_cast<uint32_t>(semi_regular_interior_points(l) -
+                                                      semi_regular_interior_points(l - 1));
   }
   out.row_start_.resize(levels + 1);
   for (int l = 1; l <= levels; ++l) {
