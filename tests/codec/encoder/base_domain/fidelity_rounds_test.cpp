@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
+#include <utility>
 
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/chart_stretch.h"
@@ -32,33 +33,40 @@ Worst worst_chart(const TriMesh& input, const BaseDomain& d) {
   return w;
 }
 
+struct Plain {
+  TriMesh mesh;
+  BaseDomain domain;  // without fidelity rounds
+};
+
+Plain plain_domain(const char* name) {
+  auto mesh = read_mesh(test::real_mesh(name));
+  REQUIRE(mesh.is_ok());
+  auto domain = build_base_domain(mesh.value());
+  REQUIRE(domain.is_ok());
+  return {std::move(mesh).value(), std::move(domain).value()};
+}
+
 TEST_CASE("fidelity rounds put sites where the charts are poor, and the domain stays valid",
           "[base_domain][real]") {
   for (const char* name : {"cow.off", "elephant.off"}) {
     SECTION(name) {
-      auto mesh = read_mesh(test::real_mesh(name));
-      REQUIRE(mesh.is_ok());
-      auto plain = build_base_domain(mesh.value());
-      REQUIRE(plain.is_ok());
-      BaseDomainOptions options;
+      const Plain plain = plain_domain(name);
+      BaseDomainOptions options;  // the encoder's limits: stretch 2, area share 2, 1x the sites
       options.fidelity.rounds = 4;
-      options.fidelity.max_stretch = 2;
-      options.fidelity.max_area_share = 2;
-      options.fidelity.max_added_sites = 1;
-      auto faithful = build_base_domain(mesh.value(), options);
+      auto faithful = build_base_domain(plain.mesh, options);
       INFO(faithful.status().to_string());
       REQUIRE(faithful.is_ok());
-      test::check_domain(mesh.value(), faithful.value());
+      test::check_domain(plain.mesh, faithful.value());
 
       const BaseDomain& d = faithful.value();
-      CHECK(plain.value().stats.fidelity_rounds == 0);
+      CHECK(plain.domain.stats.fidelity_rounds == 0);
       CHECK(d.stats.fidelity_rounds >= 1);
       CHECK(d.stats.fidelity_sites >= 1);
       // The budget (1x the sites) bounds the sites asked for; repairs may add a few of their own.
-      CHECK(d.stats.fidelity_sites <= 1.5 * plain.value().base.vertex_count());
-      CHECK(d.base.vertex_count() == plain.value().base.vertex_count() + d.stats.fidelity_sites);
-      const Worst before = worst_chart(mesh.value(), plain.value());
-      const Worst after = worst_chart(mesh.value(), d);
+      CHECK(d.stats.fidelity_sites <= 1.5 * plain.domain.base.vertex_count());
+      CHECK(d.base.vertex_count() == plain.domain.base.vertex_count() + d.stats.fidelity_sites);
+      const Worst before = worst_chart(plain.mesh, plain.domain);
+      const Worst after = worst_chart(plain.mesh, d);
       INFO("stretch " << before.stretch << " -> " << after.stretch << ", area share "
                       << before.area_share << " -> " << after.area_share);
       // Both meshes have charts past both limits without the rounds.
@@ -72,19 +80,16 @@ TEST_CASE("fidelity rounds put sites where the charts are poor, and the domain s
 
 TEST_CASE("fidelity rounds change nothing when every chart is within the limits",
           "[base_domain][real]") {
-  auto mesh = read_mesh(test::real_mesh("mushroom.off"));
-  REQUIRE(mesh.is_ok());
-  auto plain = build_base_domain(mesh.value());
-  REQUIRE(plain.is_ok());
+  const Plain plain = plain_domain("mushroom.off");
   BaseDomainOptions options;
   options.fidelity.rounds = 3;
   options.fidelity.max_stretch = 1e9;
   options.fidelity.max_area_share = 1e9;
-  auto same = build_base_domain(mesh.value(), options);
+  auto same = build_base_domain(plain.mesh, options);
   REQUIRE(same.is_ok());
   CHECK(same.value().stats.fidelity_rounds == 0);
-  CHECK(same.value().base.positions == plain.value().base.positions);
-  CHECK(same.value().base.triangles == plain.value().base.triangles);
+  CHECK(same.value().base.positions == plain.domain.base.positions);
+  CHECK(same.value().base.triangles == plain.domain.base.triangles);
 }
 
 TEST_CASE("fidelity options out of range are refused", "[base_domain][errors]") {
