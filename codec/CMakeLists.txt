@@ -1,5 +1,8 @@
 # Decoder side: standard library, Draco and zstd only, so viewers can embed it cheaply.
 semiwave_module(semiwave_common common)
+# The decoder's lane loops vectorize their square roots only without errno (same values).
+set_source_files_properties(common/lattice_vertex_batch.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-math-errno)
 semiwave_module(semiwave_decoder decoder
   DEPS semiwave_common semiwave_format draco::draco zstd::libzstd_shared)
 

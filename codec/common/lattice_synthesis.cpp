@@ -6,6 +6,7 @@
 
 #include "codec/common/butterfly_stencil.h"
 #include "codec/common/lattice_adjacency.h"
+#include "codec/common/lattice_vertex_batch.h"
 
 // Single-threaded targets (wasm32-wasi, Emscripten without pthreads) build without <thread>.
 #if defined(__wasi__) || (defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)) || \
@@ -76,6 +77,7 @@ class alignas(64) FaceSynthesizer {
                   const LevelCoefficients& coefficients, Vec3* fine)
       : layout_(layout),
         plan_(plan),
+        rule_{plan.normal_part, plan.crease},
         coarse_level_(level - 1),
         n_(1u << (level - 1)),
         stride_(n_ + 3),
@@ -96,6 +98,7 @@ class alignas(64) FaceSynthesizer {
 
   void run(uint32_t first_face, uint32_t last_face) {
     for (uint32_t f = first_face; f < last_face; ++f) run_face(f);
+    flush();
   }
   bool all_finite() const { return finite_; }
 
@@ -177,7 +180,6 @@ class alignas(64) FaceSynthesizer {
     const int at_x = offset(xi, xk), at_y = at_x + step_[d];
     const int left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
     uint32_t x, y, c, e;  // e: the twin face's third vertex (d in the spec)
-    Vec3 p;
     const bool flat = (special_[at_x] | special_[at_y]) == 0;
     if (flat) {
       x = g[at_x];
@@ -195,30 +197,43 @@ class alignas(64) FaceSynthesizer {
     const Vec3& px = coarse_[x];
     const Vec3& py = coarse_[y];
     const Vec3& pc = coarse_[c];
-    const Vec3* pe = e == kNone ? nullptr : &coarse_[e];
-    const LocalFrame frame = local_frame(px, py, pc, pe);
-    const bool creased = plan_.crease && pe != nullptr && is_crease_edge(px, py, pc, *pe);
-    if (creased) {
-      p = 0.5 * (px + py);
-    } else {
-      if (flat) {
-        p = flat_prediction(at_x, d, px, py, pc, *pe);
-      } else {
-        p = general_prediction(f, xi, xk, d, x, y, c, e);
-      }
-      if (plan_.normal_part) {
-        const Vec3 mid = 0.5 * (px + py);
-        p = mid + dot(p - mid, frame.normal) * frame.normal;
-      }
-    }
     const uint32_t o = index - coarse_count_;
     Vec3 local;
     if (q_.normal != nullptr) {
       local = {q_.normal[o] * q_.steps.normal, q_.tangent[o] * q_.steps.tangent,
                q_.bitangent[o] * q_.steps.tangent};
     }
-    Vec3 out = to_world(frame, local);
-    out += p;
+    if (e == kNone) {  // boundary edge: no second face, the scalar frame
+      const Vec3 p = general_prediction(f, xi, xk, d, x, y, c, e);
+      store(index, finish_vertex(rule_, px, py, pc, nullptr, p, local));
+      return;
+    }
+    const Vec3& pe = coarse_[e];
+    const Vec3 p =
+        flat ? flat_prediction(at_x, d, px, py, pc, pe) : general_prediction(f, xi, xk, d, x, y, c, e);
+    batch_.push(index, px, py, pc, pe, p, local);
+    if (batch_.full()) flush();
+  }
+
+  // The batched vertices finished in lanes; the lanes finish_batch flags, one by one.
+  void flush() {
+    finish_batch(rule_, &batch_);
+    const VertexBatch& b = batch_;
+    for (int i = 0; i < b.count; ++i) {
+      if (b.ok[i] != 0.0) {
+        store(b.index[i], VertexBatch::get(b.out, i));
+      } else {
+        const Vec3 pd = VertexBatch::get(b.d, i);
+        store(b.index[i],
+              finish_vertex(rule_, VertexBatch::get(b.x, i), VertexBatch::get(b.y, i),
+                            VertexBatch::get(b.c, i), &pd, VertexBatch::get(b.p, i),
+                            VertexBatch::get(b.local, i)));
+      }
+    }
+    batch_.count = 0;
+  }
+
+  void store(uint32_t index, const Vec3& out) {
     finite_ = finite_ && is_finite(out);
     fine_[index] = out;
   }
@@ -280,6 +295,7 @@ class alignas(64) FaceSynthesizer {
 
   const SemiRegularLayout& layout_;
   const Plan plan_;
+  const FinishRule rule_;
   const int coarse_level_;
   const uint32_t n_, stride_, coarse_count_;
   const Vec3* coarse_;
@@ -292,6 +308,7 @@ class alignas(64) FaceSynthesizer {
   int step_[6] = {0, 0, 0, 0, 0, 0};  // cell offset of each lattice direction
   bool boundary_side_[3] = {false, false, false};
   TermList fallback_;
+  VertexBatch batch_;
   bool finite_ = true;
 };
 
