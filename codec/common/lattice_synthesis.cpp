@@ -21,44 +21,40 @@ namespace semiwave {
 namespace {
 
 constexpr uint32_t kNone = SemiRegularLayout::kNone;
+// Lanes a row is rounded up to, so that the vector loop needs no scalar remainder.
+constexpr int kVectorLanes = 4;
 // Lattice directions in counter-clockwise order; the triangle left of x -> x + kDir[d] has
 // its third vertex at x + kDir[d + 1], the one on the right at x + kDir[d - 1].
 constexpr int kDir[6][2] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
 
-enum class Rule { kLinear, kLoop, kButterfly };
+using Stencil = LaneRule::Stencil;
 
-struct Plan {
-  Rule rule = Rule::kLinear;
-  bool normal_part = false;  // butterfly-normal: midpoint + normal part of the offset
-  bool crease = false;       // crease transforms: midpoint on crease edges
-};
-
-Plan plan_of(WaveletTransform t) {
-  Plan p;
+LaneRule rule_of(WaveletTransform t) {
+  LaneRule r;
   switch (t) {
     case WaveletTransform::kLinear:
       break;
     case WaveletTransform::kLoop:
-      p.rule = Rule::kLoop;
+      r.stencil = Stencil::kLoop;
       break;
     case WaveletTransform::kLoopCrease:
-      p.rule = Rule::kLoop;
-      p.crease = true;
+      r.stencil = Stencil::kLoop;
+      r.crease = true;
       break;
     case WaveletTransform::kButterfly:
-      p.rule = Rule::kButterfly;
+      r.stencil = Stencil::kButterfly;
       break;
     case WaveletTransform::kButterflyNormal:
-      p.rule = Rule::kButterfly;
-      p.normal_part = true;
+      r.stencil = Stencil::kButterfly;
+      r.normal_part = true;
       break;
     case WaveletTransform::kButterflyNormalCrease:
-      p.rule = Rule::kButterfly;
-      p.normal_part = true;
-      p.crease = true;
+      r.stencil = Stencil::kButterfly;
+      r.normal_part = true;
+      r.crease = true;
       break;
   }
-  return p;
+  return r;
 }
 
 // Stencil terms of one new vertex on the general path, in emission order. Its capacity is
@@ -73,11 +69,10 @@ struct TermList {
 // cache lines (the workers sit side by side in a vector).
 class alignas(64) FaceSynthesizer {
  public:
-  FaceSynthesizer(const SemiRegularLayout& layout, const Plan& plan, int level, const Vec3* coarse,
+  FaceSynthesizer(const SemiRegularLayout& layout, const LaneRule& rule, int level, const Vec3* coarse,
                   const LevelCoefficients& coefficients, Vec3* fine)
       : layout_(layout),
-        plan_(plan),
-        rule_{plan.normal_part, plan.crease},
+        rule_(rule),
         coarse_level_(level - 1),
         n_(1u << (level - 1)),
         stride_(n_ + 3),
@@ -88,8 +83,22 @@ class alignas(64) FaceSynthesizer {
         adjacency_(layout, level - 1) {
     grid_.assign(size_t{stride_} * stride_, kNone);
     special_.assign(grid_.size(), 1);
+    // Rows run in whole vectors (4 lanes): the lanes past a row's end read up to 3 cells
+    // (of any step) and 2 grid rows past the grid, into the padding; their results are dropped.
+    pad_ = 8 * size_t{stride_} + 16;
+    plane_ = grid_.size() + 2 * pad_;
+    positions_.assign(3 * plane_, 0.0);
     lattice_.resize(size_t{n_ + 1} * (n_ + 2) / 2);
     for (int d = 0; d < 6; ++d) step_[d] = kDir[d][1] * int(stride_) + kDir[d][0];
+    for (int d = 0; d < 6; ++d) {
+      const int dir = step_[d], left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
+      const int offsets[kLanePoints] = {0,    dir, left, right, dir + left, step_[(d + 2) % 6],
+                                        step_[(d + 4) % 6], dir + right};
+      std::copy(offsets, offsets + kLanePoints, stencil_[d]);
+    }
+    if (q_.normal == nullptr) {
+      for (auto& coordinate : lanes_.local) std::fill(coordinate, coordinate + LaneOutput::kCapacity, 0.0);
+    }
     uint32_t max_valence = 6;
     for (uint32_t v = 0; v < layout.base_vertex_count(); ++v)
       max_valence = std::max(max_valence, layout.base_valence(v));
@@ -98,13 +107,19 @@ class alignas(64) FaceSynthesizer {
 
   void run(uint32_t first_face, uint32_t last_face) {
     for (uint32_t f = first_face; f < last_face; ++f) run_face(f);
-    flush();
   }
   bool all_finite() const { return finite_; }
 
  private:
   int offset(int i, int k) const { return (k + 1) * int(stride_) + (i + 1); }
-  uint32_t& cell(int i, int k) { return grid_[offset(i, k)]; }
+  void set_cell(int at, uint32_t v) {
+    grid_[at] = v;
+    const Vec3& p = coarse_[v];
+    double* cell = positions_.data() + pad_ + at;
+    cell[0] = p.x;
+    cell[plane_] = p.y;
+    cell[2 * plane_] = p.z;
+  }
 
   // Whether lattice point (i, k) of the current face is a base vertex or on a boundary
   // side: there the flat-lattice neighbourhood does not hold.
@@ -123,9 +138,15 @@ class alignas(64) FaceSynthesizer {
     layout_.face_lattice(f, coarse_level_, lattice_.data());
     const uint32_t* from = lattice_.data();
     for (int k = 0; k <= n; ++k) {
-      for (int i = 0; i + k <= n; ++i) {
-        cell(i, k) = *from++;
-        special_[offset(i, k)] = is_special(i, k) ? 1 : 0;
+      for (int i = 0; i + k <= n; ++i) set_cell(offset(i, k), *from++);
+    }
+    // special_ depends only on which sides are on the boundary: most faces reuse it.
+    const int sides = int(boundary_side_[0]) | int(boundary_side_[1]) << 1 |
+                      int(boundary_side_[2]) << 2;
+    if (sides != special_sides_) {
+      special_sides_ = sides;
+      for (int k = 0; k <= n; ++k) {
+        for (int i = 0; i + k <= n; ++i) special_[offset(i, k)] = is_special(i, k) ? 1 : 0;
       }
     }
     for (uint32_t s = 0; s < 3; ++s) {
@@ -136,12 +157,19 @@ class alignas(64) FaceSynthesizer {
                             : s == 1 ? adjacency_.leaving(f, n - p, p, 2)
                                      : adjacency_.leaving(f, 0, n - p, 4);
         const uint32_t ghost = butterfly::opposite(adjacency_, adjacency_.twin(h));
-        if (s == 0) cell(p + 1, -1) = ghost;
-        if (s == 1) cell(n - p, p + 1) = ghost;
-        if (s == 2) cell(-1, n - p) = ghost;
+        if (s == 0) set_cell(offset(p + 1, -1), ghost);
+        if (s == 1) set_cell(offset(n - p, p + 1), ghost);
+        if (s == 2) set_cell(offset(-1, n - p), ghost);
       }
     }
   }
+
+  // New vertices on `count` coarse edges of one lattice row: edge m leaves lattice point
+  // (xi + m di, xk + m dk) in direction d and is vertex first + m * index_step.
+  struct Row {
+    uint32_t first;
+    int index_step, xi, xk, di, dk, d, count;
+  };
 
   void run_face(uint32_t f) {
     fill_grid(f);
@@ -150,87 +178,87 @@ class alignas(64) FaceSynthesizer {
     for (uint32_t s = 0; s < 3; ++s) {
       if (!layout_.is_canonical(3 * f + s)) continue;
       const uint32_t first = coarse_count_ + layout_.base_edge(3 * f + s) * n_;
-      for (int m = 0; m < n; ++m) {
-        if (s == 0) new_vertex(f, first + m, m, 0, 0);
-        if (s == 1) new_vertex(f, first + m, n - m, m, 2);
-        if (s == 2) new_vertex(f, first + m, 0, n - m, 4);
-      }
+      if (s == 0) run_row(f, {first, 1, 0, 0, 1, 0, 0, n});
+      if (s == 1) run_row(f, {first, 1, n, 0, -1, 1, 2, n});
+      if (s == 2) run_row(f, {first, 1, 0, n, 0, -1, 4, n});
     }
-    // Interior vertices in the spec's row-major order.
+    // Interior vertices in the spec's row-major order: fine row 2K holds the edges along
+    // coarse row K (direction 0); fine row 2K + 1 alternates the diagonal edges
+    // (direction 2) and the upward ones (direction 1) of coarse row K.
     uint32_t index = layout_.first_interior_vertex(coarse_level_ + 1, f);
     const int fine_n = 2 * n;
     for (int k = 1; k + 1 < fine_n; ++k) {
-      for (int i = 1; i + k < fine_n; ++i) {
-        if (k % 2 == 0) {
-          if (i % 2 == 0) continue;  // an old vertex
-          new_vertex(f, index++, (i - 1) / 2, k / 2, 0);
-        } else if (i % 2 == 0) {
-          new_vertex(f, index++, i / 2, (k - 1) / 2, 1);
+      if (k % 2 == 0) {
+        const int count = (fine_n - k) / 2;
+        run_row(f, {index, 1, 0, k / 2, 1, 0, 0, count});
+        index += count;
+      } else {
+        const int count = (fine_n - k - 1) / 2;
+        run_row(f, {index, 2, 1, (k - 1) / 2, 1, 0, 2, count});
+        run_row(f, {index + 1, 2, 1, (k - 1) / 2, 1, 0, 1, count});
+        index += 2 * count;
+      }
+    }
+  }
+
+  // A row in lanes of at most LaneOutput::kCapacity; a lane whose edge ends at a base
+  // vertex or on the boundary is redone by the scalar rule over the implicit halfedges, one
+  // finish_run flags by finish_vertex.
+  void run_row(uint32_t f, const Row& row) {
+    const int d = row.d, dir = step_[d];
+    const int cell_step = row.dk * static_cast<int>(stride_) + row.di;
+    LaneRun run;
+    run.positions = positions_.data() + pad_;
+    run.cells = plane_;
+    run.step = cell_step;
+    std::copy(stencil_[d], stencil_[d] + kLanePoints, run.offset);
+    for (int start = 0; start < row.count; start += LaneOutput::kCapacity) {
+      const int count = std::min(row.count - start, LaneOutput::kCapacity);
+      const uint32_t first = row.first + static_cast<uint32_t>(start * row.index_step);
+      if (q_.normal != nullptr) {
+        const uint32_t o = first - coarse_count_;
+        for (int lane = 0; lane < count; ++lane) {
+          const uint32_t at = o + static_cast<uint32_t>(lane * row.index_step);
+          lanes_.local[0][lane] = q_.normal[at] * q_.steps.normal;
+          lanes_.local[1][lane] = q_.tangent[at] * q_.steps.tangent;
+          lanes_.local[2][lane] = q_.bitangent[at] * q_.steps.tangent;
+        }
+      }
+      const int first_cell = offset(row.xi + start * row.di, row.xk + start * row.dk);
+      run.first = first_cell;
+      run.count = (count + kVectorLanes - 1) / kVectorLanes * kVectorLanes;
+      finish_run(rule_, run, &lanes_);
+      for (int lane = 0; lane < count; ++lane) {
+        const uint32_t index = first + static_cast<uint32_t>(lane * row.index_step);
+        const int at = first_cell + lane * cell_step;
+        const Vec3 local = LaneOutput::get(lanes_.local, lane);
+        if ((special_[at] | special_[at + dir]) != 0) {
+          const int m = start + lane;
+          general_vertex(f, index, row.xi + m * row.di, row.xk + m * row.dk, d, local);
+        } else if (lanes_.ok[lane] != 0.0) {  // finite
+          fine_[index] = LaneOutput::get(lanes_.out, lane);
         } else {
-          new_vertex(f, index++, (i + 1) / 2, (k - 1) / 2, 2);
+          const uint32_t* g = grid_.data() + at;
+          store(index, finish_vertex(rule_, coarse_[g[0]], coarse_[g[dir]],
+                                     coarse_[g[stencil_[d][kLaneC]]],
+                                     &coarse_[g[stencil_[d][kLaneD]]],
+                                     LaneOutput::get(lanes_.p, lane), local));
         }
       }
     }
   }
 
   // New vertex `index` on the coarse edge from lattice point (xi, xk) of face f in
-  // direction d (its parents in the hierarchy's order; the triangle on the left is f's).
-  void new_vertex(uint32_t f, uint32_t index, int xi, int xk, int d) {
-    const uint32_t* g = grid_.data();
-    const int at_x = offset(xi, xk), at_y = at_x + step_[d];
-    const int left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
-    uint32_t x, y, c, e;  // e: the twin face's third vertex (d in the spec)
-    const bool flat = (special_[at_x] | special_[at_y]) == 0;
-    if (flat) {
-      x = g[at_x];
-      y = g[at_y];
-      c = g[at_x + left];
-      e = g[at_x + right];
-    } else {
-      const LatticeHalfedge h = adjacency_.leaving(f, xi, xk, d);
-      const LatticeHalfedge t = adjacency_.twin(h);
-      x = adjacency_.from_vertex(h);
-      y = adjacency_.to_vertex(h);
-      c = butterfly::opposite(adjacency_, h);
-      e = LatticeAdjacency::is_valid(t) ? butterfly::opposite(adjacency_, t) : kNone;
-    }
-    const Vec3& px = coarse_[x];
-    const Vec3& py = coarse_[y];
-    const Vec3& pc = coarse_[c];
-    const uint32_t o = index - coarse_count_;
-    Vec3 local;
-    if (q_.normal != nullptr) {
-      local = {q_.normal[o] * q_.steps.normal, q_.tangent[o] * q_.steps.tangent,
-               q_.bitangent[o] * q_.steps.tangent};
-    }
-    if (e == kNone) {  // boundary edge: no second face, the scalar frame
-      const Vec3 p = general_prediction(f, xi, xk, d, x, y, c, e);
-      store(index, finish_vertex(rule_, px, py, pc, nullptr, p, local));
-      return;
-    }
-    const Vec3& pe = coarse_[e];
-    const Vec3 p =
-        flat ? flat_prediction(at_x, d, px, py, pc, pe) : general_prediction(f, xi, xk, d, x, y, c, e);
-    batch_.push(index, px, py, pc, pe, p, local);
-    if (batch_.full()) flush();
-  }
-
-  // The batched vertices finished in lanes; the lanes finish_batch flags, one by one.
-  void flush() {
-    finish_batch(rule_, &batch_);
-    const VertexBatch& b = batch_;
-    for (int i = 0; i < b.count; ++i) {
-      if (b.ok[i] != 0.0) {
-        store(b.index[i], VertexBatch::get(b.out, i));
-      } else {
-        const Vec3 pd = VertexBatch::get(b.d, i);
-        store(b.index[i],
-              finish_vertex(rule_, VertexBatch::get(b.x, i), VertexBatch::get(b.y, i),
-                            VertexBatch::get(b.c, i), &pd, VertexBatch::get(b.p, i),
-                            VertexBatch::get(b.local, i)));
-      }
-    }
-    batch_.count = 0;
+  // direction d, next to a base vertex or the boundary.
+  void general_vertex(uint32_t f, uint32_t index, int xi, int xk, int d, const Vec3& local) {
+    const LatticeHalfedge h = adjacency_.leaving(f, xi, xk, d);
+    const LatticeHalfedge t = adjacency_.twin(h);
+    const uint32_t x = adjacency_.from_vertex(h), y = adjacency_.to_vertex(h);
+    const uint32_t c = butterfly::opposite(adjacency_, h);
+    const uint32_t e = LatticeAdjacency::is_valid(t) ? butterfly::opposite(adjacency_, t) : kNone;
+    const Vec3 p = general_prediction(f, xi, xk, d, x, y, c, e);
+    store(index, finish_vertex(rule_, coarse_[x], coarse_[y], coarse_[c],
+                               e == kNone ? nullptr : &coarse_[e], p, local));
   }
 
   void store(uint32_t index, const Vec3& out) {
@@ -238,49 +266,15 @@ class alignas(64) FaceSynthesizer {
     fine_[index] = out;
   }
 
-  // Both ends regular and inner: the rule's stencil from the grid, terms in the spec's
-  // order (P = 0; P += w_i v_i).
-  Vec3 flat_prediction(int at_x, int d, const Vec3& px, const Vec3& py, const Vec3& pc,
-                       const Vec3& pe) const {
-    Vec3 p;
-    if (plan_.rule == Rule::kLinear) {
-      p += 0.5 * px;
-      p += 0.5 * py;
-      return p;
-    }
-    if (plan_.rule == Rule::kLoop) {
-      p += 0.375 * px;
-      p += 0.375 * py;
-      p += 0.125 * pc;
-      p += 0.125 * pe;
-      return p;
-    }
-    const uint32_t* g = grid_.data();
-    const int dir = step_[d], left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
-    const Vec3& w1 = coarse_[g[at_x + dir + left]];          // across y-c
-    const Vec3& w2 = coarse_[g[at_x + step_[(d + 2) % 6]]];  // across c-x
-    const Vec3& w3 = coarse_[g[at_x + step_[(d + 4) % 6]]];  // across x-d
-    const Vec3& w4 = coarse_[g[at_x + dir + right]];         // across d-y
-    p += 0.5 * px;
-    p += 0.5 * py;
-    p += 0.125 * pc;
-    p += 0.125 * pe;
-    p += (-1.0 / 16.0) * w1;
-    p += (-1.0 / 16.0) * w2;
-    p += (-1.0 / 16.0) * w3;
-    p += (-1.0 / 16.0) * w4;
-    return p;
-  }
-
   // Near a base vertex or the boundary: the rule over the implicit halfedges.
   Vec3 general_prediction(uint32_t f, int xi, int xk, int d, uint32_t x, uint32_t y, uint32_t c,
                           uint32_t e) {
     std::vector<std::pair<uint32_t, double>>& terms = fallback_.terms;
     terms.clear();
-    if (plan_.rule == Rule::kLinear || (plan_.rule == Rule::kLoop && e == kNone)) {
+    if (rule_.stencil == Stencil::kLinear || (rule_.stencil == Stencil::kLoop && e == kNone)) {
       fallback_.add(x, 0.5);
       fallback_.add(y, 0.5);
-    } else if (plan_.rule == Rule::kLoop) {
+    } else if (rule_.stencil == Stencil::kLoop) {
       fallback_.add(x, 0.375);
       fallback_.add(y, 0.375);
       fallback_.add(c, 0.125);
@@ -294,8 +288,7 @@ class alignas(64) FaceSynthesizer {
   }
 
   const SemiRegularLayout& layout_;
-  const Plan plan_;
-  const FinishRule rule_;
+  const LaneRule rule_;
   const int coarse_level_;
   const uint32_t n_, stride_, coarse_count_;
   const Vec3* coarse_;
@@ -307,8 +300,13 @@ class alignas(64) FaceSynthesizer {
   std::vector<uint8_t> special_;      // 1: a base vertex or on a boundary side (or no point)
   int step_[6] = {0, 0, 0, 0, 0, 0};  // cell offset of each lattice direction
   bool boundary_side_[3] = {false, false, false};
+  int special_sides_ = -1;  // the boundary_side_ bits special_ was computed for
   TermList fallback_;
-  VertexBatch batch_;
+  // grid_'s positions: the x of every cell, then y, then z, each plane padded by pad_ cells.
+  std::vector<double> positions_;
+  size_t pad_ = 0, plane_ = 0;
+  int stencil_[6][kLanePoints] = {};  // cell offsets of a lane's points, per direction
+  LaneOutput lanes_;
   bool finite_ = true;
 };
 
@@ -340,14 +338,14 @@ Status synthesize_lattice_level(const SemiRegularLayout& layout, WaveletTransfor
   }
   fine->resize(layout.vertex_count(level));
   std::copy(coarse.begin(), coarse.end(), fine->begin());
-  const Plan plan = plan_of(transform);
+  const LaneRule rule = rule_of(transform);
   const uint32_t faces = layout.base_face_count();
   const auto groups =
       static_cast<uint32_t>(SEMIWAVE_LATTICE_THREADS ? std::clamp<int64_t>(threads, 1, faces) : 1);
   std::vector<FaceSynthesizer> workers;
   workers.reserve(groups);
   do {  // one per group, at least one
-    workers.emplace_back(layout, plan, level, coarse.data(), coefficients, fine->data());
+    workers.emplace_back(layout, rule, level, coarse.data(), coefficients, fine->data());
   } while (workers.size() < groups);
   auto first_face = [&](uint32_t g) { return static_cast<uint32_t>(uint64_t{faces} * g / groups); };
 #if SEMIWAVE_LATTICE_THREADS

@@ -13,6 +13,13 @@
 #else
 #define SEMIWAVE_LANE_CLONES
 #endif
+// The lanes read the face's positions and write only LaneOutput: no dependence between
+// iterations (GCC would otherwise give up on the butterfly's 24 input streams).
+#if defined(__GNUC__) && !defined(__clang__)
+#define SEMIWAVE_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define SEMIWAVE_INDEPENDENT_ITERATIONS
+#endif
 
 namespace semiwave {
 namespace {
@@ -36,30 +43,62 @@ inline double select(bool take_a, double a, double b) {
   return out;
 }
 
-template <bool kNormalPart, bool kCrease>
-inline __attribute__((always_inline)) void finish_lanes(VertexBatch* b) {
-  const int count = b->count;
-  const double(&X)[3][VertexBatch::kCapacity] = b->x;
-  const double(&Y)[3][VertexBatch::kCapacity] = b->y;
-  const double(&C)[3][VertexBatch::kCapacity] = b->c;
-  const double(&D)[3][VertexBatch::kCapacity] = b->d;
-  const double(&P)[3][VertexBatch::kCapacity] = b->p;
-  const double(&L)[3][VertexBatch::kCapacity] = b->local;
-  double(&O)[3][VertexBatch::kCapacity] = b->out;
-  for (int i = 0; i < count; ++i) {
-    const double x0 = X[0][i], x1 = X[1][i], x2 = X[2][i];
-    const double y0 = Y[0][i], y1 = Y[1][i], y2 = Y[2][i];
+using Stencil = LaneRule::Stencil;
+
+// The 24 input streams of a run: coordinate j of point k of lane i at at[k][j][i * step].
+struct Streams {
+  const double* at[kLanePoints][3];
+};
+
+// Coordinate j of lane i's prediction, the terms in the spec's order from P = 0 (so that a
+// lone -0 term still gives +0, as in the scalar sum).
+template <Stencil kStencil>
+inline __attribute__((always_inline)) double predict(const Streams& s, int j, ptrdiff_t i) {
+  const auto at = [&](LanePoint k) { return s.at[k][j][i]; };
+  double p = 0.0;
+  if (kStencil == Stencil::kLinear) {
+    p += at(kLaneX) * 0.5;
+    p += at(kLaneY) * 0.5;
+  } else if (kStencil == Stencil::kLoop) {
+    p += at(kLaneX) * 0.375;
+    p += at(kLaneY) * 0.375;
+    p += at(kLaneC) * 0.125;
+    p += at(kLaneD) * 0.125;
+  } else {
+    p += at(kLaneX) * 0.5;
+    p += at(kLaneY) * 0.5;
+    p += at(kLaneC) * 0.125;
+    p += at(kLaneD) * 0.125;
+    p += at(kLaneW1) * (-1.0 / 16.0);
+    p += at(kLaneW2) * (-1.0 / 16.0);
+    p += at(kLaneW3) * (-1.0 / 16.0);
+    p += at(kLaneW4) * (-1.0 / 16.0);
+  }
+  return p;
+}
+
+// One loop body for unit and other steps: `kUnit` lets the compiler see contiguous loads.
+template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kUnit>
+inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int count, int step,
+                                                        LaneOutput* __restrict o) {
+  SEMIWAVE_INDEPENDENT_ITERATIONS
+  for (int lane = 0; lane < count; ++lane) {
+    const ptrdiff_t i = kUnit ? lane : ptrdiff_t{lane} * step;
+    const double x0 = s.at[kLaneX][0][i], x1 = s.at[kLaneX][1][i], x2 = s.at[kLaneX][2][i];
+    const double y0 = s.at[kLaneY][0][i], y1 = s.at[kLaneY][1][i], y2 = s.at[kLaneY][2][i];
     // edge = y - x, also the first face normal's first side.
     const double e0 = y0 - x0, e1 = y1 - x1, e2 = y2 - x2;
     // n1 = normalized(cross(y - x, c - x))
-    const double a0 = C[0][i] - x0, a1 = C[1][i] - x1, a2 = C[2][i] - x2;
+    const double a0 = s.at[kLaneC][0][i] - x0, a1 = s.at[kLaneC][1][i] - x1,
+                 a2 = s.at[kLaneC][2][i] - x2;
     const double k0 = e1 * a2 - e2 * a1, k1 = e2 * a0 - e0 * a2, k2 = e0 * a1 - e1 * a0;
     const double q1 = k0 * k0 + k1 * k1 + k2 * k2;
     const double r1 = 1.0 / std::sqrt(q1);
     const double u0 = k0 * r1, u1 = k1 * r1, u2 = k2 * r1;
     // n2 = normalized(cross(x - y, d - y))
     const double f0 = x0 - y0, f1 = x1 - y1, f2 = x2 - y2;
-    const double g0 = D[0][i] - y0, g1 = D[1][i] - y1, g2 = D[2][i] - y2;
+    const double g0 = s.at[kLaneD][0][i] - y0, g1 = s.at[kLaneD][1][i] - y1,
+                 g2 = s.at[kLaneD][2][i] - y2;
     const double h0 = f1 * g2 - f2 * g1, h1 = f2 * g0 - f0 * g2, h2 = f0 * g1 - f1 * g0;
     const double q2 = h0 * h0 + h1 * h1 + h2 * h2;
     const double r2 = 1.0 / std::sqrt(q2);
@@ -82,7 +121,11 @@ inline __attribute__((always_inline)) void finish_lanes(VertexBatch* b) {
     const bool ok = (q1 > 0.0) & (q2 > 0.0) & (len > 1e-6) & (len <= DBL_MAX) &
                     (tt >= kTangentRatio2 * ee) & (ee >= kMinEdge2) & (tt <= DBL_MAX);
     // The base point: the prediction, its normal part, or the midpoint on a crease.
-    double p0 = P[0][i], p1 = P[1][i], p2 = P[2][i];
+    double p0 = predict<kStencil>(s, 0, i), p1 = predict<kStencil>(s, 1, i),
+           p2 = predict<kStencil>(s, 2, i);
+    o->p[0][lane] = p0;
+    o->p[1][lane] = p1;
+    o->p[2][lane] = p2;
     const double m0 = (x0 + y0) * 0.5, m1 = (x1 + y1) * 0.5, m2 = (x2 + y2) * 0.5;
     if (kNormalPart) {
       const double off = (p0 - m0) * n0 + (p1 - m1) * n1 + (p2 - m2) * n2;
@@ -96,31 +139,69 @@ inline __attribute__((always_inline)) void finish_lanes(VertexBatch* b) {
       p1 = select(creased, m1, p1);
       p2 = select(creased, m2, p2);
     }
-    // to_world(frame, local) + p
-    const double l0 = L[0][i], l1 = L[1][i], l2 = L[2][i];
-    O[0][i] = (n0 * l0 + w0 * l1 + b0 * l2) + p0;
-    O[1][i] = (n1 * l0 + w1 * l1 + b1 * l2) + p1;
-    O[2][i] = (n2 * l0 + w2 * l1 + b2 * l2) + p2;
-    b->ok[i] = ok ? 1.0 : 0.0;
+    // to_world(frame, local) + base point
+    const double l0 = o->local[0][lane], l1 = o->local[1][lane], l2 = o->local[2][lane];
+    const double out0 = (n0 * l0 + w0 * l1 + b0 * l2) + p0;
+    const double out1 = (n1 * l0 + w1 * l1 + b1 * l2) + p1;
+    const double out2 = (n2 * l0 + w2 * l1 + b2 * l2) + p2;
+    o->out[0][lane] = out0;
+    o->out[1][lane] = out1;
+    o->out[2][lane] = out2;
+    const bool finite = (std::fabs(out0) <= DBL_MAX) & (std::fabs(out1) <= DBL_MAX) &
+                        (std::fabs(out2) <= DBL_MAX);
+    o->ok[lane] = ok & finite ? 1.0 : 0.0;
   }
 }
 
-SEMIWAVE_LANE_CLONES void finish_plain(VertexBatch* b) { finish_lanes<false, false>(b); }
-SEMIWAVE_LANE_CLONES void finish_normal(VertexBatch* b) { finish_lanes<true, false>(b); }
-SEMIWAVE_LANE_CLONES void finish_normal_crease(VertexBatch* b) { finish_lanes<true, true>(b); }
-SEMIWAVE_LANE_CLONES void finish_crease(VertexBatch* b) { finish_lanes<false, true>(b); }
+template <Stencil kStencil, bool kNormalPart, bool kCrease>
+inline __attribute__((always_inline)) void finish_any(const LaneRun& run, LaneOutput* o) {
+  Streams s;
+  for (int k = 0; k < kLanePoints; ++k)
+    for (int j = 0; j < 3; ++j) s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
+  if (run.step == 1) {
+    finish_lanes<kStencil, kNormalPart, kCrease, true>(s, run.count, 1, o);
+  } else {
+    finish_lanes<kStencil, kNormalPart, kCrease, false>(s, run.count, run.step, o);
+  }
+}
+
+// The transforms' combinations (linear and butterfly have no crease variant without the
+// normal part).
+SEMIWAVE_LANE_CLONES void finish_linear(const LaneRun& r, LaneOutput* o) {
+  finish_any<Stencil::kLinear, false, false>(r, o);
+}
+SEMIWAVE_LANE_CLONES void finish_loop(const LaneRun& r, LaneOutput* o) {
+  finish_any<Stencil::kLoop, false, false>(r, o);
+}
+SEMIWAVE_LANE_CLONES void finish_loop_crease(const LaneRun& r, LaneOutput* o) {
+  finish_any<Stencil::kLoop, false, true>(r, o);
+}
+SEMIWAVE_LANE_CLONES void finish_butterfly(const LaneRun& r, LaneOutput* o) {
+  finish_any<Stencil::kButterfly, false, false>(r, o);
+}
+SEMIWAVE_LANE_CLONES void finish_butterfly_normal(const LaneRun& r, LaneOutput* o) {
+  finish_any<Stencil::kButterfly, true, false>(r, o);
+}
+SEMIWAVE_LANE_CLONES void finish_butterfly_normal_crease(const LaneRun& r, LaneOutput* o) {
+  finish_any<Stencil::kButterfly, true, true>(r, o);
+}
 
 }  // namespace
 
-void finish_batch(const FinishRule& rule, VertexBatch* batch) {
-  if (rule.normal_part) {
-    rule.crease ? finish_normal_crease(batch) : finish_normal(batch);
-  } else {
-    rule.crease ? finish_crease(batch) : finish_plain(batch);
+void finish_run(const LaneRule& rule, const LaneRun& run, LaneOutput* output) {
+  switch (rule.stencil) {
+    case Stencil::kLinear:
+      return finish_linear(run, output);
+    case Stencil::kLoop:
+      return rule.crease ? finish_loop_crease(run, output) : finish_loop(run, output);
+    case Stencil::kButterfly:
+      if (!rule.normal_part) return finish_butterfly(run, output);
+      return rule.crease ? finish_butterfly_normal_crease(run, output)
+                         : finish_butterfly_normal(run, output);
   }
 }
 
-Vec3 finish_vertex(const FinishRule& rule, const Vec3& x, const Vec3& y, const Vec3& c,
+Vec3 finish_vertex(const LaneRule& rule, const Vec3& x, const Vec3& y, const Vec3& c,
                    const Vec3* d, const Vec3& p, const Vec3& local) {
   const LocalFrame frame = local_frame(x, y, c, d);
   Vec3 base = p;

@@ -95,26 +95,45 @@ uint32_t SemiRegularLayout::vertex(uint32_t f, uint32_t i, uint32_t k, int level
 }
 
 void SemiRegularLayout::face_lattice(uint32_t f, int level, uint32_t* grid) const {
-  const uint32_t n = 1u << level;
+  // Level by level: each point keeps its index at the finer levels, so level l's lattice is
+  // level l - 1's spread to even coordinates plus the points new at l.
   const Triangle& t = base_[f];
   grid[0] = t[0];
-  grid[n] = t[1];
-  grid[row_offset(n, n)] = t[2];
-  for (uint32_t s = 1; s < n; ++s) {
-    grid[s] = edge_vertex(3 * f + 0, s, level);
-    grid[row_offset(n, s) + n - s] = edge_vertex(3 * f + 1, s, level);
-    grid[row_offset(n, n - s)] = edge_vertex(3 * f + 2, s, level);
-  }
-  // Interior points new at this level come in the spec's row-major order: a running index;
-  // the older ones (both coordinates even) from the coarser level.
-  uint32_t next_new = level > 0 ? first_interior_vertex(level, f) : 0;
-  for (uint32_t k = 1; k + 1 < n; ++k) {
-    uint32_t* row = grid + row_offset(n, k);
-    if (k % 2 == 1) {
-      for (uint32_t i = 1; i + k < n; ++i) row[i] = next_new++;
-      continue;
+  grid[1] = t[1];
+  grid[2] = t[2];
+  for (int l = 1; l <= level; ++l) {
+    const uint32_t n = 1u << l, m = n / 2;
+    // Point (i, k) of the coarse lattice moves to (2i, 2k), never to an earlier slot
+    // (the gap is 3/2 k (n + 1 - k) + i): going backwards reads each before it is overwritten.
+    for (uint32_t k = m + 1; k-- > 0;) {
+      const uint32_t* from = grid + row_offset(m, k);
+      uint32_t* to = grid + row_offset(n, 2 * k);
+      for (uint32_t i = m - k + 1; i-- > 0;) to[2 * i] = from[i];
     }
-    for (uint32_t i = 1; i + k < n; ++i) row[i] = i % 2 == 1 ? next_new++ : vertex(f, i, k, level);
+    // The sides' odd points are new at l: vertex (level l - 1 count) + edge * 2^(l-1) + s / 2
+    // along the canonical direction.
+    const uint32_t sides_first = vertex_counts_[l - 1];
+    uint32_t side_base[3];
+    for (uint32_t s = 0; s < 3; ++s) side_base[s] = sides_first + (edge_of_[3 * f + s] << (l - 1));
+    for (uint32_t s = 1; s < n; s += 2) {
+      const auto along = [&](uint32_t side) {
+        return side_base[side] + (canonical_[3 * f + side] ? s : n - s) / 2;
+      };
+      grid[s] = along(0);
+      grid[row_offset(n, s) + n - s] = along(1);
+      grid[row_offset(n, n - s)] = along(2);
+    }
+    // Interior points new at l, in the spec's row-major order: every point of an odd row,
+    // the odd points of an even one.
+    uint32_t next_new = first_interior_vertex(l, f);
+    for (uint32_t k = 1; k + 1 < n; ++k) {
+      uint32_t* row = grid + row_offset(n, k);
+      if (k % 2 == 1) {
+        for (uint32_t i = 1; i + k < n; ++i) row[i] = next_new++;
+      } else {
+        for (uint32_t i = 1; i + k < n; i += 2) row[i] = next_new++;
+      }
+    }
   }
 }
 

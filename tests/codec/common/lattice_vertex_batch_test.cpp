@@ -1,0 +1,185 @@
+// The vectorized lanes against their scalar definition: a lane marked ok holds the bits
+// finish_vertex gives (with the stencil summed in the spec's order), on ordinary geometry
+// and on the cases where local_frame branches (degenerate and folded faces, tangents at the
+// 1e-12 threshold, tiny, huge and non-finite coordinates), for every rule and any step.
+#include "codec/common/lattice_vertex_batch.h"
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace semiwave;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
+
+// One lane's points in LanePoint order.
+using Stencil = std::array<Vec3, kLanePoints>;
+
+Vec3 scalar_prediction(LaneRule::Stencil rule, const Stencil& s) {
+  Vec3 p;
+  if (rule == LaneRule::Stencil::kLinear) {
+    p += 0.5 * s[kLaneX];
+    p += 0.5 * s[kLaneY];
+  } else if (rule == LaneRule::Stencil::kLoop) {
+    p += 0.375 * s[kLaneX];
+    p += 0.375 * s[kLaneY];
+    p += 0.125 * s[kLaneC];
+    p += 0.125 * s[kLaneD];
+  } else {
+    const double w[kLanePoints] = {0.5, 0.5, 0.125, 0.125, -1.0 / 16, -1.0 / 16, -1.0 / 16,
+                                   -1.0 / 16};
+    for (int k = 0; k < kLanePoints; ++k) p += w[k] * s[k];
+  }
+  return p;
+}
+
+// A planar-ish butterfly around edge x -> y, scaled and shifted.
+Stencil ordinary(std::mt19937& rng, double scale) {
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  const Vec3 base[kLanePoints] = {{0, 0, 0},  {1, 0, 0},  {0.5, 0.9, 0}, {0.5, -0.9, 0},
+                                  {1.5, 0.9, 0}, {-0.5, 0.9, 0}, {-0.5, -0.9, 0}, {1.5, -0.9, 0}};
+  Stencil s;
+  for (int k = 0; k < kLanePoints; ++k) {
+    s[k] = scale * (base[k] + Vec3{u(rng), u(rng), u(rng)});
+  }
+  return s;
+}
+
+// The inputs where local_frame or the crease test branch, or sit at their thresholds.
+std::vector<Stencil> awkward(std::mt19937& rng) {
+  std::vector<Stencil> out;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Stencil s = ordinary(rng, 1.0);
+  Stencil t = s;
+  t[kLaneC] = 0.5 * (t[kLaneX] + t[kLaneY]);  // degenerate left face
+  out.push_back(t);
+  t = s;
+  t[kLaneD] = t[kLaneC];  // folded pair: the normals cancel
+  out.push_back(t);
+  t = s;
+  t[kLaneY] = t[kLaneX];  // zero edge
+  out.push_back(t);
+  for (double lift : {1e-13, 1e-12, 1.0000001e-12, 1.01e-12, 2e-12, 1e-11}) {
+    // Edge nearly along the normal: |t| / |edge| around the 1e-12 threshold.
+    t = s;
+    t[kLaneX] = {0, 0, 0};
+    t[kLaneY] = {lift, 0, 1};
+    t[kLaneC] = {1, 1, 0};
+    t[kLaneD] = {1, -1, 0};
+    out.push_back(t);
+  }
+  for (double angle : {44.0, 45.0, 45.0000001, 46.0, 90.0, 170.0}) {
+    // Dihedral angles at the crease threshold.
+    const double a = angle * 3.14159265358979323846 / 180.0;
+    t = s;
+    t[kLaneX] = {0, 0, 0};
+    t[kLaneY] = {1, 0, 0};
+    t[kLaneC] = {0.5, 1, 0};
+    t[kLaneD] = {0.5, -std::cos(a), std::sin(a)};
+    out.push_back(t);
+  }
+  for (double scale : {1e-160, 1e-200, 1e-300, 1e150, 1e300}) out.push_back(ordinary(rng, scale));
+  for (double bad : {inf, -inf, nan}) {
+    for (int k = 0; k < kLanePoints; ++k) {
+      t = s;
+      t[k].y = bad;
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
+// Runs `cases` as lanes of runs with the given cell step and checks every ok lane.
+// Returns how many lanes were ok.
+size_t check_lanes(const LaneRule& rule, const std::vector<Stencil>& cases,
+                   const std::vector<Vec3>& locals, int step) {
+  const int lanes = LaneOutput::kCapacity;
+  size_t ok_count = 0;
+  for (size_t first = 0; first < cases.size(); first += lanes) {
+    const int count = static_cast<int>(std::min<size_t>(lanes, cases.size() - first));
+    // Points in cells: lane i's point k at cell i * step + k * (lanes * step).
+    const int span = lanes * step;
+    const size_t cells = static_cast<size_t>(span) * kLanePoints;
+    std::vector<double> positions(3 * cells, 0.0);
+    LaneRun run;
+    run.positions = positions.data();
+    run.cells = cells;
+    run.first = 0;
+    run.step = step;
+    run.count = count;
+    for (int k = 0; k < kLanePoints; ++k) run.offset[k] = k * span;
+    LaneOutput out;
+    for (int i = 0; i < count; ++i) {
+      const Stencil& s = cases[first + i];
+      for (int k = 0; k < kLanePoints; ++k) {
+        const size_t cell = static_cast<size_t>(i * step + k * span);
+        positions[cell] = s[k].x;
+        positions[cells + cell] = s[k].y;
+        positions[2 * cells + cell] = s[k].z;
+      }
+      const Vec3& l = locals[(first + i) % locals.size()];
+      out.local[0][i] = l.x;
+      out.local[1][i] = l.y;
+      out.local[2][i] = l.z;
+    }
+    finish_run(rule, run, &out);
+    for (int i = 0; i < count; ++i) {
+      const Stencil& s = cases[first + i];
+      const Vec3 p = scalar_prediction(rule.stencil, s);
+      INFO("lane " << first + i << " step " << step);
+      CHECK(same_bits(LaneOutput::get(out.p, i), p));
+      if (out.ok[i] == 0.0) continue;
+      ++ok_count;
+      const Vec3 expected = finish_vertex(rule, s[kLaneX], s[kLaneY], s[kLaneC], &s[kLaneD], p,
+                                          locals[(first + i) % locals.size()]);
+      CHECK(same_bits(LaneOutput::get(out.out, i), expected));
+      CHECK(is_finite(expected));
+    }
+  }
+  return ok_count;
+}
+
+std::vector<LaneRule> every_rule() {
+  using S = LaneRule::Stencil;
+  return {{S::kLinear, false, false},   {S::kLoop, false, false},
+          {S::kLoop, false, true},      {S::kButterfly, false, false},
+          {S::kButterfly, true, false}, {S::kButterfly, true, true}};
+}
+
+}  // namespace
+
+TEST_CASE("lanes: ok lanes hold finish_vertex's bits on ordinary geometry", "[lattice][lanes]") {
+  std::mt19937 rng(7);
+  std::vector<Stencil> cases;
+  for (int i = 0; i < 203; ++i) cases.push_back(ordinary(rng, i % 2 ? 1.0 : 37.5));
+  std::uniform_int_distribution<int> q(-9, 9);
+  std::vector<Vec3> locals = {{0, 0, 0}, {-0.0, 0, 0}};
+  for (int i = 0; i < 40; ++i) locals.push_back({q(rng) * 0.004, q(rng) * 0.008, q(rng) * 0.008});
+  for (const LaneRule& rule : every_rule()) {
+    for (int step : {1, 3}) {
+      // Ordinary geometry takes the fast path: nearly every lane is ok.
+      CHECK(check_lanes(rule, cases, locals, step) >= cases.size() * 95 / 100);
+    }
+  }
+}
+
+TEST_CASE("lanes: where local_frame branches, a lane is redone or exact", "[lattice][lanes]") {
+  std::mt19937 rng(11);
+  const std::vector<Stencil> cases = awkward(rng);
+  const std::vector<Vec3> locals = {{0.01, -0.02, 0.03}, {0, 0, 0}, {1e300, 1e300, 0}};
+  for (const LaneRule& rule : every_rule()) {
+    const size_t ok = check_lanes(rule, cases, locals, 1);
+    // The non-finite inputs and the degenerate frames are never ok.
+    CHECK(ok < cases.size() / 2);
+  }
+}
