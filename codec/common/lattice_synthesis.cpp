@@ -6,6 +6,7 @@
 
 #include "codec/common/butterfly_stencil.h"
 #include "codec/common/lattice_adjacency.h"
+#include "codec/common/lattice_corner_rings.h"
 #include "codec/common/lattice_vertex_batch.h"
 
 // Single-threaded targets (wasm32-wasi, Emscripten without pthreads) build without <thread>.
@@ -69,10 +70,12 @@ struct TermList {
 // cache lines (the workers sit side by side in a vector).
 class alignas(64) FaceSynthesizer {
  public:
-  FaceSynthesizer(const SemiRegularLayout& layout, const LaneRule& rule, int level, const Vec3* coarse,
+  FaceSynthesizer(const SemiRegularLayout& layout, const LaneRule& rule, int level,
+                  const CornerRings& rings, const Vec3* coarse,
                   const LevelCoefficients& coefficients, Vec3* fine)
       : layout_(layout),
         rule_(rule),
+        rings_(rings),
         coarse_level_(level - 1),
         n_(1u << (level - 1)),
         stride_(n_ + 3),
@@ -151,12 +154,15 @@ class alignas(64) FaceSynthesizer {
     }
     for (uint32_t s = 0; s < 3; ++s) {
       if (boundary_side_[s]) continue;
+      // The neighbour g across side s holds the side's lattice edge at parameter p as its
+      // side t's edge at q = n - 1 - p; the ghost is the third vertex of g's lattice
+      // triangle on that edge (LatticeAdjacency's twin and opposite, in g's coordinates).
+      const uint32_t twin = layout_.base_twin(3 * f + s), g = twin / 3, t = twin % 3;
       for (int p = 0; p < n; ++p) {
-        // The side's lattice edge at parameter p, as a halfedge of face f, and its twin.
-        LatticeHalfedge h = s == 0   ? adjacency_.leaving(f, p, 0, 0)
-                            : s == 1 ? adjacency_.leaving(f, n - p, p, 2)
-                                     : adjacency_.leaving(f, 0, n - p, 4);
-        const uint32_t ghost = butterfly::opposite(adjacency_, adjacency_.twin(h));
+        const auto q = static_cast<uint32_t>(n - 1 - p);
+        const uint32_t gi = t == 0 ? q : (t == 1 ? n_ - 1 - q : 1);
+        const uint32_t gk = t == 0 ? 1 : (t == 1 ? q : n_ - 1 - q);
+        const uint32_t ghost = layout_.vertex(g, gi, gk, coarse_level_);
         if (s == 0) set_cell(offset(p + 1, -1), ghost);
         if (s == 1) set_cell(offset(n - p, p + 1), ghost);
         if (s == 2) set_cell(offset(-1, n - p), ghost);
@@ -231,12 +237,15 @@ class alignas(64) FaceSynthesizer {
       for (int lane = 0; lane < count; ++lane) {
         const uint32_t index = first + static_cast<uint32_t>(lane * row.index_step);
         const int at = first_cell + lane * cell_step;
+        const bool flat = (special_[at] | special_[at + dir]) == 0;
+        if (flat & (lanes_.ok[lane] != 0.0)) {  // ok lanes are finite
+          fine_[index] = LaneOutput::get(lanes_.out, lane);
+          continue;
+        }
         const Vec3 local = LaneOutput::get(lanes_.local, lane);
-        if ((special_[at] | special_[at + dir]) != 0) {
+        if (!flat) {
           const int m = start + lane;
           general_vertex(f, index, row.xi + m * row.di, row.xk + m * row.dk, d, local);
-        } else if (lanes_.ok[lane] != 0.0) {  // finite
-          fine_[index] = LaneOutput::get(lanes_.out, lane);
         } else {
           const uint32_t* g = grid_.data() + at;
           store(index, finish_vertex(rule_, coarse_[g[0]], coarse_[g[dir]],
@@ -251,6 +260,7 @@ class alignas(64) FaceSynthesizer {
   // New vertex `index` on the coarse edge from lattice point (xi, xk) of face f in
   // direction d, next to a base vertex or the boundary.
   void general_vertex(uint32_t f, uint32_t index, int xi, int xk, int d, const Vec3& local) {
+    if (corner_vertex(index, offset(xi, xk), d, local)) return;
     const LatticeHalfedge h = adjacency_.leaving(f, xi, xk, d);
     const LatticeHalfedge t = adjacency_.twin(h);
     const uint32_t x = adjacency_.from_vertex(h), y = adjacency_.to_vertex(h);
@@ -264,6 +274,39 @@ class alignas(64) FaceSynthesizer {
   void store(uint32_t index, const Vec3& out) {
     finite_ = finite_ && is_finite(out);
     fine_[index] = out;
+  }
+
+  // The butterfly at an irregular inner base vertex of a face without boundary sides: the
+  // edge's points from the grid (the sides' ghosts included), the irregular stencil from the
+  // level's rings. The same terms in the same order as butterfly::add_butterfly (every point
+  // involved is inner). False: not such an edge.
+  bool corner_vertex(uint32_t index, int at_x, int d, const Vec3& local) {
+    if (rule_.stencil != Stencil::kButterfly ||
+        (boundary_side_[0] | boundary_side_[1] | boundary_side_[2])) {
+      return false;
+    }
+    const uint32_t* g = grid_.data() + at_x;
+    const uint32_t x = g[0], y = g[step_[d]];
+    const uint32_t bases = layout_.base_vertex_count();
+    const bool x_base = x < bases, y_base = y < bases;
+    if ((x_base && !rings_.has_ring(x)) || (y_base && !rings_.has_ring(y))) return false;
+    const uint32_t ka = x_base ? layout_.base_valence(x) : 6;
+    const uint32_t kb = y_base ? layout_.base_valence(y) : 6;
+    if (ka == 6 && kb == 6) return false;  // the regular stencil: its wings leave the grid
+    fallback_.terms.clear();
+    if (ka != 6 && kb != 6) {
+      butterfly::add_irregular(rings_, rings_.leaving(x, y), ka, 0.5, &fallback_);
+      butterfly::add_irregular(rings_, rings_.leaving(y, x), kb, 0.5, &fallback_);
+    } else if (ka != 6) {
+      butterfly::add_irregular(rings_, rings_.leaving(x, y), ka, 1.0, &fallback_);
+    } else {
+      butterfly::add_irregular(rings_, rings_.leaving(y, x), kb, 1.0, &fallback_);
+    }
+    Vec3 p;
+    for (const auto& [v, w] : fallback_.terms) p += w * coarse_[v];
+    const uint32_t c = g[stencil_[d][kLaneC]], e = g[stencil_[d][kLaneD]];
+    store(index, finish_vertex(rule_, coarse_[x], coarse_[y], coarse_[c], &coarse_[e], p, local));
+    return true;
   }
 
   // Near a base vertex or the boundary: the rule over the implicit halfedges.
@@ -289,6 +332,7 @@ class alignas(64) FaceSynthesizer {
 
   const SemiRegularLayout& layout_;
   const LaneRule rule_;
+  const CornerRings& rings_;
   const int coarse_level_;
   const uint32_t n_, stride_, coarse_count_;
   const Vec3* coarse_;
@@ -342,10 +386,11 @@ Status synthesize_lattice_level(const SemiRegularLayout& layout, WaveletTransfor
   const uint32_t faces = layout.base_face_count();
   const auto groups =
       static_cast<uint32_t>(SEMIWAVE_LATTICE_THREADS ? std::clamp<int64_t>(threads, 1, faces) : 1);
+  const CornerRings rings(layout, level - 1);
   std::vector<FaceSynthesizer> workers;
   workers.reserve(groups);
   do {  // one per group, at least one
-    workers.emplace_back(layout, rule, level, coarse.data(), coefficients, fine->data());
+    workers.emplace_back(layout, rule, level, rings, coarse.data(), coefficients, fine->data());
   } while (workers.size() < groups);
   auto first_face = [&](uint32_t g) { return static_cast<uint32_t>(uint64_t{faces} * g / groups); };
 #if SEMIWAVE_LATTICE_THREADS

@@ -1,9 +1,10 @@
 // The vectorized lanes against their scalar definition: a lane marked ok holds the bits
 // finish_vertex gives (with the stencil summed in the spec's order), on ordinary geometry
-// and on the cases where local_frame branches (degenerate and folded faces, tangents at the
-// 1e-12 threshold, tiny, huge and non-finite coordinates), for every rule and any step.
+// and on the cases where local_frame branches (degenerate and folded faces, tiny, huge and
+// non-finite coordinates, crease angles at the threshold), for every rule and any step.
 #include "codec/common/lattice_vertex_batch.h"
 
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -54,30 +55,36 @@ Stencil ordinary(std::mt19937& rng, double scale) {
   return s;
 }
 
-// The inputs where local_frame or the crease test branch, or sit at their thresholds.
-std::vector<Stencil> awkward(std::mt19937& rng) {
-  std::vector<Stencil> out;
+// The inputs where local_frame or the crease test branch, or sit at their thresholds, and
+// whether the lanes must leave them to finish_vertex (a frame input non-finite, a zero edge,
+// a zero face normal, normals that cancel). (The tangent threshold needs a normal along the
+// edge, which two faces on the edge cannot give short of rounding.)
+struct Awkward {
+  std::vector<Stencil> cases;
+  std::vector<bool> must_redo;
+  void add(const Stencil& s, bool redo) {
+    cases.push_back(s);
+    must_redo.push_back(redo);
+  }
+};
+
+Awkward awkward(std::mt19937& rng) {
+  Awkward out;
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  Stencil s = ordinary(rng, 1.0);
+  const Stencil s = ordinary(rng, 1.0);
   Stencil t = s;
-  t[kLaneC] = 0.5 * (t[kLaneX] + t[kLaneY]);  // degenerate left face
-  out.push_back(t);
+  t[kLaneC] = 0.5 * (t[kLaneX] + t[kLaneY]);  // degenerate left face (up to rounding)
+  out.add(t, false);
+  t = s;
+  t[kLaneC] = t[kLaneX];  // degenerate left face, exactly
+  out.add(t, true);
   t = s;
   t[kLaneD] = t[kLaneC];  // folded pair: the normals cancel
-  out.push_back(t);
+  out.add(t, true);
   t = s;
   t[kLaneY] = t[kLaneX];  // zero edge
-  out.push_back(t);
-  for (double lift : {1e-13, 1e-12, 1.0000001e-12, 1.01e-12, 2e-12, 1e-11}) {
-    // Edge nearly along the normal: |t| / |edge| around the 1e-12 threshold.
-    t = s;
-    t[kLaneX] = {0, 0, 0};
-    t[kLaneY] = {lift, 0, 1};
-    t[kLaneC] = {1, 1, 0};
-    t[kLaneD] = {1, -1, 0};
-    out.push_back(t);
-  }
+  out.add(t, true);
   for (double angle : {44.0, 45.0, 45.0000001, 46.0, 90.0, 170.0}) {
     // Dihedral angles at the crease threshold.
     const double a = angle * 3.14159265358979323846 / 180.0;
@@ -86,25 +93,25 @@ std::vector<Stencil> awkward(std::mt19937& rng) {
     t[kLaneY] = {1, 0, 0};
     t[kLaneC] = {0.5, 1, 0};
     t[kLaneD] = {0.5, -std::cos(a), std::sin(a)};
-    out.push_back(t);
+    out.add(t, false);
   }
-  for (double scale : {1e-160, 1e-200, 1e-300, 1e150, 1e300}) out.push_back(ordinary(rng, scale));
+  for (double scale : {1e-160, 1e-200, 1e-300, 1e150, 1e300}) out.add(ordinary(rng, scale), false);
   for (double bad : {inf, -inf, nan}) {
     for (int k = 0; k < kLanePoints; ++k) {
       t = s;
       t[k].y = bad;
-      out.push_back(t);
+      out.add(t, k <= kLaneD);
     }
   }
   return out;
 }
 
 // Runs `cases` as lanes of runs with the given cell step and checks every ok lane.
-// Returns how many lanes were ok.
-size_t check_lanes(const LaneRule& rule, const std::vector<Stencil>& cases,
-                   const std::vector<Vec3>& locals, int step) {
+// Returns which lanes were ok.
+std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& cases,
+                              const std::vector<Vec3>& locals, int step) {
   const int lanes = LaneOutput::kCapacity;
-  size_t ok_count = 0;
+  std::vector<bool> ok(cases.size(), false);
   for (size_t first = 0; first < cases.size(); first += lanes) {
     const int count = static_cast<int>(std::min<size_t>(lanes, cases.size() - first));
     // Points in cells: lane i's point k at cell i * step + k * (lanes * step).
@@ -139,14 +146,14 @@ size_t check_lanes(const LaneRule& rule, const std::vector<Stencil>& cases,
       INFO("lane " << first + i << " step " << step);
       CHECK(same_bits(LaneOutput::get(out.p, i), p));
       if (out.ok[i] == 0.0) continue;
-      ++ok_count;
+      ok[first + i] = true;
       const Vec3 expected = finish_vertex(rule, s[kLaneX], s[kLaneY], s[kLaneC], &s[kLaneD], p,
                                           locals[(first + i) % locals.size()]);
       CHECK(same_bits(LaneOutput::get(out.out, i), expected));
       CHECK(is_finite(expected));
     }
   }
-  return ok_count;
+  return ok;
 }
 
 std::vector<LaneRule> every_rule() {
@@ -168,18 +175,22 @@ TEST_CASE("lanes: ok lanes hold finish_vertex's bits on ordinary geometry", "[la
   for (const LaneRule& rule : every_rule()) {
     for (int step : {1, 3}) {
       // Ordinary geometry takes the fast path: nearly every lane is ok.
-      CHECK(check_lanes(rule, cases, locals, step) >= cases.size() * 95 / 100);
+      const std::vector<bool> ok = check_lanes(rule, cases, locals, step);
+      CHECK(static_cast<size_t>(std::count(ok.begin(), ok.end(), true)) >=
+            cases.size() * 95 / 100);
     }
   }
 }
 
 TEST_CASE("lanes: where local_frame branches, a lane is redone or exact", "[lattice][lanes]") {
   std::mt19937 rng(11);
-  const std::vector<Stencil> cases = awkward(rng);
+  const Awkward a = awkward(rng);
   const std::vector<Vec3> locals = {{0.01, -0.02, 0.03}, {0, 0, 0}, {1e300, 1e300, 0}};
   for (const LaneRule& rule : every_rule()) {
-    const size_t ok = check_lanes(rule, cases, locals, 1);
-    // The non-finite inputs and the degenerate frames are never ok.
-    CHECK(ok < cases.size() / 2);
+    const std::vector<bool> ok = check_lanes(rule, a.cases, locals, 1);
+    for (size_t i = 0; i < a.cases.size(); ++i) {
+      INFO("case " << i);
+      if (a.must_redo[i]) CHECK(!ok[i]);
+    }
   }
 }
