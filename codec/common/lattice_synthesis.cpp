@@ -95,12 +95,9 @@ class alignas(64) FaceSynthesizer {
     for (int d = 0; d < 6; ++d) step_[d] = kDir[d][1] * int(stride_) + kDir[d][0];
     for (int d = 0; d < 6; ++d) {
       const int dir = step_[d], left = step_[(d + 1) % 6], right = step_[(d + 5) % 6];
-      const int offsets[kLanePoints] = {0,    dir, left, right, dir + left, step_[(d + 2) % 6],
-                                        step_[(d + 4) % 6], dir + right};
+      const int offsets[kLanePoints] = {
+          0, dir, left, right, dir + left, step_[(d + 2) % 6], step_[(d + 4) % 6], dir + right};
       std::copy(offsets, offsets + kLanePoints, stencil_[d]);
-    }
-    if (q_.normal == nullptr) {
-      for (auto& coordinate : lanes_.local) std::fill(coordinate, coordinate + LaneOutput::kCapacity, 0.0);
     }
     uint32_t max_valence = 6;
     for (uint32_t v = 0; v < layout.base_vertex_count(); ++v)
@@ -144,8 +141,8 @@ class alignas(64) FaceSynthesizer {
       for (int i = 0; i + k <= n; ++i) set_cell(offset(i, k), *from++);
     }
     // special_ depends only on which sides are on the boundary: most faces reuse it.
-    const int sides = int(boundary_side_[0]) | int(boundary_side_[1]) << 1 |
-                      int(boundary_side_[2]) << 2;
+    const int sides =
+        int(boundary_side_[0]) | int(boundary_side_[1]) << 1 | int(boundary_side_[2]) << 2;
     if (sides != special_sides_) {
       special_sides_ = sides;
       for (int k = 0; k <= n; ++k) {
@@ -223,11 +220,10 @@ class alignas(64) FaceSynthesizer {
       const uint32_t first = row.first + static_cast<uint32_t>(start * row.index_step);
       if (q_.normal != nullptr) {
         const uint32_t o = first - coarse_count_;
-        for (int lane = 0; lane < count; ++lane) {
-          const uint32_t at = o + static_cast<uint32_t>(lane * row.index_step);
-          lanes_.local[0][lane] = q_.normal[at] * q_.steps.normal;
-          lanes_.local[1][lane] = q_.tangent[at] * q_.steps.tangent;
-          lanes_.local[2][lane] = q_.bitangent[at] * q_.steps.tangent;
+        if (row.index_step == 1) {
+          dequantize<1>(o, count);
+        } else {
+          dequantize<2>(o, count);
         }
       }
       const int first_cell = offset(row.xi + start * row.di, row.xk + start * row.dk);
@@ -248,12 +244,27 @@ class alignas(64) FaceSynthesizer {
           general_vertex(f, index, row.xi + m * row.di, row.xk + m * row.dk, d, local);
         } else {
           const uint32_t* g = grid_.data() + at;
-          store(index, finish_vertex(rule_, coarse_[g[0]], coarse_[g[dir]],
-                                     coarse_[g[stencil_[d][kLaneC]]],
-                                     &coarse_[g[stencil_[d][kLaneD]]],
-                                     LaneOutput::get(lanes_.p, lane), local));
+          store(index,
+                finish_vertex(rule_, coarse_[g[0]], coarse_[g[dir]],
+                              coarse_[g[stencil_[d][kLaneC]]], &coarse_[g[stencil_[d][kLaneD]]],
+                              LaneOutput::get(lanes_.p, lane), local));
         }
       }
+    }
+  }
+
+  // The local details of `count` lanes from new vertex o on, every kStep-th (a constant,
+  // so that the loop vectorizes).
+  template <int kStep>
+  void dequantize(uint32_t o, int count) {
+    const int32_t* qn = q_.normal + o;
+    const int32_t* qt = q_.tangent + o;
+    const int32_t* qb = q_.bitangent + o;
+    const double sn = q_.steps.normal, st = q_.steps.tangent;
+    for (int lane = 0; lane < count; ++lane) {
+      lanes_.local[0][lane] = qn[lane * kStep] * sn;
+      lanes_.local[1][lane] = qt[lane * kStep] * st;
+      lanes_.local[2][lane] = qb[lane * kStep] * st;
     }
   }
 
@@ -380,8 +391,11 @@ Status synthesize_lattice_level(const SemiRegularLayout& layout, WaveletTransfor
                       std::to_string(coarse.size()) + " coarse positions, expected " +
                       std::to_string(coarse_count));
   }
+  // The old vertices keep their positions; the new ones are all written below.
+  fine->clear();
+  fine->reserve(layout.vertex_count(level));
+  fine->insert(fine->end(), coarse.begin(), coarse.end());
   fine->resize(layout.vertex_count(level));
-  std::copy(coarse.begin(), coarse.end(), fine->begin());
   const LaneRule rule = rule_of(transform);
   const uint32_t faces = layout.base_face_count();
   const auto groups =

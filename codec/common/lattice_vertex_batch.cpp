@@ -147,9 +147,9 @@ inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int co
     o->out[0][lane] = out0;
     o->out[1][lane] = out1;
     o->out[2][lane] = out2;
-    const bool finite = (std::fabs(out0) <= DBL_MAX) & (std::fabs(out1) <= DBL_MAX) &
-                        (std::fabs(out2) <= DBL_MAX);
-    o->ok[lane] = ok & finite ? 1.0 : 0.0;
+    const bool finite =
+        (std::fabs(out0) <= DBL_MAX) & (std::fabs(out1) <= DBL_MAX) & (std::fabs(out2) <= DBL_MAX);
+    o->ok[lane] = (ok & finite) ? 1.0 : 0.0;
   }
 }
 
@@ -157,7 +157,8 @@ template <Stencil kStencil, bool kNormalPart, bool kCrease>
 inline __attribute__((always_inline)) void finish_any(const LaneRun& run, LaneOutput* o) {
   Streams s;
   for (int k = 0; k < kLanePoints; ++k)
-    for (int j = 0; j < 3; ++j) s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
+    for (int j = 0; j < 3; ++j)
+      s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
   if (run.step == 1) {
     finish_lanes<kStencil, kNormalPart, kCrease, true>(s, run.count, 1, o);
   } else {
@@ -201,8 +202,8 @@ void finish_run(const LaneRule& rule, const LaneRun& run, LaneOutput* output) {
   }
 }
 
-Vec3 finish_vertex(const LaneRule& rule, const Vec3& x, const Vec3& y, const Vec3& c,
-                   const Vec3* d, const Vec3& p, const Vec3& local) {
+Vec3 finish_vertex(const LaneRule& rule, const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d,
+                   const Vec3& p, const Vec3& local) {
   const LocalFrame frame = local_frame(x, y, c, d);
   Vec3 base = p;
   if (rule.crease && d != nullptr && is_crease_edge(x, y, c, *d)) {

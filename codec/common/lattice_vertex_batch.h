@@ -44,10 +44,10 @@ struct LaneOutput {
   static constexpr int kCapacity = 64;
   // In: the local detail of each lane. Out: the summed stencil, the finished position, and
   // 1 where that position holds and is finite (0: redo the lane with finish_vertex).
-  alignas(64) double local[3][kCapacity];
-  alignas(64) double p[3][kCapacity];
-  alignas(64) double out[3][kCapacity];
-  alignas(64) double ok[kCapacity];
+  alignas(64) double local[3][kCapacity] = {};
+  alignas(64) double p[3][kCapacity] = {};
+  alignas(64) double out[3][kCapacity] = {};
+  alignas(64) double ok[kCapacity] = {};
 
   static Vec3 get(const double (&a)[3][kCapacity], int i) { return {a[0][i], a[1][i], a[2][i]}; }
 };
@@ -58,7 +58,7 @@ void finish_run(const LaneRule& rule, const LaneRun& run, LaneOutput* output);
 // The scalar definition one lane follows after its prediction: the vertex on coarse edge
 // x -> y with third vertices c and d (d null on the boundary), summed stencil p and local
 // detail.
-Vec3 finish_vertex(const LaneRule& rule, const Vec3& x, const Vec3& y, const Vec3& c,
-                   const Vec3* d, const Vec3& p, const Vec3& local);
+Vec3 finish_vertex(const LaneRule& rule, const Vec3& x, const Vec3& y, const Vec3& c, const Vec3* d,
+                   const Vec3& p, const Vec3& local);
 
 }  // namespace semiwave

@@ -36,8 +36,8 @@ Vec3 scalar_prediction(LaneRule::Stencil rule, const Stencil& s) {
     p += 0.125 * s[kLaneC];
     p += 0.125 * s[kLaneD];
   } else {
-    const double w[kLanePoints] = {0.5, 0.5, 0.125, 0.125, -1.0 / 16, -1.0 / 16, -1.0 / 16,
-                                   -1.0 / 16};
+    const double w[kLanePoints] = {0.5,       0.5,       0.125,     0.125,
+                                   -1.0 / 16, -1.0 / 16, -1.0 / 16, -1.0 / 16};
     for (int k = 0; k < kLanePoints; ++k) p += w[k] * s[k];
   }
   return p;
@@ -46,7 +46,7 @@ Vec3 scalar_prediction(LaneRule::Stencil rule, const Stencil& s) {
 // A planar-ish butterfly around edge x -> y, scaled and shifted.
 Stencil ordinary(std::mt19937& rng, double scale) {
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  const Vec3 base[kLanePoints] = {{0, 0, 0},  {1, 0, 0},  {0.5, 0.9, 0}, {0.5, -0.9, 0},
+  const Vec3 base[kLanePoints] = {{0, 0, 0},     {1, 0, 0},      {0.5, 0.9, 0},   {0.5, -0.9, 0},
                                   {1.5, 0.9, 0}, {-0.5, 0.9, 0}, {-0.5, -0.9, 0}, {1.5, -0.9, 0}};
   Stencil s;
   for (int k = 0; k < kLanePoints; ++k) {
@@ -158,9 +158,8 @@ std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& 
 
 std::vector<LaneRule> every_rule() {
   using S = LaneRule::Stencil;
-  return {{S::kLinear, false, false},   {S::kLoop, false, false},
-          {S::kLoop, false, true},      {S::kButterfly, false, false},
-          {S::kButterfly, true, false}, {S::kButterfly, true, true}};
+  return {{S::kLinear, false, false},    {S::kLoop, false, false},     {S::kLoop, false, true},
+          {S::kButterfly, false, false}, {S::kButterfly, true, false}, {S::kButterfly, true, true}};
 }
 
 }  // namespace
@@ -176,8 +175,7 @@ TEST_CASE("lanes: ok lanes hold finish_vertex's bits on ordinary geometry", "[la
     for (int step : {1, 3}) {
       // Ordinary geometry takes the fast path: nearly every lane is ok.
       const std::vector<bool> ok = check_lanes(rule, cases, locals, step);
-      CHECK(static_cast<size_t>(std::count(ok.begin(), ok.end(), true)) >=
-            cases.size() * 95 / 100);
+      CHECK(static_cast<size_t>(std::count(ok.begin(), ok.end(), true)) >= cases.size() * 95 / 100);
     }
   }
 }
