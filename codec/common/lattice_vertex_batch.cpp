@@ -77,6 +77,21 @@ inline __attribute__((always_inline)) double predict(const Streams& s, int j, pt
   return p;
 }
 
+// normalized(cross(b - a, c - a)) as first_face_normal computes it, when its squared
+// length *q is positive.
+inline __attribute__((always_inline)) void unit_normal(const double (&a)[3], const double (&b)[3],
+                                                       const double (&c)[3], double (&n)[3],
+                                                       double* q) {
+  const double e0 = b[0] - a[0], e1 = b[1] - a[1], e2 = b[2] - a[2];
+  const double f0 = c[0] - a[0], f1 = c[1] - a[1], f2 = c[2] - a[2];
+  const double k0 = e1 * f2 - e2 * f1, k1 = e2 * f0 - e0 * f2, k2 = e0 * f1 - e1 * f0;
+  *q = k0 * k0 + k1 * k1 + k2 * k2;
+  const double r = 1.0 / std::sqrt(*q);
+  n[0] = k0 * r;
+  n[1] = k1 * r;
+  n[2] = k2 * r;
+}
+
 // One loop body for unit and other steps: `kUnit` lets the compiler see contiguous loads.
 template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kUnit>
 inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int count, int step,
@@ -84,25 +99,17 @@ inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int co
   SEMIWAVE_INDEPENDENT_ITERATIONS
   for (int lane = 0; lane < count; ++lane) {
     const ptrdiff_t i = kUnit ? lane : ptrdiff_t{lane} * step;
-    const double x0 = s.at[kLaneX][0][i], x1 = s.at[kLaneX][1][i], x2 = s.at[kLaneX][2][i];
-    const double y0 = s.at[kLaneY][0][i], y1 = s.at[kLaneY][1][i], y2 = s.at[kLaneY][2][i];
-    // edge = y - x, also the first face normal's first side.
-    const double e0 = y0 - x0, e1 = y1 - x1, e2 = y2 - x2;
-    // n1 = normalized(cross(y - x, c - x))
-    const double a0 = s.at[kLaneC][0][i] - x0, a1 = s.at[kLaneC][1][i] - x1,
-                 a2 = s.at[kLaneC][2][i] - x2;
-    const double k0 = e1 * a2 - e2 * a1, k1 = e2 * a0 - e0 * a2, k2 = e0 * a1 - e1 * a0;
-    const double q1 = k0 * k0 + k1 * k1 + k2 * k2;
-    const double r1 = 1.0 / std::sqrt(q1);
-    const double u0 = k0 * r1, u1 = k1 * r1, u2 = k2 * r1;
-    // n2 = normalized(cross(x - y, d - y))
-    const double f0 = x0 - y0, f1 = x1 - y1, f2 = x2 - y2;
-    const double g0 = s.at[kLaneD][0][i] - y0, g1 = s.at[kLaneD][1][i] - y1,
-                 g2 = s.at[kLaneD][2][i] - y2;
-    const double h0 = f1 * g2 - f2 * g1, h1 = f2 * g0 - f0 * g2, h2 = f0 * g1 - f1 * g0;
-    const double q2 = h0 * h0 + h1 * h1 + h2 * h2;
-    const double r2 = 1.0 / std::sqrt(q2);
-    const double v0 = h0 * r2, v1 = h1 * r2, v2 = h2 * r2;
+    const double x[3] = {s.at[kLaneX][0][i], s.at[kLaneX][1][i], s.at[kLaneX][2][i]};
+    const double y[3] = {s.at[kLaneY][0][i], s.at[kLaneY][1][i], s.at[kLaneY][2][i]};
+    const double c[3] = {s.at[kLaneC][0][i], s.at[kLaneC][1][i], s.at[kLaneC][2][i]};
+    const double d[3] = {s.at[kLaneD][0][i], s.at[kLaneD][1][i], s.at[kLaneD][2][i]};
+    const double x0 = x[0], x1 = x[1], x2 = x[2], y0 = y[0], y1 = y[1], y2 = y[2];
+    const double e0 = y0 - x0, e1 = y1 - x1, e2 = y2 - x2;  // edge = y - x
+    // n1 = normalized(cross(y - x, c - x)), n2 = normalized(cross(x - y, d - y))
+    double u[3], v[3], q1, q2;
+    unit_normal(x, y, c, u, &q1);
+    unit_normal(y, x, d, v, &q2);
+    const double u0 = u[0], u1 = u[1], u2 = u[2], v0 = v[0], v1 = v[1], v2 = v[2];
     // normal = normalized(n1 + n2)
     const double s0 = u0 + v0, s1 = u1 + v1, s2 = u2 + v2;
     const double len = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2);
