@@ -127,11 +127,15 @@ void SemiRegularLayout::face_lattice(uint32_t f, int level, uint32_t* grid) cons
     // the odd points of an even one.
     uint32_t next_new = first_interior_vertex(l, f);
     for (uint32_t k = 1; k + 1 < n; ++k) {
-      uint32_t* row = grid + row_offset(n, k);
+      uint32_t* row = grid + row_offset(n, k) + 1;
+      const uint32_t inside = n - 1 - k;  // points i = 1 .. n - 1 - k
       if (k % 2 == 1) {
-        for (uint32_t i = 1; i + k < n; ++i) row[i] = next_new++;
+        for (uint32_t j = 0; j < inside; ++j) row[j] = next_new + j;
+        next_new += inside;
       } else {
-        for (uint32_t i = 1; i + k < n; i += 2) row[i] = next_new++;
+        const uint32_t odd = (inside + 1) / 2;
+        for (uint32_t j = 0; j < odd; ++j) row[2 * j] = next_new + j;
+        next_new += odd;
       }
     }
   }
