@@ -6,10 +6,12 @@
 
 #include "codec/common/local_frame.h"
 
-// x86-64 GCC: an AVX2 clone of the lane loop, picked at load time, next to the SSE2
-// baseline (the same operations, 4 lanes instead of 2; the build never contracts to FMA).
+// x86-64 GCC: AVX-512F and AVX2 clones of the lane loops, picked at load time, next to the
+// SSE2 baseline (the same operations on 8 or 4 lanes instead of 2; the build never contracts
+// to FMA). The square roots and divisions bound the loop: on this Zen 4 a 512-bit one costs
+// about what a 256-bit one does, and bench-decode on camel gave 57 against 52 M triangles/s.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
-#define SEMIWAVE_LANE_CLONES __attribute__((target_clones("avx2", "default")))
+#define SEMIWAVE_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define SEMIWAVE_LANE_CLONES
 #endif
