@@ -22,8 +22,16 @@ namespace semiwave {
 namespace {
 
 constexpr uint32_t kNone = SemiRegularLayout::kNone;
-// Lanes a row is rounded up to, so that the vector loop needs no scalar remainder.
+// Lanes a row is rounded up to, so that the vector loops need no scalar remainder: x86-64
+// runs 4 (AVX2) or 8 with a 4-lane remainder (AVX-512); 2-lane SIMD 2; scalar code (the
+// wasm32 build) none.
+#if defined(__x86_64__)
 constexpr int kVectorLanes = 4;
+#elif defined(__wasm_simd128__) || defined(__ARM_NEON) || defined(__SSE2__)
+constexpr int kVectorLanes = 2;
+#else
+constexpr int kVectorLanes = 1;
+#endif
 // Lattice directions in counter-clockwise order; the triangle left of x -> x + kDir[d] has
 // its third vertex at x + kDir[d + 1], the one on the right at x + kDir[d - 1].
 constexpr int kDir[6][2] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
