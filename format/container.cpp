@@ -42,23 +42,25 @@ const char* format_status_name(FormatStatus status) {
   return "unknown";
 }
 
-FormatStatus parse_preamble(const uint8_t* data, size_t size, Preamble* out) {
+FormatStatus parse_preamble(const uint8_t* data, size_t size, Preamble* out, bool accept_layered) {
   for (size_t i = 0; i < 4 && i < size; ++i) {
     if (data[i] != kMagic[i]) return FormatStatus::kNotAStream;
   }
   if (size < 5) return FormatStatus::kNeedMoreData;
   out->major = data[4];
-  if (out->major != kMajorVersion) return FormatStatus::kUnsupportedVersion;
+  if (out->major != kMajorVersion && !(accept_layered && out->major == kLayeredMajorVersion)) {
+    return FormatStatus::kUnsupportedVersion;
+  }
   if (size < kPreambleSize) return FormatStatus::kNeedMoreData;
   out->minor = data[5];
   if (data[6] != 0 || data[7] != 0) return FormatStatus::kMalformed;
   return FormatStatus::kOk;
 }
 
-void write_preamble(ByteWriter& out) {
+void write_preamble(ByteWriter& out, uint8_t major) {
   out.raw(kMagic, 4);
-  out.u8(kMajorVersion);
-  out.u8(kMinorVersion);
+  out.u8(major);
+  out.u8(major == kLayeredMajorVersion ? kLayeredMinorVersion : kMinorVersion);
   out.u16(0);
 }
 

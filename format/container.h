@@ -19,6 +19,9 @@ namespace semiwave::format {
 inline constexpr uint8_t kMagic[4] = {0x53, 0x57, 0x56, 0x1A};  // "SWV" then Ctrl-Z
 inline constexpr uint8_t kMajorVersion = 1;
 inline constexpr uint8_t kMinorVersion = 0;
+// Format 2.0 (spec/FORMAT-2.md): the same preamble and chunk framing, precision layers.
+inline constexpr uint8_t kLayeredMajorVersion = 2;
+inline constexpr uint8_t kLayeredMinorVersion = 0;
 inline constexpr size_t kPreambleSize = 8;
 inline constexpr size_t kChunkHeaderSize = 8;   // type + length
 inline constexpr size_t kChunkTrailerSize = 4;  // crc32
@@ -37,6 +40,8 @@ enum ChunkType : uint32_t {
   kChunkBaseMesh = fourcc("BASE"),  // Draco bitstream of the base mesh, exactly once
   kChunkLevel = fourcc("LEVL"),     // coefficients of one level (or one part of a level)
   kChunkEnd = fourcc("DONE"),       // empty; the last chunk
+  // Format 2.0 only (HEAD, BASE and DONE are shared; HEAD's payload differs).
+  kChunkLayer = fourcc("LAYR"),  // one or more refinement units (bit-plane, level, faces)
 };
 
 // Ancillary chunks (first byte a lowercase ASCII letter) may be skipped by decoders.
@@ -66,10 +71,12 @@ struct Preamble {
 };
 
 // Checks the preamble at the start of data[0, size). Wrong magic is reported as soon as
-// the first differing byte is present; a major version other than 1 is kUnsupportedVersion
-// (and nothing after it is interpreted).
-FormatStatus parse_preamble(const uint8_t* data, size_t size, Preamble* out);
-void write_preamble(ByteWriter& out);
+// the first differing byte is present; a major version other than 1 and 2 (or other than 1
+// when `accept_layered` is false, as a 1.x-only reader) is kUnsupportedVersion (and nothing
+// after it is interpreted).
+FormatStatus parse_preamble(const uint8_t* data, size_t size, Preamble* out,
+                            bool accept_layered = true);
+void write_preamble(ByteWriter& out, uint8_t major = kMajorVersion);
 
 struct ChunkView {
   uint32_t type = 0;

@@ -7,7 +7,8 @@
 #   tools/rd.sh [OUT_DIR] [extra `semiwave rd` options, e.g. --simplifier both]
 #
 # Writes OUT_DIR/rd.csv, OUT_DIR/<mesh>.svg and .png (tools/plot/rd_render.sh) and
-# OUT_DIR/summary.txt (also printed). Builds the CLI in $SEMIWAVE_BUILD_DIR (default build/).
+# OUT_DIR/summary.txt (also printed); then OUT_DIR/layers/ (issue #16: one 2.0 stream against
+# separate encodes; SEMIWAVE_RD_LAYERS=0 skips it). Builds the CLI in $SEMIWAVE_BUILD_DIR (default build/).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SEMIWAVE_BUILD_DIR:-$root/build}"
@@ -25,4 +26,12 @@ mkdir -p "$out"
 # 50k metric samples: PSNR within +-0.03 dB across seeds on bunny00 (semiwave bench --metric).
 "$build/tools/semiwave" rd "${meshes[@]}" --out "$out" --samples 50000 "$@" | tee "$out/summary.txt"
 "$root/tools/plot/rd_render.sh" "$out" > /dev/null
+# Issue #16: one format 2.0 stream at the finest step against separate encodes at each step.
+if [[ "${SEMIWAVE_RD_LAYERS:-1}" != 0 ]]; then
+  mkdir -p "$out/layers"
+  "$build/tools/semiwave" rd "${meshes[@]}" --out "$out/layers" --samples 50000 --no-plot \
+    --codecs semiwave,semiwave-layers --layers-step 0.0001220703125 \
+    --steps 0.001953125,0.0009765625,0.00048828125,0.000244140625,0.0001220703125 "$@" |
+    tee "$out/layers/summary.txt"
+fi
 echo "rd.sh: results in $out"

@@ -153,7 +153,7 @@ swv_status swv_decoder_header_info(const swv_decoder* decoder, swv_header_info* 
   if (decoder == nullptr || info == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
   if (!decoder->impl.have_header()) return SWV_ERROR_LEVEL_NOT_READY;
   const auto& h = decoder->impl.header();
-  info->format_major = 1;
+  info->format_major = decoder->impl.format_major();
   info->format_minor = decoder->impl.format_minor();
   info->transform = h.transform;
   info->update = h.update;

@@ -7,6 +7,7 @@
 
 #include "codec/decoder/coefficient_frame.h"
 #include "codec/decoder/draco_base_mesh.h"
+#include "codec/decoder/region_ranges.h"
 
 namespace semiwave::decoder {
 
@@ -46,6 +47,17 @@ swv_status StreamDecoder::feed(const uint8_t* data, size_t size) {
   if (error_ != SWV_OK) return error_;
   if (size == 0) return SWV_OK;
   if (data == nullptr) return SWV_ERROR_INVALID_ARGUMENT;  // caller's bug: not sticky
+  const swv_status s = feed_units(data, size);
+  // Format 2.0: the units these bytes completed are applied once, whatever their number
+  // (also when a later chunk failed: the units before it stay).
+  if (layered_ && dirty_from_ <= finest_received_) {
+    const swv_status r = resynthesize();
+    if (s == SWV_OK) return r;
+  }
+  return s;
+}
+
+swv_status StreamDecoder::feed_units(const uint8_t* data, size_t size) {
   if (size > limits_.max_stream_bytes - bytes_fed_) {
     return fail(SWV_ERROR_LIMIT_EXCEEDED, "stream longer than max_stream_bytes (" +
                                               std::to_string(limits_.max_stream_bytes) + ")");
@@ -104,6 +116,7 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
       case format::FormatStatus::kOk:
         *used = format::kPreambleSize;
         unit_offset_ = format::kPreambleSize;
+        layered_ = preamble_.major == format::kLayeredMajorVersion;
         stage_ = Stage::kHeader;
         return SWV_OK;
       case format::FormatStatus::kNeedMoreData:
@@ -116,7 +129,7 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
       case format::FormatStatus::kUnsupportedVersion:
         return fail(SWV_ERROR_UNSUPPORTED_VERSION,
                     "format major version " + std::to_string(preamble_.major) +
-                        " not supported (this decoder reads major version 1)");
+                        " not supported (this decoder reads major versions 1 and 2)");
       default:
         return fail(SWV_ERROR_MALFORMED, "reserved preamble bytes are not zero");
     }
@@ -154,13 +167,15 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
 
 swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
   const std::string label = chunk_label(chunk.type);
+  // Format 1.0 has LEVL, format 2.0 LAYR; the other three are shared.
   const bool known = chunk.type == format::kChunkHeader || chunk.type == format::kChunkBaseMesh ||
-                     chunk.type == format::kChunkLevel || chunk.type == format::kChunkEnd;
+                     chunk.type == format::kChunkEnd ||
+                     chunk.type == (layered_ ? format::kChunkLayer : format::kChunkLevel);
   if (stage_ == Stage::kHeader) {
     if (chunk.type != format::kChunkHeader) {
       return fail(SWV_ERROR_MALFORMED, label + ": the first chunk must be 'HEAD'");
     }
-    return handle_header(chunk);
+    return layered_ ? handle_layered_header(chunk) : handle_header(chunk);
   }
   if (!known) {
     if (format::is_ancillary(chunk.type)) return SWV_OK;  // skippable by definition
@@ -175,11 +190,17 @@ swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
     }
     return handle_base(chunk);
   }
-  // Stage::kLevels
   if (chunk.type == format::kChunkBaseMesh) {
     return fail(SWV_ERROR_MALFORMED, label + ": second 'BASE' chunk");
   }
+  // Stage::kLevels
   if (chunk.type == format::kChunkLevel) return handle_level(chunk);
+  if (chunk.type == format::kChunkLayer) return handle_layer(chunk);
+  if (layered_) {  // any prefix of the layers is a complete 2.0 stream
+    if (chunk.length != 0) return fail(SWV_ERROR_MALFORMED, label + ": end chunk not empty");
+    stage_ = Stage::kDone;
+    return SWV_OK;
+  }
   if (levels_ready() != header_.levels + 1 || chunk.length != 0) {
     return fail(
         SWV_ERROR_MALFORMED,
@@ -201,6 +222,10 @@ swv_status StreamDecoder::handle_header(const format::ChunkView& chunk) {
     default:
       return fail(SWV_ERROR_MALFORMED, label + ": " + why);
   }
+  return accept_header(label);
+}
+
+swv_status StreamDecoder::accept_header(const std::string& label) {
   if (header_.levels > limits_.max_levels) {
     return fail(SWV_ERROR_LIMIT_EXCEEDED,
                 label + ": " + std::to_string(header_.levels) + " levels above max_levels");
@@ -246,6 +271,11 @@ swv_status StreamDecoder::handle_base(const format::ChunkView& chunk) {
   }
   positions_.reserve(header_.levels + 1);
   positions_.push_back(std::move(mesh.positions));
+  if (layered_) {
+    edge_starts_ = first_edge_of_faces(*layout_);
+    received_.resize(header_.levels + 1);
+    lowest_plane_.resize(header_.levels + 1);
+  }
   stage_ = Stage::kLevels;
   return SWV_OK;
 }

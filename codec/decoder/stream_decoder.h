@@ -4,6 +4,7 @@
 // level j built from level j-1 in time linear in level j's size.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "codec/decoder/semiwave_decoder.h"
 #include "format/chunks.h"
 #include "format/container.h"
+#include "format/layered_chunks.h"
 
 struct ZSTD_DCtx_s;
 
@@ -40,7 +42,10 @@ class StreamDecoder {
   int level_count() const { return have_header_ ? header_.levels + 1 : 0; }
   bool have_header() const { return have_header_; }
   const format::StreamHeader& header() const { return header_; }
+  uint8_t format_major() const { return preamble_.major; }
   uint8_t format_minor() const { return preamble_.minor; }
+  // Format 2.0 only: the number of refinement units applied so far.
+  uint64_t units_applied() const { return units_applied_; }
   bool complete() const { return stage_ == Stage::kDone; }
 
   // Preconditions: level < levels_ready().
@@ -76,9 +81,17 @@ class StreamDecoder {
   swv_status step(const uint8_t* data, size_t size, size_t* used, size_t* needed);
   swv_status handle_chunk(const format::ChunkView& chunk);
   swv_status handle_header(const format::ChunkView& chunk);
+  // The limits of the header in header_ (either format), then the next stage.
+  swv_status accept_header(const std::string& label);
   swv_status handle_base(const format::ChunkView& chunk);
   swv_status handle_level(const format::ChunkView& chunk);
   swv_status refine();  // level positions_.size() from the one before
+  swv_status feed_units(const uint8_t* data, size_t size);
+  // Format 2.0 (layered_levels.cpp): the compact header, a layer chunk, and the
+  // re-synthesis of the levels the units applied since the last one touched.
+  swv_status handle_layered_header(const format::ChunkView& chunk);
+  swv_status handle_layer(const format::ChunkView& chunk);
+  swv_status resynthesize();
   // Level `level` from `coarse` (the stream's transform and update; coefficients null: zero).
   Status synthesize(int level, const std::vector<Vec3>& coarse, const QuantizedLevel* quantized,
                     std::vector<Vec3>* fine) const;
@@ -112,6 +125,19 @@ class StreamDecoder {
   uint32_t next_vertex_ = 0;
   std::vector<uint8_t> scratch_;
   ZSTD_DCtx_s* zstd_ = nullptr;
+
+  // Format 2.0 state. received_[j][c]: sign and magnitude bits received of level j's
+  // coefficients, and lowest_plane_[j][f]: the last plane received for level j in base face
+  // f (kNoPlane before its first unit); both allocated when level j's first unit arrives.
+  static constexpr uint8_t kNoPlane = 0xFF;
+  bool layered_ = false;
+  format::LayeredHeader layered_header_;
+  std::vector<uint32_t> edge_starts_;
+  std::vector<std::array<std::vector<int32_t>, 3>> received_;
+  std::vector<std::vector<uint8_t>> lowest_plane_;
+  int dirty_from_ = 1 << 30;  // lowest level whose positions are stale
+  int finest_received_ = 0;   // finest level with at least one unit
+  uint64_t units_applied_ = 0;
 };
 
 }  // namespace semiwave::decoder

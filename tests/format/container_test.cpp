@@ -22,8 +22,15 @@ TEST_CASE("preamble: magic, major version, reserved bytes", "[container]") {
   bad[0] = 'P';
   CHECK(parse_preamble(bad.data(), 1, &p) == FormatStatus::kNotAStream);
   bad = good;
-  bad[4] = 2;
+  bad[4] = 3;
   CHECK(parse_preamble(bad.data(), 5, &p) == FormatStatus::kUnsupportedVersion);
+  bad[4] = 2;  // format 2.0: accepted, except by a reader that asks for 1.x only
+  CHECK(parse_preamble(bad.data(), bad.size(), &p) == FormatStatus::kOk);
+  CHECK(p.major == 2);
+  CHECK(parse_preamble(bad.data(), 5, &p, false) == FormatStatus::kUnsupportedVersion);
+  ByteWriter layered;
+  write_preamble(layered, kLayeredMajorVersion);
+  CHECK(layered.bytes() == std::vector<uint8_t>{0x53, 0x57, 0x56, 0x1A, 2, 0, 0, 0});
   bad = good;
   bad[5] = 7;  // a later minor of major 1 is accepted
   CHECK(parse_preamble(bad.data(), bad.size(), &p) == FormatStatus::kOk);

@@ -45,6 +45,9 @@ struct EncodeArgs {
   int base_bits = 0;  // 0: stream::base_bits_for_step
   std::string base_method = "edgebreaker";
   bool json = false;
+  int format = 1;          // major version written
+  uint64_t max_bytes = 0;  // format 2: cut at the last refinement point within this size
+  unsigned regions = 1;    // format 2: face groups per unit (view-dependent streams)
 };
 
 int run_encode(const EncodeArgs& a) {
@@ -82,6 +85,14 @@ int run_encode(const EncodeArgs& a) {
   o.stream.writer.max_vertices_per_chunk = a.chunk_vertices;
   o.stream.writer.zstd_level = a.zstd_level;
   o.stream.writer.coefficient_coding = static_cast<uint8_t>(a.coefficient_coding);
+  o.stream.writer.format_major = static_cast<uint8_t>(a.format);
+  o.stream.writer.layered.max_bytes = a.max_bytes;
+  o.stream.writer.layered.regions = a.regions;
+  if ((a.max_bytes || a.regions != 1) && a.format != 2) {
+    return report_error(Status(StatusCode::kInvalidArgument,
+                               "--bytes and --regions cut or split a format 2 stream: add "
+                               "--format 2"));
+  }
   o.base_coder.quantization_bits = a.base_bits;
   o.base_coder.method = a.base_method == "sequential" ? stream::DracoMethod::kSequential
                                                       : stream::DracoMethod::kEdgebreaker;
@@ -114,39 +125,49 @@ int run_encode(const EncodeArgs& a) {
                         {"zero_run_parts", st.level_zero_run_parts[j]}});
     }
     const StageSeconds& s = e.seconds;
-    nlohmann::json j = {{"input", a.in},
-                        {"output", a.out},
-                        {"input_vertices", e.input_vertices},
-                        {"input_faces", e.input_faces},
-                        {"base_vertices", e.decoded_base.positions.size()},
-                        {"base_faces", e.decoded_base.triangles.size()},
-                        {"base_bits", e.base_bits},
-                        {"levels", e.levels},
-                        {"finest_faces", finest_faces},
-                        {"transform", a.transform},
-                        {"update", a.update},
-                        {"coefficient_coding", a.coefficient_coding},
-                        {"bytes", e.stream.bytes.size()},
-                        {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
-                        {"header_bytes", st.preamble_and_header_bytes},
-                        {"level_sizes", levels},
-                        {"repairs", repairs_json(e.repairs)},
-                        {"base_domain", domain_components_json(e.domain_components)},
-                        {"fidelity_sites", e.fidelity_sites},
-                        {"seconds",
-                         {{"read", s.read},
-                          {"base_domain", s.base_domain},
-                          {"base_coding", s.base_coding},
-                          {"remesh", s.remesh},
-                          {"closed_loop", s.closed_loop},
-                          {"entropy", s.entropy},
-                          {"write", s.write}}}};
+    nlohmann::json j = {
+        {"input", a.in},
+        {"output", a.out},
+        {"input_vertices", e.input_vertices},
+        {"input_faces", e.input_faces},
+        {"base_vertices", e.decoded_base.positions.size()},
+        {"base_faces", e.decoded_base.triangles.size()},
+        {"base_bits", e.base_bits},
+        {"levels", e.levels},
+        {"finest_faces", finest_faces},
+        {"transform", a.transform},
+        {"update", a.update},
+        {"coefficient_coding", a.coefficient_coding},
+        {"bytes", e.stream.bytes.size()},
+        {"bits_per_input_vertex", 8.0 * e.stream.bytes.size() / e.input_vertices},
+        {"header_bytes", st.preamble_and_header_bytes},
+        {"format", a.format},
+        {"refinement_points", st.refinement_points},
+        {"complete_bytes", a.format == 2 ? st.complete_bytes : e.stream.bytes.size()},
+        {"level_sizes", levels},
+        {"repairs", repairs_json(e.repairs)},
+        {"base_domain", domain_components_json(e.domain_components)},
+        {"fidelity_sites", e.fidelity_sites},
+        {"seconds",
+         {{"read", s.read},
+          {"base_domain", s.base_domain},
+          {"base_coding", s.base_coding},
+          {"remesh", s.remesh},
+          {"closed_loop", s.closed_loop},
+          {"entropy", s.entropy},
+          {"write", s.write}}}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << a.in << " -> " << a.out << ": " << e.stream.bytes.size() << " bytes ("
               << 8.0 * e.stream.bytes.size() / e.input_vertices << " bits per input vertex), base "
               << e.decoded_base.triangles.size() << " faces, " << e.levels << " levels, finest "
-              << finest_faces << " faces\n";
+              << finest_faces << " faces";
+    if (a.format == 2) {
+      std::cout << ", " << st.refinement_points.size() << " refinement points";
+      if (st.complete_bytes != e.stream.bytes.size())
+        std::cout << " (cut from " << st.complete_bytes << " bytes)";
+    }
+    std::cout << "\n";
     if (e.repairs.changed()) std::cout << "repaired: " << repair_summary(e.repairs) << "\n";
     const std::string domain = domain_components_summary(e.domain_components);
     if (!domain.empty()) std::cout << domain << "\n";
@@ -209,6 +230,18 @@ void setup_encode(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--base-method", a->base_method, "Draco connectivity coder of the base mesh")
       ->check(CLI::IsMember({"edgebreaker", "sequential"}));
+  cmd->add_option("--format", a->format,
+                  "major format version: 1 (a chunk group per level) or 2 (bit-plane layers "
+                  "across levels, a refinement point every few percent of the bytes)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  cmd->add_option("--bytes", a->max_bytes,
+                  "format 2: end the stream at its last refinement point within N bytes")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--regions", a->regions,
+                  "format 2: split every unit into this many groups of base faces, so a viewer "
+                  "can refine the regions it sees")
+      ->check(CLI::Range(1, 65535));
   cmd->add_flag("--json", a->json, "print sizes and per-stage timings as JSON");
   cmd->callback([a] { exit_code() = run_encode(*a); });
 }

@@ -5,11 +5,14 @@
 // the Hausdorff distance of Semiwave's point there, and Semiwave's best point (its finest level).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -44,7 +47,8 @@ struct RdArgs {
   double tangent_ratio = 0;  // 0: the encoder's recommended ratio
   bool no_predicted = false;
   std::vector<std::string> codecs = {"draco", "simplify", "lod", "semiwave"};
-  std::vector<double> steps;  // empty: SemiwaveRdOptions' default sweep
+  std::vector<double> steps;        // empty: SemiwaveRdOptions' default sweep
+  double layers_step = 1.0 / 8192;  // the one format 2.0 stream of "semiwave-layers"
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   std::vector<int> simplify_bits = {8, 9, 10, 11, 12, 13, 14};
   std::vector<int> fractions = {64, 32, 16, 8, 4, 2, 1};  // denominators
@@ -53,6 +57,42 @@ struct RdArgs {
 nlohmann::json number(double x) {
   if (std::isfinite(x)) return x;
   return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
+}
+
+// Issue #16's goal: the one format 2.0 stream against the upper envelope of the separate
+// "semiwave" streams (all their points: levels and predictions), both as the best PSNR at or
+// under each rate, on a grid of 8 rates per octave from 0.5 to 8 bpv, where both have a point.
+std::string layers_gap_table(const std::string& name, const std::vector<rd::RdPoint>& points,
+                             size_t input_vertices) {
+  const auto one = rd::select_codec(points, "semiwave-layers");
+  const auto separate = rd::select_codec(points, "semiwave");
+  std::ostringstream out;
+  out << name << ": one 2.0 stream (" << one.size() - 1
+      << " refinement points) minus the envelope of separate encodes, dB\n";
+  double worst = std::numeric_limits<double>::infinity(), worst_rate = 0;
+  char line[160];
+  for (int i = 0; i <= 32; ++i) {
+    const double r = 0.5 * std::pow(2.0, i / 8.0);
+    const double a = rd::best_psnr_at(one, r), b = rd::best_psnr_at(separate, r);
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    if (a - b < worst) worst = a - b, worst_rate = r;
+    if (i % 8 == 0) {
+      std::snprintf(line, sizeof line, "  %5.2f bpv: %7.2f (one %.2f, separate %.2f)\n", r, a - b,
+                    a, b);
+      out << line;
+    }
+  }
+  size_t widest = 0;
+  for (size_t i = 1; i < one.size(); ++i) {
+    widest = std::max<size_t>(widest, one[i].bytes - one[i - 1].bytes);
+  }
+  std::snprintf(line, sizeof line,
+                "  worst %.2f dB at %.2f bpv; widest gap between points %.1f%% of the stream "
+                "(%zu input vertices)\n",
+                worst, worst_rate, one.empty() ? 0.0 : 100.0 * widest / one.back().bytes,
+                input_vertices);
+  out << line;
+  return out.str();
 }
 
 std::string mesh_stem(const std::string& path) {
@@ -99,6 +139,16 @@ int run_rd_command(const RdArgs& args) {
     semiwave.predicted = !args.no_predicted;
     if (!args.steps.empty()) semiwave.steps = args.steps;
     owned.push_back(make_semiwave_codec(semiwave));
+  }
+  if (wanted("semiwave-layers") && !args.no_semiwave) {
+    SemiwaveRdOptions layers;
+    layers.stream.levels = args.levels;
+    layers.base_faces = args.base_faces;
+    layers.fidelity = args.fidelity;
+    layers.tangent_ratio = args.tangent_ratio;
+    layers.steps = {args.layers_step};
+    if (args.base_bits > 0) layers.base_coder.quantization_bits = args.base_bits;
+    owned.push_back(make_semiwave_layers_codec(layers));
   }
   std::vector<const rd::RdCodec*> codecs;
   for (const auto& c : owned) codecs.push_back(c.get());
@@ -162,6 +212,9 @@ int run_rd_command(const RdArgs& args) {
                         {"plot", plot}});
     } else {
       std::cout << table << (plot.empty() ? "" : "plot: " + plot + "\n") << "\n";
+      if (!rd::select_codec(points.value(), "semiwave-layers").empty()) {
+        std::cout << layers_gap_table(name, points.value(), mesh.value().positions.size()) << "\n";
+      }
     }
   }
   if (args.json) {
@@ -193,7 +246,7 @@ void setup_rd(CLI::App& app) {
                 "Semiwave: do not also report each prefix's prediction of level J");
   cmd->add_option("--codecs", args->codecs, "Codecs to run (default: all)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"draco", "simplify", "lod", "semiwave"}));
+      ->check(CLI::IsMember({"draco", "simplify", "lod", "semiwave", "semiwave-layers"}));
   cmd->add_option("--levels", args->levels,
                   "Semiwave refinement levels J (-1: the encoder's choice per mesh)")
       ->check(CLI::Range(-1, 8))
@@ -228,6 +281,9 @@ void setup_rd(CLI::App& app) {
                   "simplify+Draco: vertex fractions as denominators (64 = 1/64, 1 = all)")
       ->delimiter(',')
       ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--layers-step", args->layers_step,
+                  "step of the one format 2.0 stream of codec semiwave-layers")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--steps", args->steps,
                   "Semiwave quantization steps (relative to the bbox diagonal), one stream each")
       ->delimiter(',');

@@ -10,6 +10,7 @@
 #include "codec/encoder/stream/encode_mesh.h"
 #include "codec/encoder/stream/stream_writer.h"
 #include "codec/encoder/wavelet/quantize.h"
+#include "format/container.h"
 
 namespace semiwave::cli {
 namespace {
@@ -114,6 +115,7 @@ class SemiwaveCodec : public rd::RdCodec {
     return Status::ok();
   }
 
+ public:
   static TriMesh to_mesh(const std::vector<double>& xyz, const std::vector<uint32_t>& indices) {
     TriMesh mesh;
     mesh.positions.resize(xyz.size() / 3);
@@ -127,10 +129,67 @@ class SemiwaveCodec : public rd::RdCodec {
     return mesh;
   }
 
+ private:
+  SemiwaveRdOptions options_;
+};
+
+// One format 2.0 stream per step; each LAYR chunk's end is a state.
+class SemiwaveLayersCodec : public rd::RdCodec {
+ public:
+  explicit SemiwaveLayersCodec(SemiwaveRdOptions options) : options_(std::move(options)) {
+    options_.stream.writer.format_major = format::kLayeredMajorVersion;
+  }
+  std::string name() const override { return "semiwave-layers"; }
+
+  Status run(const TriMesh& input, const rd::StateSink& sink) const override {
+    Result<BaseDomain> domain = stream::build_encoder_domain(input, encode_options(options_));
+    if (!domain.is_ok()) return domain.status();
+    for (double step : options_.steps) {
+      Result<PreparedSemiwave> prepared = prepare_semiwave(input, domain.value(), options_, step);
+      if (!prepared.is_ok()) return prepared.status();
+      Result<stream::EncodedStream> encoded = encode_prepared(prepared.value(), options_, step);
+      if (!encoded.is_ok()) return encoded.status();
+      const stream::EncodedStream& e = encoded.value();
+      const int finest = prepared.value().levels;
+      Decoder decoder;
+      size_t fed = 0;
+      double seconds = 0;
+      std::vector<size_t> points = {e.stats.preamble_and_header_bytes + e.stats.level_bytes[0]};
+      points.insert(points.end(), e.stats.refinement_points.begin(),
+                    e.stats.refinement_points.end());
+      for (size_t i = 0; i < points.size(); ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        swv_status s = decoder.feed(e.bytes.data() + fed, points[i] - fed);
+        std::vector<double> xyz;
+        std::vector<uint32_t> indices;
+        if (s == SWV_OK) s = decoder.predicted_mesh(finest, &xyz, &indices);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (s != SWV_OK) {
+          return Status(StatusCode::kInternal, "decoder on a " + std::to_string(points[i]) +
+                                                   "-byte prefix: " + decoder.error_message());
+        }
+        fed = points[i];
+        rd::DecodedState state;
+        state.setting = "layers " + step_name(step);
+        state.level = static_cast<int>(i);
+        state.bytes = points[i];
+        state.decode_seconds = seconds;
+        state.mesh = SemiwaveCodec::to_mesh(xyz, indices);
+        sink(std::move(state));
+      }
+    }
+    return Status::ok();
+  }
+
+ private:
   SemiwaveRdOptions options_;
 };
 
 }  // namespace
+
+std::unique_ptr<rd::RdCodec> make_semiwave_layers_codec(const SemiwaveRdOptions& options) {
+  return std::make_unique<SemiwaveLayersCodec>(options);
+}
 
 stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& o) {
   // Exactly the knobs of `semiwave encode` (stream::prepare_mesh).

@@ -15,6 +15,7 @@
 #include "format/chunks.h"
 #include "format/coefficient_layout.h"
 #include "format/container.h"
+#include "format/layered_chunks.h"
 #include "tools/semiwave/command.h"
 
 namespace semiwave::cli {
@@ -54,6 +55,45 @@ int first_content_byte(const uint8_t* frame, size_t size) {
   return out.pos == 1 ? byte : -1;
 }
 
+// F0 from the description's header (0 if none).
+nlohmann::json h_faces(const nlohmann::json& j) {
+  return j.contains("header") ? j["header"]["base_faces"] : nlohmann::json(0);
+}
+
+// Format 2.0's HEAD (into j["header"]) and LAYR units (into the chunk's entry).
+void describe_layered_chunk(const format::ChunkView& c, nlohmann::json* j, nlohmann::json* cj) {
+  std::string why;
+  static format::LayeredHeader header;
+  if (c.type == format::kChunkHeader &&
+      format::parse_layered_header(c.payload, c.length, &header, &why) ==
+          format::FormatStatus::kOk) {
+    (*j)["header"] = {
+        {"transform", transform_name(header.transform)},
+        {"update", wavelet_update_name(static_cast<WaveletUpdate>(header.update))},
+        {"levels", header.levels},
+        {"base_vertices", header.base_vertex_count},
+        {"base_faces", header.base_face_count},
+        {"finest_faces", format::level_face_count(header.base_face_count, header.levels)},
+        {"bbox_min", header.bbox_min},
+        {"bbox_max", header.bbox_max},
+        {"steps", {{{"normal", header.step_normal}, {"tangent", header.step_tangent}}}}};
+  }
+  std::vector<format::LayerUnit> units;
+  size_t header_size = 0;
+  if (c.type == format::kChunkLayer &&
+      format::parse_layer_chunk_header(c.payload, c.length, header.levels, header.base_face_count,
+                                       &units, &header_size, &why) == format::FormatStatus::kOk) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const format::LayerUnit& u : units) {
+      list.push_back({{"level", u.level},
+                      {"plane", u.plane},
+                      {"first_face", u.first_face},
+                      {"faces", u.face_count}});
+    }
+    (*cj)["units"] = list;
+  }
+}
+
 }  // namespace
 
 int print_stream_info(const std::string& path, bool json) {
@@ -90,7 +130,9 @@ int print_stream_info(const std::string& path, bool json) {
     cj["chunk_bytes"] = c.total_size;
     cj["crc_ok"] = s == format::FormatStatus::kOk;
     std::string why;
-    if (c.type == format::kChunkHeader && s == format::FormatStatus::kOk) {
+    if (pre.major == format::kLayeredMajorVersion && s == format::FormatStatus::kOk) {
+      describe_layered_chunk(c, &j, &cj);
+    } else if (c.type == format::kChunkHeader && s == format::FormatStatus::kOk) {
       format::StreamHeader h;
       if (format::parse_header(c.payload, c.length, &h, &why) == format::FormatStatus::kOk) {
         nlohmann::json hj;
@@ -182,8 +224,12 @@ int print_stream_info(const std::string& path, bool json) {
                 << h["update"].get<std::string>() << ", levels " << h["levels"] << ", base "
                 << h["base_vertices"] << " vertices / " << h["base_faces"] << " faces, finest "
                 << h["finest_faces"] << " faces\n";
-      std::cout << "  coefficient coding " << h["coefficient_coding"] << " ("
-                << h["coefficient_coding_name"].get<std::string>() << ")\n";
+      if (h.contains("coefficient_coding")) {
+        std::cout << "  coefficient coding " << h["coefficient_coding"] << " ("
+                  << h["coefficient_coding_name"].get<std::string>() << ")\n";
+      } else {
+        std::cout << "  bit-plane layers (format 2), one step for every level\n";
+      }
       std::cout << "  bbox min " << h["bbox_min"].dump() << " max " << h["bbox_max"].dump() << "\n";
       for (size_t k = 0; k < h["steps"].size(); ++k) {
         std::printf("  level %zu steps: normal %.6g, tangent %.6g\n", k + 1,
@@ -204,6 +250,17 @@ int print_stream_info(const std::string& path, bool json) {
         std::cout << " (level " << c["level"] << ", part " << c["part"] << "/" << c["parts"] << ", "
                   << c["vertices"] << " vertices";
         if (c.contains("layout")) std::cout << ", " << c["layout"].get<std::string>();
+        std::cout << ")";
+      }
+      if (c.contains("units")) {
+        std::cout << " (";
+        for (size_t u = 0; u < c["units"].size(); ++u) {
+          const auto& unit = c["units"][u];
+          std::cout << (u ? ", " : "") << "level " << unit["level"] << " plane " << unit["plane"];
+          if (unit["faces"] != h_faces(j)) {
+            std::cout << " faces " << unit["first_face"] << "+" << unit["faces"];
+          }
+        }
         std::cout << ")";
       }
       if (!c["crc_ok"].get<bool>()) std::cout << " CRC MISMATCH";

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "codec/common/semi_regular.h"
+#include "codec/common/semi_regular_layout.h"
+#include "codec/encoder/wavelet/basis_energy.h"
 #include "codec/encoder/wavelet/closed_loop.h"
 #include "format/byte_io.h"
 #include "format/coefficient_layout.h"
@@ -24,6 +26,52 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 struct CCtxDeleter {
   void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
 };
+
+// Format 2.0 from the closed loop's result: the basis weights, the header, the layers.
+Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
+                                           const SemiRegularHierarchy& hierarchy,
+                                           const wavelet::ClosedLoopResult& loop,
+                                           StreamStatistics* stats) {
+  const StreamOptions& opt = input.options;
+  const TriMesh& base = input.base.decoded;
+  if (opt.quantization.level_ratio != 1.0) {
+    return Status(StatusCode::kInvalidArgument,
+                  "format 2.0 has one step for every level (level ratio 1)");
+  }
+  auto weights = wavelet::level_basis_energy(hierarchy, opt.transform, opt.update, loop.levels,
+                                             loop.reconstruction);
+  if (!weights.is_ok()) return weights.status();
+  auto layout = SemiRegularLayout::build(static_cast<uint32_t>(base.positions.size()),
+                                         base.triangles, opt.levels);
+  if (!layout.is_ok()) return layout.status();
+  format::LayeredHeader header;
+  header.transform = static_cast<uint8_t>(opt.transform);
+  header.update = static_cast<uint8_t>(opt.update);
+  header.levels = static_cast<uint8_t>(opt.levels);
+  header.base_vertex_count = static_cast<uint32_t>(base.positions.size());
+  header.base_face_count = static_cast<uint32_t>(base.triangles.size());
+  const ComponentSteps steps =
+      opt.levels > 0 ? loop.levels[1].steps
+                     : wavelet::derive_steps(opt.quantization, input.bbox.diagonal(), 0)[0];
+  header.step_normal = steps.normal;
+  header.step_tangent = steps.tangent;
+  const Vec3 lo = input.bbox.min, hi = input.bbox.max;
+  header.bbox_min = {static_cast<float>(lo.x), static_cast<float>(lo.y), static_cast<float>(lo.z)};
+  header.bbox_max = {static_cast<float>(hi.x), static_cast<float>(hi.y), static_cast<float>(hi.z)};
+  LayeredStatistics layered;
+  auto bytes = write_layered_stream(header, input.base.draco_bytes, layout.value(), loop.levels,
+                                    weights.value(), opt.writer.layered, &layered);
+  if (!bytes.is_ok()) return bytes.status();
+  *stats = StreamStatistics{};
+  stats->preamble_and_header_bytes = layered.header_bytes;
+  stats->level_bytes = {layered.base_bytes};
+  stats->level_packed_bytes = {0};
+  stats->level_zero_run_parts = {0};
+  stats->end_bytes = format::kChunkOverhead;
+  stats->refinement_points = layered.refinement_points;
+  stats->complete_bytes = layered.complete_bytes;
+  return bytes;
+}
 
 }  // namespace
 
@@ -148,6 +196,22 @@ Result<EncodedStream> encode_stream(const StreamInput& input) {
                                           opt.update, steps, opt.quantization.deadzone);
   if (!loop.is_ok()) return loop.status();
   EncodedStream result;
+  if (opt.writer.format_major == format::kLayeredMajorVersion) {
+    const auto t1 = std::chrono::steady_clock::now();
+    auto bytes = write_layered(input, hierarchy, loop.value(), &result.stats);
+    if (!bytes.is_ok()) return bytes.status();
+    result.stats.entropy_seconds = seconds_since(t1);
+    result.stats.closed_loop_seconds = std::chrono::duration<double>(t1 - t0).count();
+    result.bytes = std::move(bytes).value();
+    result.reconstruction = std::move(loop.value().reconstruction);
+    result.levels = std::move(loop.value().levels);
+    return result;
+  }
+  if (opt.writer.format_major != format::kMajorVersion) {
+    return Status(StatusCode::kInvalidArgument, "format major version " +
+                                                    std::to_string(opt.writer.format_major) +
+                                                    ": the writer has 1 and 2");
+  }
 
   format::StreamHeader header;
   header.transform = static_cast<uint8_t>(opt.transform);

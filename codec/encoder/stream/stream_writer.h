@@ -11,6 +11,7 @@
 #include "codec/common/tri_mesh.h"
 #include "codec/common/wavelet.h"
 #include "codec/encoder/stream/base_mesh_coder.h"
+#include "codec/encoder/stream/layered_writer.h"
 #include "codec/encoder/wavelet/quantize.h"
 #include "format/chunks.h"
 
@@ -29,6 +30,11 @@ struct WriterOptions {
   // 0: one LEVL chunk per level; otherwise a level is split into parts of at most this many
   // new vertices (contiguous ranges), so a viewer can refine by region as bytes arrive.
   uint32_t max_vertices_per_chunk = 0;
+  // 1: format 1.0 (one chunk group per level, zstd); 2: format 2.0 (spec/FORMAT-2.md:
+  // bit-plane units over all levels, every LAYR chunk a refinement point), with `layered`.
+  // The 1.0 fields above do not apply to 2.0.
+  uint8_t format_major = 1;
+  LayeredOptions layered;
 };
 
 struct StreamOptions {
@@ -57,6 +63,10 @@ struct StreamStatistics {
   std::vector<size_t> level_packed_bytes;    // [j] coefficient bytes before zstd ([0] = 0)
   std::vector<size_t> level_zero_run_parts;  // [j] parts of level j in the zero-run layout
   size_t end_bytes = 0;
+  // Format 2.0: the stream offset after each LAYR chunk (its refinement points; level_bytes
+  // then holds only [0], the BASE chunk), and the size without WriterOptions' cut.
+  std::vector<size_t> refinement_points;
+  size_t complete_bytes = 0;
   double closed_loop_seconds = 0, entropy_seconds = 0;
 };
 

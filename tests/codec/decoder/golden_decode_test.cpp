@@ -164,10 +164,10 @@ TEST_CASE("unknown major version, trailing garbage and foreign bytes are their o
   const auto bytes = golden_stream("ico_loop_j3");
   {
     auto c = bytes;
-    c[4] = 2;
+    c[4] = 3;
     Decoder d;
     CHECK(d.feed(c) == SWV_ERROR_UNSUPPORTED_VERSION);
-    CHECK(d.error_message().find("major version 2") != std::string::npos);
+    CHECK(d.error_message().find("major version 3") != std::string::npos);
   }
   {
     auto c = bytes;

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "codec/decoder/semiwave_decoder.hpp"
 #include "codec/encoder/stream/procedural.h"
 #include "codec/encoder/wavelet/quantize.h"
 #include "format/chunks.h"
+#include "format/container.h"
 #include "tests/codec/decoder/golden/golden_hash.h"
 #include "tests/support/test_data.h"
 
@@ -58,6 +60,14 @@ std::vector<Golden> goldens() {
   crease.quantization = wavelet::recommended_quantization(1.0 / 1024);
   crease.writer.coefficient_coding = format::kCodingZigzagVarintPlanarZstd;
   g.push_back({"ico_butterfly_normal_crease_j3", crease});
+  // Format 2.0: bit-plane layers of the default transform, every unit split in two groups of
+  // base faces (so units with face ranges occur), on the 80-face base.
+  StreamOptions layers;
+  layers.levels = 3;
+  layers.quantization = wavelet::recommended_quantization(1.0 / 1024);
+  layers.writer.format_major = format::kLayeredMajorVersion;
+  layers.writer.layered.regions = 2;
+  g.push_back({"ico_layers_j3", layers});
   return g;
 }
 
@@ -75,12 +85,13 @@ TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
   std::ostringstream manifest;
   manifest << "# name level vertices triangles fnv1a64 (written by test_stream)\n";
   for (const Golden& g : goldens()) {
-    auto input = procedural_stream_input(g.options);
+    const bool layered = g.options.writer.format_major == format::kLayeredMajorVersion;
+    auto input = procedural_stream_input(g.options, layered ? 1 : 0);
     REQUIRE(input.is_ok());
     auto e = encode_stream(input.value());
     REQUIRE(e.is_ok());
     const std::vector<uint8_t>& bytes = e.value().bytes;
-    if (g.options.writer.coefficient_coding == format::kCodingPerPartLayout) {
+    if (!layered && g.options.writer.coefficient_coding == format::kCodingPerPartLayout) {
       const size_t per_part = g.options.writer.max_vertices_per_chunk;
       size_t zero_run_parts = 0, parts = 0;
       for (size_t j = 1; j < e.value().stats.level_zero_run_parts.size(); ++j) {
@@ -112,6 +123,19 @@ TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
       }
       char line[160];
       std::snprintf(line, sizeof line, "%s %zu %zu %zu %016llx\n", g.name, k, rec[k].size(),
+                    idx.size() / 3, static_cast<unsigned long long>(test::level_hash(xyz, idx)));
+      manifest << line;
+    }
+    // 2.0: the finest level the decoder shows at each refinement point, as "<name>@<point>".
+    const auto& points = e.value().stats.refinement_points;
+    for (size_t i = 0; layered && i < points.size(); ++i) {
+      Decoder d;
+      REQUIRE(d.feed(bytes.data(), points[i]) == SWV_OK);
+      std::vector<double> xyz;
+      std::vector<uint32_t> idx;
+      REQUIRE(d.predicted_mesh(g.options.levels, &xyz, &idx) == SWV_OK);
+      char line[160];
+      std::snprintf(line, sizeof line, "%s@%zu 0 %zu %zu %016llx\n", g.name, i, xyz.size() / 3,
                     idx.size() / 3, static_cast<unsigned long long>(test::level_hash(xyz, idx)));
       manifest << line;
     }

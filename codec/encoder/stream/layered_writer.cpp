@@ -1,0 +1,243 @@
+#include "codec/encoder/stream/layered_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "codec/decoder/region_ranges.h"
+#include "format/bitplane_coding.h"
+#include "format/container.h"
+#include "format/range_coder.h"
+
+namespace semiwave::stream {
+namespace {
+
+uint32_t magnitude(int32_t v) { return v < 0 ? 0u - static_cast<uint32_t>(v) : uint32_t(v); }
+
+// The decoder's state before plane k: q's bits above k with its sign.
+int32_t above(int32_t q, int k) {
+  const auto m = static_cast<int32_t>(magnitude(q) & ~((2u << k) - 1u));
+  return q < 0 ? -m : m;
+}
+
+// The decoder's reconstruction after plane k (spec/FORMAT-2.md 6), in steps.
+double reconstruction(int32_t q, int k) {
+  const auto m = static_cast<int32_t>(magnitude(q) & ~((1u << k) - 1u));
+  if (m == 0) return 0.0;
+  const double r = m + 0.5 * ((1u << k) - 1u);
+  return q < 0 ? -r : r;
+}
+
+struct Unit {
+  format::LayerUnit header;
+  double gain = 0;   // estimated distortion decrease
+  size_t bytes = 0;  // coded alone, header included
+};
+
+struct LevelData {
+  const int32_t* q[3];
+  double steps[3];
+};
+
+// Range-codes `units` as one chunk's coded bytes (fresh models per unit, as the decoder).
+std::vector<uint8_t> code_units(const std::vector<format::LayerUnit>& units,
+                                const std::vector<LevelData>& data, const SemiRegularLayout& layout,
+                                const std::vector<uint32_t>& edge_starts) {
+  format::RangeEncoder coder;
+  std::vector<int32_t> state[3];
+  for (const format::LayerUnit& u : units) {
+    const auto ranges = decoder::region_vertex_ranges(layout, edge_starts, u.level, u.first_face,
+                                                      u.first_face + u.face_count);
+    const LevelData& d = data[u.level];
+    const uint32_t n = layout.vertex_count(u.level) - layout.vertex_count(u.level - 1);
+    for (auto& s : state) s.assign(n, 0);
+    for (const format::VertexRange& r : ranges) {
+      for (int c = 0; c < 3; ++c) {
+        for (uint32_t o = r.begin; o < r.end; ++o) state[c][o] = above(d.q[c][o], u.plane);
+      }
+    }
+    int32_t* const a[3] = {state[0].data(), state[1].data(), state[2].data()};
+    format::encode_plane(coder, d.q, a, ranges.data(), ranges.size(), u.plane);
+  }
+  return coder.finish();
+}
+
+size_t unit_header_bytes(const format::LayerUnit& u) {
+  format::ByteWriter w;
+  format::write_layer_chunk_header(w, {u});
+  return w.size() - 1;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> write_layered_stream(
+    const format::LayeredHeader& header, const std::vector<uint8_t>& draco_bytes,
+    const SemiRegularLayout& layout, const std::vector<QuantizedLevel>& levels,
+    const std::vector<double>& weights, const LayeredOptions& options, LayeredStatistics* stats) {
+  const int J = header.levels;
+  if (levels.size() != static_cast<size_t>(J) + 1 || weights.size() != levels.size() ||
+      layout.levels() != J || options.regions == 0) {
+    return Status(StatusCode::kInvalidArgument,
+                  "layered writer: levels, weights and layout differ");
+  }
+  LayeredStatistics local;
+  LayeredStatistics& st = stats ? *stats : local;
+  st = LayeredStatistics{};
+  const std::vector<uint32_t> edge_starts = decoder::first_edge_of_faces(layout);
+  const uint32_t faces = layout.base_face_count();
+  const uint32_t groups = std::min(options.regions, faces);
+
+  // Every unit of every level: plane k over each face group, its gain and its own size.
+  std::vector<LevelData> data(J + 1);
+  std::vector<std::vector<std::vector<Unit>>> planes(J + 1);  // [j][top - k][group]
+  size_t total = 0;
+  for (int j = 1; j <= J; ++j) {
+    const QuantizedLevel& q = levels[j];
+    const size_t n = layout.vertex_count(j) - layout.vertex_count(j - 1);
+    if (q.size() != n || q.tangent.size() != n || q.bitangent.size() != n) {
+      return Status(StatusCode::kInvalidArgument,
+                    "layered writer: level " + std::to_string(j) + " has the wrong size");
+    }
+    data[j] = {{q.normal.data(), q.tangent.data(), q.bitangent.data()},
+               {q.steps.normal, q.steps.tangent, q.steps.tangent}};
+    uint32_t largest = 0;
+    for (const auto* c : data[j].q) {
+      for (size_t o = 0; o < n; ++o) largest = std::max(largest, magnitude(c[o]));
+    }
+    if (largest >= (1u << 30)) {
+      return Status(StatusCode::kInvalidArgument,
+                    "layered writer: a coefficient of level " + std::to_string(j) +
+                        " needs more than 30 bit-planes (step too fine for the mesh)");
+    }
+    if (largest == 0) continue;  // every coefficient 0: no unit, the decoder's default
+    int top = 0;
+    while ((largest >> (top + 1)) != 0) ++top;
+    for (int k = top; k >= 0; --k) {
+      std::vector<Unit> group_units;
+      for (uint32_t g = 0; g < groups; ++g) {
+        Unit u;
+        const uint32_t f0 = static_cast<uint32_t>(uint64_t{faces} * g / groups);
+        const uint32_t f1 = static_cast<uint32_t>(uint64_t{faces} * (g + 1) / groups);
+        u.header = {static_cast<uint8_t>(j), static_cast<uint8_t>(k), f0, f1 - f0};
+        for (const format::VertexRange& r :
+             decoder::region_vertex_ranges(layout, edge_starts, j, f0, f1)) {
+          for (int c = 0; c < 3; ++c) {
+            const double s2 = data[j].steps[c] * data[j].steps[c];
+            for (uint32_t o = r.begin; o < r.end; ++o) {
+              const int32_t v = data[j].q[c][o];
+              const double before = v - reconstruction(v, k + 1), after = v - reconstruction(v, k);
+              u.gain += weights[j] * s2 * (before * before - after * after);
+            }
+          }
+        }
+        u.bytes =
+            code_units({u.header}, data, layout, edge_starts).size() + unit_header_bytes(u.header);
+        total += u.bytes;
+        group_units.push_back(u);
+      }
+      planes[j].push_back(std::move(group_units));
+    }
+  }
+
+  // Units larger than chunk_cap of the stream are split into equal groups of faces.
+  const size_t fixed = format::kPreambleSize + 3 * format::kChunkOverhead +
+                       format::kLayeredHeaderSize + draco_bytes.size();
+  const double cap = std::max(64.0, options.chunk_cap * static_cast<double>(total + fixed));
+  for (int j = 1; j <= J; ++j) {
+    for (auto& plane : planes[j]) {
+      std::vector<Unit> split;
+      for (const Unit& u : plane) {
+        const auto parts =
+            static_cast<uint32_t>(std::min<double>(u.header.face_count, std::ceil(u.bytes / cap)));
+        if (parts <= 1) {
+          split.push_back(u);
+          continue;
+        }
+        for (uint32_t p = 0; p < parts; ++p) {
+          Unit s = u;
+          const uint32_t a = u.header.face_count * uint64_t{p} / parts;
+          const uint32_t b = u.header.face_count * uint64_t{p + 1} / parts;
+          s.header.first_face = u.header.first_face + a;
+          s.header.face_count = b - a;
+          s.bytes = code_units({s.header}, data, layout, edge_starts).size() +
+                    unit_header_bytes(s.header);
+          s.gain = u.gain * s.header.face_count / u.header.face_count;  // estimate: even
+          split.push_back(s);
+        }
+      }
+      plane = std::move(split);
+    }
+  }
+
+  // Greedy order: each level's planes in order; among the levels' next planes, the one with
+  // the largest gain per byte (a plane's groups go together).
+  std::vector<Unit> order;
+  std::vector<size_t> next(J + 1, 0);
+  for (;;) {
+    int best = -1;
+    double best_slope = -1;
+    for (int j = 1; j <= J; ++j) {
+      if (next[j] >= planes[j].size()) continue;
+      double gain = 0, bytes = 0;
+      for (const Unit& u : planes[j][next[j]]) gain += u.gain, bytes += u.bytes;
+      const double slope = gain / std::max(1.0, bytes);
+      if (slope > best_slope) best = j, best_slope = slope;
+    }
+    if (best < 0) break;
+    for (const Unit& u : planes[best][next[best]]) order.push_back(u);
+    ++next[best];
+  }
+
+  // Chunks: consecutive units until the chunk reaches its share; then code and frame them.
+  format::ByteWriter out;
+  format::write_preamble(out, format::kLayeredMajorVersion);
+  const std::vector<uint8_t> head = format::serialize_layered_header(header);
+  format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
+  st.header_bytes = out.size();
+  format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
+  st.base_bytes = out.size() - st.header_bytes;
+  if (options.max_bytes && out.size() + format::kChunkOverhead > options.max_bytes) {
+    return Status(StatusCode::kInvalidArgument,
+                  "layered writer: " + std::to_string(options.max_bytes) +
+                      " bytes cannot hold the header and the base mesh (" +
+                      std::to_string(out.size() + format::kChunkOverhead) + ")");
+  }
+  bool cut = false;
+  size_t estimate = out.size();
+  std::vector<format::LayerUnit> pending;
+  size_t pending_bytes = 0;
+  auto flush = [&]() {
+    if (pending.empty()) return;
+    format::ByteWriter payload;
+    format::write_layer_chunk_header(payload, pending);
+    payload.raw(code_units(pending, data, layout, edge_starts));
+    const size_t end = out.size() + payload.size() + format::kChunkOverhead;
+    if (cut || (options.max_bytes && end + format::kChunkOverhead > options.max_bytes)) {
+      cut = true;
+    } else {
+      format::write_chunk(out, format::kChunkLayer, payload.bytes().data(), payload.size());
+      st.refinement_points.push_back(out.size());
+      st.units += pending.size();
+    }
+    st.complete_bytes += payload.size() + format::kChunkOverhead;
+    pending.clear();
+    pending_bytes = 0;
+  };
+  st.complete_bytes = out.size();
+  // A chunk closes before the unit that would take it past its share (at most chunk_cap of
+  // the stream, so refinement points are never further apart than that plus one unit).
+  for (const Unit& u : order) {
+    const double share = std::max(
+        64.0, std::min(cap, options.chunk_growth * static_cast<double>(estimate - pending_bytes)));
+    if (!pending.empty() && (pending_bytes + u.bytes > share || pending.size() == 255)) flush();
+    pending.push_back(u.header);
+    pending_bytes += u.bytes;
+    estimate += u.bytes;
+  }
+  flush();
+  format::write_chunk(out, format::kChunkEnd, nullptr, 0);
+  st.complete_bytes += format::kChunkOverhead;
+  return std::move(out.bytes());
+}
+
+}  // namespace semiwave::stream

@@ -1,0 +1,48 @@
+// The format 2.0 writer (spec/FORMAT-2.md): the closed loop's integers at the finest step, sent
+// as bit-plane units over every level, ordered by estimated distortion decrease per byte and
+// grouped into LAYR chunks whose ends are the stream's refinement points.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/common/quantization.h"
+#include "codec/common/semi_regular_layout.h"
+#include "codec/common/status.h"
+#include "format/layered_chunks.h"
+
+namespace semiwave::stream {
+
+struct LayeredOptions {
+  // A chunk closes once it holds chunk_growth times the bytes before it (fine steps at low
+  // rates, where a byte buys the most), or chunk_cap times the whole stream.
+  double chunk_growth = 0.15;
+  double chunk_cap = 0.04;
+  // Every unit split into this many groups of base faces (view-dependent streams; 1 = only
+  // units above chunk_cap are split).
+  uint32_t regions = 1;
+  // > 0: the stream ends (with DONE) at the last refinement point within this many bytes.
+  uint64_t max_bytes = 0;
+};
+
+struct LayeredStatistics {
+  size_t header_bytes = 0;                // preamble and HEAD
+  size_t base_bytes = 0;                  // the BASE chunk
+  std::vector<size_t> refinement_points;  // stream offset after each LAYR chunk written
+  size_t units = 0;                       // units written
+  size_t complete_bytes = 0;              // the stream's size without max_bytes
+};
+
+// levels[j] (j = 1..J): the closed loop's integers, all at header's steps; weights[j]: squared
+// finest-level displacement per unit squared coefficient of level j (level_basis_energy).
+// Fails (kInvalidArgument) when a |q| reaches 2^30, sizes disagree, or max_bytes cannot hold
+// the base mesh.
+Result<std::vector<uint8_t>> write_layered_stream(const format::LayeredHeader& header,
+                                                  const std::vector<uint8_t>& draco_bytes,
+                                                  const SemiRegularLayout& layout,
+                                                  const std::vector<QuantizedLevel>& levels,
+                                                  const std::vector<double>& weights,
+                                                  const LayeredOptions& options,
+                                                  LayeredStatistics* stats = nullptr);
+
+}  // namespace semiwave::stream

@@ -1,0 +1,47 @@
+#include "codec/encoder/wavelet/basis_energy.h"
+
+#include <random>
+
+namespace semiwave::wavelet {
+
+Result<std::vector<double>> level_basis_energy(
+    const SemiRegularHierarchy& hierarchy, WaveletTransform transform, WaveletUpdate update,
+    const std::vector<QuantizedLevel>& levels,
+    const std::vector<std::vector<Vec3>>& reconstruction) {
+  const int J = hierarchy.levels();
+  if (levels.size() != static_cast<size_t>(J) + 1 || reconstruction.size() != levels.size()) {
+    return Status(StatusCode::kInvalidArgument, "basis energy: levels and reconstruction differ");
+  }
+  std::vector<LevelStencil> stencils;
+  stencils.reserve(J + 1);
+  stencils.emplace_back();
+  for (int j = 1; j <= J; ++j) {
+    auto s = build_level_stencil(transform, hierarchy, j, update);
+    if (!s.is_ok()) return s.status();
+    stencils.push_back(std::move(s).value());
+  }
+  std::vector<double> weights(J + 1, 1.0);
+  std::mt19937 random(12345);
+  std::vector<Vec3> local, coarse, fine;
+  for (int j = 1; j <= J; ++j) {
+    const double d = levels[j].steps.normal;
+    SEMIWAVE_RETURN_IF_ERROR(dequantize_level(levels[j], &local));
+    for (Vec3& l : local) l.x += (random() & 1u) ? d : -d;
+    SEMIWAVE_RETURN_IF_ERROR(
+        synthesize_level(stencils[j], update, reconstruction[j - 1], local, &fine));
+    for (int l = j + 1; l <= J; ++l) {
+      coarse.swap(fine);
+      SEMIWAVE_RETURN_IF_ERROR(dequantize_level(levels[l], &local));
+      SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencils[l], update, coarse, local, &fine));
+    }
+    double sum = 0;
+    for (size_t v = 0; v < fine.size(); ++v) {
+      const Vec3 e = fine[v] - reconstruction[J][v];
+      sum += e.x * e.x + e.y * e.y + e.z * e.z;
+    }
+    weights[j] = sum / (static_cast<double>(levels[j].size()) * d * d);
+  }
+  return weights;
+}
+
+}  // namespace semiwave::wavelet

@@ -1,0 +1,44 @@
+// Bit-plane coding of one refinement unit of format 2.0 (spec/FORMAT-2.md section 5): plane k
+// of the three coefficient components of the new vertices of one level in one region. The
+// state a[c][o] is what the planes above k told about q[c][o]: its sign and the magnitude
+// bits above k (0 while the coefficient is insignificant). Per coefficient, vertex by vertex
+// and component by component: a significance bit while a == 0 (then a sign bit if it is 1),
+// else a refinement bit; every bit goes through an adaptive BitModel chosen by its context.
+// Shared by the encoder and the decoder, so both see the same contexts.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "format/range_coder.h"
+
+namespace semiwave::format {
+
+inline constexpr int kMaxPlane = 29;  // |q| < 2^30: the decoder's 2 |a| + 2^k - 1 fits int32
+
+// [begin, end) among a level's new vertices.
+struct VertexRange {
+  uint32_t begin = 0, end = 0;
+};
+
+// Fresh for every unit (a unit decodes without the models of another: regions in any order).
+struct PlaneContexts {
+  // component * 6 + (previous vertex's component significant) * 3 + min(2, this vertex's
+  // other components significant)
+  BitModel significance[18];
+  BitModel sign[3];
+  // component * 2 + (|a| >= 2^(k+2): the coefficient had been refined before)
+  BitModel refinement[6];
+};
+
+// Codes plane `plane` of q into `coder`, updating a to the state after the plane.
+// Preconditions: plane <= kMaxPlane; every |q| < 2^30; a holds q's bits above `plane`
+// (all zero before q's first plane); ranges lie inside the arrays.
+void encode_plane(RangeEncoder& coder, const int32_t* const q[3], int32_t* const a[3],
+                  const VertexRange* ranges, size_t range_count, int plane);
+// The decoder's side: reads plane `plane` into a. Any bytes decode (bounded work: one bit
+// per coefficient of the ranges, plus a sign bit per new significant one).
+void decode_plane(RangeDecoder& coder, int32_t* const a[3], const VertexRange* ranges,
+                  size_t range_count, int plane);
+
+}  // namespace semiwave::format

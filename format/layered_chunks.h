@@ -1,0 +1,52 @@
+// Payloads of the critical chunks of format 2.0 (spec/FORMAT-2.md section 4): the compact
+// stream header (HEAD), and the header of a layer chunk (LAYR).
+// Parsers check every field, reserved bits included, and report the first problem in `why`.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "format/byte_io.h"
+#include "format/container.h"
+
+namespace semiwave::format {
+
+struct LayeredHeader {
+  uint8_t transform = 3;  // format/chunks.h's values (butterfly-normal by default)
+  uint8_t levels = 0;     // J
+  uint8_t update = 0;
+  uint32_t base_vertex_count = 0;
+  uint32_t base_face_count = 0;
+  // Finest quantization steps (normal, tangential), the same at every level: a coefficient
+  // with all its planes is q * step.
+  double step_normal = 0, step_tangent = 0;
+  std::array<float, 3> bbox_min{}, bbox_max{};  // informative
+};
+
+inline constexpr size_t kLayeredHeaderSize = 52;
+
+std::vector<uint8_t> serialize_layered_header(const LayeredHeader& header);
+// kUnsupportedFeature for an unknown transform or update, kMalformed otherwise.
+FormatStatus parse_layered_header(const uint8_t* payload, size_t length, LayeredHeader* out,
+                                  std::string* why);
+
+// One refinement unit: bit-plane `plane` of level `level` over base faces
+// [first_face, first_face + face_count) (the coefficients those faces own, section 3.2).
+struct LayerUnit {
+  uint8_t level = 1;
+  uint8_t plane = 0;
+  uint32_t first_face = 0;
+  uint32_t face_count = 1;
+};
+
+// Writes unit_count (1..255) then the units; the range-coded bytes follow.
+void write_layer_chunk_header(ByteWriter& out, const std::vector<LayerUnit>& units);
+// Parses the units (checked against J, F0 and the plane limit); *header_size receives the
+// offset of the range-coded bytes.
+FormatStatus parse_layer_chunk_header(const uint8_t* payload, size_t length, int levels,
+                                      uint32_t base_faces, std::vector<LayerUnit>* units,
+                                      size_t* header_size, std::string* why);
+
+}  // namespace semiwave::format

@@ -1,0 +1,195 @@
+// Format 2.0 (spec/FORMAT-2.md) end to end: the complete stream is the 1.0 reconstruction bit
+// for bit, every refinement point decodes and brings the mesh closer, pieces of any size give
+// the same state, a cut stream is valid, and a face group's units refine only that group.
+#include <catch2/catch.hpp>
+
+#include "codec/decoder/semiwave_decoder.hpp"
+#include "codec/encoder/stream/procedural.h"
+#include "codec/encoder/wavelet/quantize.h"
+#include "format/container.h"
+#include "format/layered_chunks.h"
+
+using namespace semiwave;
+using namespace semiwave::stream;
+
+namespace {
+
+StreamOptions layered_options(int levels, double step) {
+  StreamOptions o;
+  o.levels = levels;
+  o.quantization = wavelet::recommended_quantization(step);
+  o.writer.format_major = format::kLayeredMajorVersion;
+  return o;
+}
+
+std::vector<double> finest(Decoder& d, int level) {
+  std::vector<double> xyz;
+  std::vector<uint32_t> idx;
+  REQUIRE(d.predicted_mesh(level, &xyz, &idx) == SWV_OK);
+  return xyz;
+}
+
+double squared_error(const std::vector<double>& a, const std::vector<Vec3>& b) {
+  REQUIRE(a.size() == 3 * b.size());
+  double e = 0;
+  for (size_t v = 0; v < b.size(); ++v) {
+    const double dx = a[3 * v] - b[v].x, dy = a[3 * v + 1] - b[v].y, dz = a[3 * v + 2] - b[v].z;
+    e += dx * dx + dy * dy + dz * dz;
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("2.0: the complete stream decodes to the 1.0 reconstruction bit for bit",
+          "[stream][layered]") {
+  for (int splits : {0, 1}) {
+    StreamOptions two = layered_options(3, 1.0 / 2048);
+    StreamOptions one = two;
+    one.writer.format_major = format::kMajorVersion;
+    auto in = procedural_stream_input(two, splits);
+    REQUIRE(in.is_ok());
+    auto a = encode_stream(in.value());
+    REQUIRE(a.is_ok());
+    StreamInput in1 = in.value();
+    in1.options = one;
+    auto b = encode_stream(in1);
+    REQUIRE(b.is_ok());
+    CHECK(a.value().bytes[4] == 2);
+    CHECK(b.value().bytes[4] == 1);
+    Decoder d2, d1;
+    REQUIRE(d2.feed(a.value().bytes) == SWV_OK);
+    REQUIRE(d2.finish() == SWV_OK);
+    REQUIRE(d1.feed(b.value().bytes) == SWV_OK);
+    REQUIRE(d2.levels_ready() == 4);
+    for (int k = 0; k <= 3; ++k) {
+      std::vector<double> x1, x2;
+      std::vector<uint32_t> i1, i2;
+      REQUIRE(d1.mesh(k, &x1, &i1) == SWV_OK);
+      REQUIRE(d2.mesh(k, &x2, &i2) == SWV_OK);
+      CHECK(x1 == x2);
+      CHECK(i1 == i2);
+    }
+    swv_header_info info;
+    REQUIRE(swv_decoder_header_info(d2.get(), &info) == SWV_OK);
+    CHECK(info.format_major == 2);
+    CHECK(info.levels == 3);
+  }
+}
+
+TEST_CASE("2.0: refinement points decode, in pieces of any size, and converge",
+          "[stream][layered]") {
+  auto in = procedural_stream_input(layered_options(3, 1.0 / 4096), 1);
+  REQUIRE(in.is_ok());
+  auto e = encode_stream(in.value());
+  REQUIRE(e.is_ok());
+  const std::vector<uint8_t>& bytes = e.value().bytes;
+  const std::vector<Vec3>& target = e.value().reconstruction[3];
+  std::vector<size_t> points = {e.value().stats.preamble_and_header_bytes +
+                                e.value().stats.level_bytes[0]};
+  for (size_t p : e.value().stats.refinement_points) points.push_back(p);
+  REQUIRE(points.size() >= 10);
+  Decoder whole;
+  size_t fed = 0;
+  std::vector<double> errors;
+  int previous_ready = 0;
+  for (size_t p : points) {
+    REQUIRE(whole.feed(bytes.data() + fed, p - fed) == SWV_OK);
+    fed = p;
+    CHECK(whole.levels_ready() >= previous_ready);
+    previous_ready = whole.levels_ready();
+    errors.push_back(squared_error(finest(whole, 3), target));
+  }
+  CHECK(errors.back() == 0.0);
+  size_t decreases = 0;
+  for (size_t i = 1; i < errors.size(); ++i) {
+    CHECK(errors[i] <= errors[0]);
+    decreases += errors[i] < errors[i - 1];
+  }
+  CHECK(decreases * 4 >= 3 * (errors.size() - 1));  // the order is by estimated gain
+  REQUIRE(whole.feed(bytes.data() + fed, bytes.size() - fed) == SWV_OK);
+  REQUIRE(whole.finish() == SWV_OK);
+  // Byte by byte: every prefix is accepted, and the end state is the same.
+  Decoder bytewise;
+  for (uint8_t b : bytes) REQUIRE(bytewise.feed(&b, 1) == SWV_OK);
+  REQUIRE(bytewise.finish() == SWV_OK);
+  CHECK(finest(bytewise, 3) == finest(whole, 3));
+  // A prefix between two points shows the earlier point; finish() reports the truncation.
+  Decoder cut;
+  REQUIRE(cut.feed(bytes.data(), points[5] + 3) == SWV_OK);
+  CHECK(squared_error(finest(cut, 3), target) == errors[5]);
+  CHECK(cut.finish() == SWV_ERROR_TRUNCATED);
+}
+
+TEST_CASE("2.0: --bytes cuts at a refinement point into a complete stream", "[stream][layered]") {
+  StreamOptions o = layered_options(3, 1.0 / 4096);
+  auto in = procedural_stream_input(o, 1);
+  REQUIRE(in.is_ok());
+  auto full = encode_stream(in.value());
+  REQUIRE(full.is_ok());
+  const auto& points = full.value().stats.refinement_points;
+  const size_t budget = points[points.size() / 2] + format::kChunkOverhead + 5;
+  StreamInput cut_input = in.value();
+  cut_input.options.writer.layered.max_bytes = budget;
+  auto cut = encode_stream(cut_input);
+  REQUIRE(cut.is_ok());
+  const auto& bytes = cut.value().bytes;
+  CHECK(bytes.size() <= budget);
+  CHECK(bytes.size() == points[points.size() / 2] + format::kChunkOverhead);
+  CHECK(cut.value().stats.complete_bytes == full.value().bytes.size());
+  Decoder a, b;
+  REQUIRE(a.feed(bytes) == SWV_OK);
+  REQUIRE(a.finish() == SWV_OK);  // DONE right after the last unit kept
+  REQUIRE(b.feed(full.value().bytes.data(), points[points.size() / 2]) == SWV_OK);
+  CHECK(finest(a, 3) == finest(b, 3));
+  cut_input.options.writer.layered.max_bytes = 100;  // not even the base mesh
+  CHECK(encode_stream(cut_input).status().code() == StatusCode::kInvalidArgument);
+}
+
+TEST_CASE("2.0: face groups split every unit; corrupt units are refused whole",
+          "[stream][layered]") {
+  StreamOptions o = layered_options(2, 1.0 / 1024);
+  o.writer.layered.regions = 4;
+  auto in = procedural_stream_input(o, 1);
+  REQUIRE(in.is_ok());
+  auto e = encode_stream(in.value());
+  REQUIRE(e.is_ok());
+  const std::vector<uint8_t>& bytes = e.value().bytes;
+  // Every unit covers one of the 4 groups of the 80 base faces.
+  size_t pos = format::kPreambleSize, units = 0;
+  while (pos < bytes.size()) {
+    format::ChunkView c;
+    REQUIRE(format::parse_chunk(bytes.data() + pos, bytes.size() - pos, 1u << 30, &c) ==
+            format::FormatStatus::kOk);
+    if (c.type == format::kChunkLayer) {
+      std::vector<format::LayerUnit> list;
+      size_t header = 0;
+      std::string why;
+      REQUIRE(format::parse_layer_chunk_header(c.payload, c.length, 2, 80, &list, &header, &why) ==
+              format::FormatStatus::kOk);
+      for (const auto& u : list) CHECK(u.face_count == 20);
+      units += list.size();
+      // A coded byte changed (CRC fixed up): refused or decoded, never a crash; the units
+      // of a refused chunk are not applied.
+      std::vector<uint8_t> c2(bytes.begin(), bytes.begin() + pos + c.total_size);
+      c2[pos + 8 + header] ^= 0x5A;
+      format::ByteWriter fixed;
+      format::write_chunk(fixed, c.type, c2.data() + pos + 8, c.length);
+      std::copy(fixed.bytes().begin(), fixed.bytes().end(), c2.begin() + pos);
+      Decoder before, d;
+      REQUIRE(before.feed(bytes.data(), pos) == SWV_OK);
+      const swv_status s = d.feed(c2);
+      CHECK((s == SWV_OK || s == SWV_ERROR_COEFFICIENTS));
+      if (s == SWV_ERROR_COEFFICIENTS) {
+        CHECK(d.error_message().find("LAYR") != std::string::npos);
+        CHECK(finest(d, 2) == finest(before, 2));
+      }
+    }
+    pos += c.total_size;
+  }
+  CHECK(units % 4 == 0);
+  Decoder d;
+  REQUIRE(d.feed(bytes) == SWV_OK);
+  REQUIRE(d.finish() == SWV_OK);
+  CHECK(squared_error(finest(d, 2), e.value().reconstruction[2]) == 0.0);
+}

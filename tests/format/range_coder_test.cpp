@@ -1,0 +1,76 @@
+#include "format/range_coder.h"
+
+#include <catch2/catch.hpp>
+#include <random>
+#include <vector>
+
+#include "format/bitplane_coding.h"
+
+using namespace semiwave::format;
+
+TEST_CASE("range coder: round trip of skewed and even bits, exact byte count", "[range_coder]") {
+  std::mt19937 random(7);
+  for (double p : {0.0, 0.001, 0.1, 0.5, 0.9, 1.0}) {
+    for (int n : {0, 1, 2, 17, 1000, 20000}) {
+      std::vector<int> bits(n);
+      for (int& b : bits) b = std::uniform_real_distribution<double>(0, 1)(random) < p;
+      RangeEncoder e;
+      BitModel m[3];
+      for (int i = 0; i < n; ++i) e.encode(m[i % 3], bits[i]);
+      const std::vector<uint8_t> coded = e.finish();
+      RangeDecoder d(coded.data(), coded.size());
+      BitModel k[3];
+      int wrong = 0;
+      for (int i = 0; i < n; ++i) wrong += d.decode(k[i % 3]) != bits[i];
+      INFO("p " << p << " n " << n);
+      CHECK(wrong == 0);
+      CHECK(d.consumed() == coded.size());
+      if (p == 0.0 && n == 20000) CHECK(coded.size() < 40);  // adaptive: near 0 bits per bit
+    }
+  }
+}
+
+TEST_CASE("range coder: any bytes decode safely, reads past the end are counted", "[range_coder]") {
+  const std::vector<uint8_t> junk = {0xFF, 0xFF, 0xFF};
+  RangeDecoder d(junk.data(), junk.size());
+  BitModel m;
+  for (int i = 0; i < 1000; ++i) d.decode(m);
+  CHECK(d.consumed() > junk.size());
+}
+
+TEST_CASE("bit planes: decoding plane by plane rebuilds the integers", "[bitplane]") {
+  std::mt19937 random(3);
+  const uint32_t n = 500;
+  std::vector<int32_t> q[3], a[3], b[3];
+  for (int c = 0; c < 3; ++c) {
+    q[c].resize(n);
+    for (int32_t& v : q[c]) {
+      const int scale = c == 0 ? 200 : 20;
+      v = static_cast<int32_t>(std::geometric_distribution<int>(0.9)(random) % scale);
+      if (random() & 1) v = -v;
+    }
+    a[c].assign(n, 0);
+    b[c].assign(n, 0);
+  }
+  q[0][7] = (1 << 30) - 1;  // the largest magnitude the format allows
+  const VertexRange ranges[2] = {{0, 120}, {120, n}};
+  const int32_t* const qs[3] = {q[0].data(), q[1].data(), q[2].data()};
+  int32_t* const as[3] = {a[0].data(), a[1].data(), a[2].data()};
+  int32_t* const bs[3] = {b[0].data(), b[1].data(), b[2].data()};
+  for (int k = kMaxPlane; k >= 0; --k) {
+    RangeEncoder e;
+    encode_plane(e, qs, as, ranges, 2, k);
+    const std::vector<uint8_t> coded = e.finish();
+    RangeDecoder d(coded.data(), coded.size());
+    decode_plane(d, bs, ranges, 2, k);
+    CHECK(d.consumed() == coded.size());
+    for (int c = 0; c < 3; ++c) {
+      REQUIRE(b[c] == a[c]);  // both sides hold the same state after every plane
+      for (uint32_t o = 0; o < n; ++o) {
+        const uint32_t m = static_cast<uint32_t>(q[c][o] < 0 ? -q[c][o] : q[c][o]);
+        const int32_t expect = static_cast<int32_t>(m & ~((1u << k) - 1u));
+        REQUIRE(a[c][o] == (q[c][o] < 0 ? -expect : expect));
+      }
+    }
+  }
+}
