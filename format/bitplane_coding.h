@@ -31,6 +31,39 @@ struct PlaneContexts {
   BitModel refinement[6];
 };
 
+inline uint32_t plane_magnitude(int32_t v) {
+  return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
+}
+
+// The plane's scan (spec/FORMAT-2.md 5.2), shared by both sides and the encoder's statistics:
+// `bit(model, kind, c, o)` codes one bit of component c of vertex o and returns it (the
+// encoder derives it from q, the decoder reads it); kind 0 significance, 1 sign, 2 refinement.
+template <typename BitFn>
+inline void scan_plane(int32_t* const a[3], const VertexRange* ranges, size_t range_count,
+                       int plane, BitFn&& bit) {
+  PlaneContexts m;
+  const auto step = static_cast<int32_t>(1u << plane);
+  const uint32_t refined = 2u << plane;  // |a| above this: refined before
+  for (size_t r = 0; r < range_count; ++r) {
+    bool previous[3] = {false, false, false};
+    for (uint32_t o = ranges[r].begin; o < ranges[r].end; ++o) {
+      for (int c = 0; c < 3; ++c) {
+        int32_t& v = a[c][o];
+        if (v == 0) {
+          int others = 0;
+          for (int d = 0; d < 3; ++d) others += d != c && a[d][o] != 0;
+          const int ctx = c * 6 + (previous[c] ? 3 : 0) + (others < 2 ? others : 2);
+          if (bit(m.significance[ctx], 0, c, o)) v = bit(m.sign[c], 1, c, o) ? -step : step;
+        } else {
+          const int ctx = c * 2 + (plane_magnitude(v) > refined ? 1 : 0);
+          if (bit(m.refinement[ctx], 2, c, o)) v += v < 0 ? -step : step;
+        }
+        previous[c] = v != 0;
+      }
+    }
+  }
+}
+
 // Codes plane `plane` of q into `coder`, updating a to the state after the plane.
 // Preconditions: plane <= kMaxPlane; every |q| < 2^30; a holds q's bits above `plane`
 // (all zero before q's first plane); ranges lie inside the arrays.

@@ -15,14 +15,9 @@ namespace semiwave::decoder {
 swv_status StreamDecoder::handle_layered_header(const format::ChunkView& chunk) {
   const std::string label = chunk_label(chunk.type);
   std::string why;
-  switch (format::parse_layered_header(chunk.payload, chunk.length, &layered_header_, &why)) {
-    case format::FormatStatus::kOk:
-      break;
-    case format::FormatStatus::kUnsupportedFeature:
-      return fail(SWV_ERROR_UNSUPPORTED_FEATURE, label + ": " + why);
-    default:
-      return fail(SWV_ERROR_MALFORMED, label + ": " + why);
-  }
+  const format::FormatStatus parsed =
+      format::parse_layered_header(chunk.payload, chunk.length, &layered_header_, &why);
+  if (parsed != format::FormatStatus::kOk) return fail_header(parsed, label + ": " + why);
   // The 1.0 view of the header, for header() and the synthesis (same steps at every level).
   const format::LayeredHeader& h = layered_header_;
   header_ = format::StreamHeader{};

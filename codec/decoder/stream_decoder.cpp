@@ -214,15 +214,16 @@ swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
 swv_status StreamDecoder::handle_header(const format::ChunkView& chunk) {
   const std::string label = chunk_label(chunk.type);
   std::string why;
-  switch (format::parse_header(chunk.payload, chunk.length, &header_, &why)) {
-    case format::FormatStatus::kOk:
-      break;
-    case format::FormatStatus::kUnsupportedFeature:
-      return fail(SWV_ERROR_UNSUPPORTED_FEATURE, label + ": " + why);
-    default:
-      return fail(SWV_ERROR_MALFORMED, label + ": " + why);
-  }
+  const format::FormatStatus parsed =
+      format::parse_header(chunk.payload, chunk.length, &header_, &why);
+  if (parsed != format::FormatStatus::kOk) return fail_header(parsed, label + ": " + why);
   return accept_header(label);
+}
+
+swv_status StreamDecoder::fail_header(format::FormatStatus parsed, const std::string& what) {
+  return fail(parsed == format::FormatStatus::kUnsupportedFeature ? SWV_ERROR_UNSUPPORTED_FEATURE
+                                                                  : SWV_ERROR_MALFORMED,
+              what);
 }
 
 swv_status StreamDecoder::accept_header(const std::string& label) {

@@ -81,6 +81,8 @@ class StreamDecoder {
   swv_status step(const uint8_t* data, size_t size, size_t* used, size_t* needed);
   swv_status handle_chunk(const format::ChunkView& chunk);
   swv_status handle_header(const format::ChunkView& chunk);
+  // A header parser's refusal: an unknown value is a feature, anything else corruption.
+  swv_status fail_header(format::FormatStatus parsed, const std::string& what);
   // The limits of the header in header_ (either format), then the next stage.
   swv_status accept_header(const std::string& label);
   swv_status handle_base(const format::ChunkView& chunk);

@@ -143,6 +143,8 @@ int run_encode(const EncodeArgs& a) {
         {"header_bytes", st.preamble_and_header_bytes},
         {"format", a.format},
         {"refinement_points", st.refinement_points},
+        {"layer_coded_bytes", st.layer_coded_bytes},
+        {"layer_entropy_bytes", st.layer_entropy_bytes},
         {"complete_bytes", a.format == 2 ? st.complete_bytes : e.stream.bytes.size()},
         {"level_sizes", levels},
         {"repairs", repairs_json(e.repairs)},

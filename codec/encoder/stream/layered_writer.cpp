@@ -1,7 +1,9 @@
 #include "codec/encoder/stream/layered_writer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "codec/decoder/region_ranges.h"
@@ -12,17 +14,17 @@
 namespace semiwave::stream {
 namespace {
 
-uint32_t magnitude(int32_t v) { return v < 0 ? 0u - static_cast<uint32_t>(v) : uint32_t(v); }
+using format::plane_magnitude;
 
 // The decoder's state before plane k: q's bits above k with its sign.
 int32_t above(int32_t q, int k) {
-  const auto m = static_cast<int32_t>(magnitude(q) & ~((2u << k) - 1u));
+  const auto m = static_cast<int32_t>(plane_magnitude(q) & ~((2u << k) - 1u));
   return q < 0 ? -m : m;
 }
 
 // The decoder's reconstruction after plane k (spec/FORMAT-2.md 6), in steps.
 double reconstruction(int32_t q, int k) {
-  const auto m = static_cast<int32_t>(magnitude(q) & ~((1u << k) - 1u));
+  const auto m = static_cast<int32_t>(plane_magnitude(q) & ~((1u << k) - 1u));
   if (m == 0) return 0.0;
   const double r = m + 0.5 * ((1u << k) - 1u);
   return q < 0 ? -r : r;
@@ -60,6 +62,42 @@ std::vector<uint8_t> code_units(const std::vector<format::LayerUnit>& units,
     format::encode_plane(coder, d.q, a, ranges.data(), ranges.size(), u.plane);
   }
   return coder.finish();
+}
+
+// Bits a static coder with the unit's own symbol frequencies per context would take (the
+// empirical conditional entropy the adaptive coder approaches; model cost not included).
+double unit_entropy_bits(const format::LayerUnit& u, const LevelData& d,
+                         const SemiRegularLayout& layout,
+                         const std::vector<uint32_t>& edge_starts) {
+  const auto ranges = decoder::region_vertex_ranges(layout, edge_starts, u.level, u.first_face,
+                                                    u.first_face + u.face_count);
+  const uint32_t n = layout.vertex_count(u.level) - layout.vertex_count(u.level - 1);
+  std::vector<int32_t> state[3];
+  for (int c = 0; c < 3; ++c) {
+    state[c].assign(n, 0);
+    for (const format::VertexRange& r : ranges) {
+      for (uint32_t o = r.begin; o < r.end; ++o) state[c][o] = above(d.q[c][o], u.plane);
+    }
+  }
+  int32_t* const a[3] = {state[0].data(), state[1].data(), state[2].data()};
+  std::map<const format::BitModel*, std::array<double, 2>> counts;
+  format::scan_plane(a, ranges.data(), ranges.size(), u.plane,
+                     [&](format::BitModel& model, int kind, int c, uint32_t o) {
+                       const int32_t v = d.q[c][o];
+                       const int b = kind == 1
+                                         ? (v < 0 ? 1 : 0)
+                                         : static_cast<int>((plane_magnitude(v) >> u.plane) & 1u);
+                       counts[&model][b] += 1;
+                       return b;
+                     });
+  double bits = 0;
+  for (const auto& [model, n01] : counts) {
+    const double total = n01[0] + n01[1];
+    for (double k : n01) {
+      if (k > 0) bits -= k * std::log2(k / total);
+    }
+  }
+  return bits;
 }
 
 size_t unit_header_bytes(const format::LayerUnit& u) {
@@ -102,7 +140,7 @@ Result<std::vector<uint8_t>> write_layered_stream(
                {q.steps.normal, q.steps.tangent, q.steps.tangent}};
     uint32_t largest = 0;
     for (const auto* c : data[j].q) {
-      for (size_t o = 0; o < n; ++o) largest = std::max(largest, magnitude(c[o]));
+      for (size_t o = 0; o < n; ++o) largest = std::max(largest, plane_magnitude(c[o]));
     }
     if (largest >= (1u << 30)) {
       return Status(StatusCode::kInvalidArgument,
@@ -210,7 +248,9 @@ Result<std::vector<uint8_t>> write_layered_stream(
     if (pending.empty()) return;
     format::ByteWriter payload;
     format::write_layer_chunk_header(payload, pending);
-    payload.raw(code_units(pending, data, layout, edge_starts));
+    const std::vector<uint8_t> coded = code_units(pending, data, layout, edge_starts);
+    payload.raw(coded);
+    st.coded_bytes += coded.size();
     const size_t end = out.size() + payload.size() + format::kChunkOverhead;
     if (cut || (options.max_bytes && end + format::kChunkOverhead > options.max_bytes)) {
       cut = true;
@@ -227,6 +267,7 @@ Result<std::vector<uint8_t>> write_layered_stream(
   // A chunk closes before the unit that would take it past its share (at most chunk_cap of
   // the stream, so refinement points are never further apart than that plus one unit).
   for (const Unit& u : order) {
+    st.entropy_bytes += unit_entropy_bits(u.header, data[u.header.level], layout, edge_starts) / 8;
     const double share = std::max(
         64.0, std::min(cap, options.chunk_growth * static_cast<double>(estimate - pending_bytes)));
     if (!pending.empty() && (pending_bytes + u.bytes > share || pending.size() == 255)) flush();

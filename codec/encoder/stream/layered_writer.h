@@ -31,6 +31,10 @@ struct LayeredStatistics {
   std::vector<size_t> refinement_points;  // stream offset after each LAYR chunk written
   size_t units = 0;                       // units written
   size_t complete_bytes = 0;              // the stream's size without max_bytes
+  // Of all units: the empirical conditional entropy of their bits under the coder's contexts
+  // (per unit, adaptive-free), and the range-coded bytes they took (chunk headers excluded).
+  double entropy_bytes = 0;
+  size_t coded_bytes = 0;
 };
 
 // levels[j] (j = 1..J): the closed loop's integers, all at header's steps; weights[j]: squared

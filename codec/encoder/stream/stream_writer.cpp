@@ -27,6 +27,26 @@ struct CCtxDeleter {
   void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
 };
 
+// Format 1.0 from the closed loop's result: the header, the LEVL chunks.
+Result<std::vector<uint8_t>> write_levels(const StreamInput& input,
+                                          const wavelet::ClosedLoopResult& loop,
+                                          StreamStatistics* stats) {
+  const StreamOptions& opt = input.options;
+  const TriMesh& base = input.base.decoded;
+  format::StreamHeader header;
+  header.transform = static_cast<uint8_t>(opt.transform);
+  header.update = static_cast<uint8_t>(opt.update);
+  header.levels = static_cast<uint8_t>(opt.levels);
+  header.base_vertex_count = static_cast<uint32_t>(base.positions.size());
+  header.base_face_count = static_cast<uint32_t>(base.triangles.size());
+  header.bbox_min = {input.bbox.min.x, input.bbox.min.y, input.bbox.min.z};
+  header.bbox_max = {input.bbox.max.x, input.bbox.max.y, input.bbox.max.z};
+  for (int j = 1; j <= opt.levels; ++j) {
+    header.steps.push_back({loop.levels[j].steps.normal, loop.levels[j].steps.tangent});
+  }
+  return write_stream(header, input.base.draco_bytes, loop.levels, opt.writer, stats);
+}
+
 // Format 2.0 from the closed loop's result: the basis weights, the header, the layers.
 Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
                                            const SemiRegularHierarchy& hierarchy,
@@ -70,6 +90,8 @@ Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
   stats->end_bytes = format::kChunkOverhead;
   stats->refinement_points = layered.refinement_points;
   stats->complete_bytes = layered.complete_bytes;
+  stats->layer_entropy_bytes = layered.entropy_bytes;
+  stats->layer_coded_bytes = layered.coded_bytes;
   return bytes;
 }
 
@@ -191,43 +213,21 @@ Result<EncodedStream> encode_stream(const StreamInput& input) {
   const std::vector<ComponentSteps> steps =
       wavelet::derive_steps(opt.quantization, diagonal, opt.levels);
 
+  if (opt.writer.format_major != format::kMajorVersion &&
+      opt.writer.format_major != format::kLayeredMajorVersion) {
+    return Status(StatusCode::kInvalidArgument, "format major version " +
+                                                    std::to_string(opt.writer.format_major) +
+                                                    ": the writer has 1 and 2");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   auto loop = wavelet::encode_closed_loop(hierarchy, base.positions, input.target, opt.transform,
                                           opt.update, steps, opt.quantization.deadzone);
   if (!loop.is_ok()) return loop.status();
   EncodedStream result;
-  if (opt.writer.format_major == format::kLayeredMajorVersion) {
-    const auto t1 = std::chrono::steady_clock::now();
-    auto bytes = write_layered(input, hierarchy, loop.value(), &result.stats);
-    if (!bytes.is_ok()) return bytes.status();
-    result.stats.entropy_seconds = seconds_since(t1);
-    result.stats.closed_loop_seconds = std::chrono::duration<double>(t1 - t0).count();
-    result.bytes = std::move(bytes).value();
-    result.reconstruction = std::move(loop.value().reconstruction);
-    result.levels = std::move(loop.value().levels);
-    return result;
-  }
-  if (opt.writer.format_major != format::kMajorVersion) {
-    return Status(StatusCode::kInvalidArgument, "format major version " +
-                                                    std::to_string(opt.writer.format_major) +
-                                                    ": the writer has 1 and 2");
-  }
-
-  format::StreamHeader header;
-  header.transform = static_cast<uint8_t>(opt.transform);
-  header.update = static_cast<uint8_t>(opt.update);
-  header.levels = static_cast<uint8_t>(opt.levels);
-  header.base_vertex_count = static_cast<uint32_t>(base.positions.size());
-  header.base_face_count = static_cast<uint32_t>(base.triangles.size());
-  header.bbox_min = {input.bbox.min.x, input.bbox.min.y, input.bbox.min.z};
-  header.bbox_max = {input.bbox.max.x, input.bbox.max.y, input.bbox.max.z};
-  for (int j = 1; j <= opt.levels; ++j) {
-    header.steps.push_back(
-        {loop.value().levels[j].steps.normal, loop.value().levels[j].steps.tangent});
-  }
   const auto t1 = std::chrono::steady_clock::now();
-  auto bytes =
-      write_stream(header, input.base.draco_bytes, loop.value().levels, opt.writer, &result.stats);
+  auto bytes = opt.writer.format_major == format::kLayeredMajorVersion
+                   ? write_layered(input, hierarchy, loop.value(), &result.stats)
+                   : write_levels(input, loop.value(), &result.stats);
   if (!bytes.is_ok()) return bytes.status();
   result.stats.entropy_seconds = seconds_since(t1);
   result.stats.closed_loop_seconds = std::chrono::duration<double>(t1 - t0).count();

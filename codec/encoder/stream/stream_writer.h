@@ -67,6 +67,8 @@ struct StreamStatistics {
   // then holds only [0], the BASE chunk), and the size without WriterOptions' cut.
   std::vector<size_t> refinement_points;
   size_t complete_bytes = 0;
+  double layer_entropy_bytes = 0;  // LayeredStatistics::entropy_bytes and coded_bytes
+  size_t layer_coded_bytes = 0;
   double closed_loop_seconds = 0, entropy_seconds = 0;
 };
 

@@ -96,8 +96,11 @@ TEST_CASE("every prefix decodes to the right levels or reports truncation", "[go
 }
 
 TEST_CASE("every single-byte change is detected or harmless", "[golden][corrupt]") {
-  for (const char* name : kGoldens) {
+  std::vector<std::string> names(std::begin(kGoldens), std::end(kGoldens));
+  names.push_back("ico_layers_j3");  // format 2.0 (layered_golden_test.cpp)
+  for (const std::string& name : names) {
     INFO(name);
+    const bool layered = name == "ico_layers_j3";
     const auto bytes = golden_stream(name);
     const auto pinned = golden_digests(name);
     size_t harmless = 0;
@@ -118,14 +121,16 @@ TEST_CASE("every single-byte change is detected or harmless", "[golden][corrupt]
           continue;
         }
         CHECK(d.levels_ready() < static_cast<int>(pinned.size()) + 1);
+        if (i == 4) CHECK(s == SWV_ERROR_UNSUPPORTED_VERSION);  // never 1 <-> 2 by one flip
         if (i >= format::kPreambleSize) {
           // Inside a chunk: named in the message; checksum or an oversized length.
           CHECK(d.error_message().find("chunk #") != std::string::npos);
           CHECK((s == SWV_ERROR_CHECKSUM || s == SWV_ERROR_LIMIT_EXCEEDED ||
                  s == SWV_ERROR_TRUNCATED));
         }
-        // Levels completed before the corrupt chunk stay readable and exact.
-        for (int k = 0; k < d.levels_ready(); ++k) CHECK(digest(d, k) == pinned[k]);
+        // Levels completed before the corrupt chunk stay readable and exact (in 2.0 they
+        // are at the precision of the chunks before it: layered_golden_test.cpp).
+        for (int k = 0; !layered && k < d.levels_ready(); ++k) CHECK(digest(d, k) == pinned[k]);
       }
     }
     CHECK(harmless == 3);

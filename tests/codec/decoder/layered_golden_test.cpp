@@ -1,6 +1,6 @@
 // The pinned golden stream of format 2.0 (ico_layers_j3: 80 base faces, J = 3, units in two
 // face groups) decodes bit for bit to the pinned levels and refinement points, from any
-// prefix, in any piece sizes; every corrupt byte gives a clean, named error.
+// prefix, in any piece sizes (single-byte changes: golden_decode_test.cpp).
 #include <catch2/catch.hpp>
 
 #include "format/container.h"
@@ -64,34 +64,6 @@ TEST_CASE("2.0 golden: complete levels and every refinement point as pinned", "[
     REQUIRE(p.feed(bytes.data(), n) == SWV_OK);
     CHECK(p.finish() == SWV_ERROR_TRUNCATED);
   }
-}
-
-TEST_CASE("2.0 golden: every single-byte change is detected or harmless", "[golden][layered]") {
-  const auto bytes = golden_stream("ico_layers_j3");
-  const auto pinned = golden_digests("ico_layers_j3");
-  size_t harmless = 0;
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    for (uint8_t flip : {uint8_t{0x01}, uint8_t{0x80}, uint8_t{0xFF}}) {
-      auto c = bytes;
-      c[i] ^= flip;
-      Decoder d;
-      swv_status s = d.feed(c);
-      if (s == SWV_OK) s = d.finish();
-      INFO("byte " << i << " ^ " << int(flip) << ": " << d.error_message());
-      if (s == SWV_OK) {
-        ++harmless;
-        CHECK(i == 5);  // the minor version
-        continue;
-      }
-      if (i == 4) CHECK(s == SWV_ERROR_UNSUPPORTED_VERSION);  // major 3, 130, 253
-      if (i >= format::kPreambleSize) {
-        CHECK(d.error_message().find("chunk #") != std::string::npos);
-        CHECK(
-            (s == SWV_ERROR_CHECKSUM || s == SWV_ERROR_LIMIT_EXCEEDED || s == SWV_ERROR_TRUNCATED));
-      }
-    }
-  }
-  CHECK(harmless == 3);
 }
 
 TEST_CASE(
