@@ -82,6 +82,17 @@ std::string layers_gap_table(const std::string& name, const std::vector<rd::RdPo
       out << line;
     }
   }
+  // At the stream's own refinement points (the rate of each prefix) rather than on the grid,
+  // where the gap also holds the stair between two points.
+  double worst_point = std::numeric_limits<double>::infinity(), worst_point_rate = 0;
+  for (const rd::RdPoint& p : one) {
+    const double b = rd::best_psnr_at(separate, p.bpv);
+    if (p.bpv < 0.5 || p.bpv > 8 || !std::isfinite(b)) continue;
+    if (p.psnr - b < worst_point) worst_point = p.psnr - b, worst_point_rate = p.bpv;
+  }
+  std::snprintf(line, sizeof line, "  at its own points in 0.5..8 bpv: worst %.2f dB at %.2f bpv\n",
+                worst_point, worst_point_rate);
+  out << line;
   size_t widest = 0;
   for (size_t i = 1; i < one.size(); ++i) {
     widest = std::max<size_t>(widest, one[i].bytes - one[i - 1].bytes);

@@ -34,9 +34,11 @@ struct LevelDigest {
   }
 };
 
-// The manifest's digests of `name`, level by level.
-inline std::vector<LevelDigest> golden_digests(const std::string& name) {
-  std::istringstream in(read_file(golden_path("manifest.txt")));
+// The manifest's digests of `name`, level by level (`file`: layers_points.txt holds the 2.0
+// golden's refinement points, one "<name>@<point>" each).
+inline std::vector<LevelDigest> golden_digests(const std::string& name,
+                                               const std::string& file = "manifest.txt") {
+  std::istringstream in(read_file(golden_path(file)));
   std::vector<LevelDigest> out;
   std::string line;
   while (std::getline(in, line)) {

@@ -53,7 +53,7 @@ TEST_CASE("2.0 golden: complete levels and every refinement point as pinned", "[
     if (next < points.size() && n == points[next]) {
       INFO("point " << next);
       CHECK(predicted_digest(incremental, 3) ==
-            golden_digests("ico_layers_j3@" + std::to_string(next))[0]);
+            golden_digests("ico_layers_j3@" + std::to_string(next), "layers_points.txt")[0]);
       ++next;
     }
   }

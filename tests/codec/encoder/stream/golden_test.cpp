@@ -84,6 +84,9 @@ TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
   const bool update = std::getenv("SEMIWAVE_UPDATE_GOLDEN") != nullptr;
   std::ostringstream manifest;
   manifest << "# name level vertices triangles fnv1a64 (written by test_stream)\n";
+  std::ostringstream points_manifest;  // 2.0: the finest level at each refinement point
+  points_manifest << "# name@point 0 vertices triangles fnv1a64 of the predicted finest level "
+                     "(written by test_stream)\n";
   for (const Golden& g : goldens()) {
     const bool layered = g.options.writer.format_major == format::kLayeredMajorVersion;
     auto input = procedural_stream_input(g.options, layered ? 1 : 0);
@@ -137,10 +140,13 @@ TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
       char line[160];
       std::snprintf(line, sizeof line, "%s@%zu 0 %zu %zu %016llx\n", g.name, i, xyz.size() / 3,
                     idx.size() / 3, static_cast<unsigned long long>(test::level_hash(xyz, idx)));
-      manifest << line;
+      points_manifest << line;
     }
   }
   const std::string manifest_path = dir + "manifest.txt";
   if (update) test::write_file(manifest_path, manifest.str());
   CHECK(test::read_file(manifest_path) == manifest.str());
+  const std::string points_path = dir + "layers_points.txt";
+  if (update) test::write_file(points_path, points_manifest.str());
+  CHECK(test::read_file(points_path) == points_manifest.str());
 }
