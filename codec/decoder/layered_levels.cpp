@@ -131,7 +131,9 @@ swv_status StreamDecoder::resynthesize() {
     q.normal.assign(n, 0);
     q.tangent.assign(n, 0);
     q.bitangent.assign(n, 0);
-    if (!received_[j][0].empty()) {
+    // The plane table is set only when a chunk applied (a refused one may leave the
+    // coefficient arrays allocated): it says whether level j has data.
+    if (!lowest_plane_[j].empty()) {
       int32_t* const out[3] = {q.normal.data(), q.tangent.data(), q.bitangent.data()};
       const std::vector<uint8_t>& lowest = lowest_plane_[j];
       // Runs of base faces at the same plane share one pair of ranges.
