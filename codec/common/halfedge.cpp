@@ -3,12 +3,48 @@
 #include <algorithm>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
 namespace semiwave {
 namespace {
 
-uint64_t directed_key(uint32_t a, uint32_t b) { return (uint64_t{a} << 32) | b; }
+// Outgoing halfedges of every vertex (compressed rows), each row sorted by (to vertex,
+// halfedge): twins and repeated directed edges are found by binary search, without hashing.
+struct OutgoingRows {
+  std::vector<uint32_t> start;     // row of vertex v: [start[v], start[v + 1])
+  std::vector<uint64_t> to_and_h;  // (to vertex << 32) | halfedge
+
+  // The halfedge a -> b, or kInvalid.
+  uint32_t find(uint32_t a, uint32_t b) const {
+    const auto first = to_and_h.begin() + start[a], last = to_and_h.begin() + start[a + 1];
+    const auto it = std::lower_bound(first, last, uint64_t{b} << 32);
+    if (it == last || (*it >> 32) != b) return HalfedgeConnectivity::kInvalid;
+    return static_cast<uint32_t>(*it);
+  }
+};
+
+// Rows over the first `faces` triangles (all of whose vertices are < vertex_count).
+OutgoingRows outgoing_rows(size_t vertex_count, const std::vector<Triangle>& triangles,
+                           size_t faces) {
+  OutgoingRows rows;
+  rows.start.assign(vertex_count + 1, 0);
+  for (size_t f = 0; f < faces; ++f) {
+    for (uint32_t v : triangles[f]) ++rows.start[v + 1];
+  }
+  for (size_t v = 0; v < vertex_count; ++v) rows.start[v + 1] += rows.start[v];
+  rows.to_and_h.resize(3 * faces);
+  std::vector<uint32_t> fill(rows.start.begin(), rows.start.end() - 1);
+  for (size_t f = 0; f < faces; ++f) {
+    const Triangle& t = triangles[f];
+    for (uint32_t k = 0; k < 3; ++k) {
+      const auto h = static_cast<uint32_t>(3 * f + k);
+      rows.to_and_h[fill[t[k]]++] = (uint64_t{t[(k + 1) % 3]} << 32) | h;
+    }
+  }
+  for (size_t v = 0; v < vertex_count; ++v) {
+    std::sort(rows.to_and_h.begin() + rows.start[v], rows.to_and_h.begin() + rows.start[v + 1]);
+  }
+  return rows;
+}
 
 }  // namespace
 
@@ -21,34 +57,45 @@ Result<HalfedgeConnectivity> HalfedgeConnectivity::build(size_t vertex_count,
   c.edge_of_.assign(hcount, kInvalid);
   c.outgoing_.assign(vertex_count, kInvalid);
 
-  std::unordered_map<uint64_t, uint32_t> directed;
-  directed.reserve(hcount * 2);
-  for (uint32_t f = 0; f < triangles.size(); ++f) {
+  // The first face with a vertex out of range or repeated; the faces before it are indexed.
+  size_t valid_faces = triangles.size();
+  Status face_error = Status::ok();
+  for (uint32_t f = 0; f < triangles.size() && face_error.is_ok(); ++f) {
     const Triangle& t = triangles[f];
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3 && face_error.is_ok(); ++k) {
       if (t[k] >= vertex_count) {
-        return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) +
-                                                    " references vertex " + std::to_string(t[k]) +
-                                                    " of " + std::to_string(vertex_count));
+        face_error = Status(StatusCode::kInvalidMesh,
+                            "face " + std::to_string(f) + " references vertex " +
+                                std::to_string(t[k]) + " of " + std::to_string(vertex_count));
       }
     }
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
-      return Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) + " repeats a vertex");
+    if (face_error.is_ok() && (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])) {
+      face_error =
+          Status(StatusCode::kInvalidMesh, "face " + std::to_string(f) + " repeats a vertex");
     }
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t h = 3 * f + k;
-      const uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (!directed.emplace(directed_key(a, b), h).second) {
-        return Status(StatusCode::kInvalidMesh, "non-manifold or inconsistently oriented edge (" +
-                                                    std::to_string(a) + ", " + std::to_string(b) +
-                                                    ") at face " + std::to_string(f));
+    if (!face_error.is_ok()) valid_faces = f;
+  }
+  const OutgoingRows rows = outgoing_rows(vertex_count, triangles, valid_faces);
+  // A directed edge seen twice: the later halfedge of the first such pair, as a face-order scan
+  // meets it (before the first invalid face, which that scan would meet later).
+  uint32_t repeated = kInvalid;
+  for (size_t v = 0; v < vertex_count; ++v) {
+    for (uint32_t i = rows.start[v] + 1; i < rows.start[v + 1]; ++i) {
+      if ((rows.to_and_h[i - 1] >> 32) == (rows.to_and_h[i] >> 32)) {
+        repeated = std::min(repeated, static_cast<uint32_t>(rows.to_and_h[i]));
       }
     }
   }
+  if (repeated != kInvalid) {
+    return Status(StatusCode::kInvalidMesh, "non-manifold or inconsistently oriented edge (" +
+                                                std::to_string(c.from_vertex(repeated)) + ", " +
+                                                std::to_string(c.to_vertex(repeated)) +
+                                                ") at face " + std::to_string(repeated / 3));
+  }
+  if (!face_error.is_ok()) return face_error;
   for (uint32_t h = 0; h < hcount; ++h) {
     const uint32_t a = c.from_vertex(h), b = c.to_vertex(h);
-    auto it = directed.find(directed_key(b, a));
-    if (it != directed.end()) c.twin_[h] = it->second;
+    c.twin_[h] = rows.find(b, a);
     if (c.edge_of_[h] == kInvalid) {
       const auto e = static_cast<uint32_t>(c.edge_halfedge_.size());
       c.edge_halfedge_.push_back(h);

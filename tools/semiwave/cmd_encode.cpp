@@ -1,7 +1,8 @@
 // `semiwave encode IN OUT.swv [--levels J] [--base-faces N] [--step S | --psnr P]
 //  [--transform loop|butterfly|linear|butterfly-normal|loop-crease|butterfly-normal-crease]
 //  [--update none|edge-eighth|loop-vertex]
-//  [--param shape-preserving|harmonic|mean-value] [--coefficient-coding 0|1] [--json]`:
+//  [--param shape-preserving|harmonic|mean-value] [--coefficient-coding 0|1] [--threads N]
+//  [--json]`:
 // the whole encoder (codec/encoder/stream/encode_mesh.h). A progress line on a terminal,
 // quiet otherwise; --json prints sizes and per-stage timings.
 #include <unistd.h>
@@ -18,6 +19,7 @@
 #include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
 #include "tools/semiwave/domain_report.h"
+#include "tools/semiwave/encode_progress.h"
 #include "tools/semiwave/fidelity_options.h"
 #include "tools/semiwave/repair_json.h"
 
@@ -44,6 +46,7 @@ struct EncodeArgs {
   int coefficient_coding = stream::WriterOptions{}.coefficient_coding;
   int base_bits = 0;  // 0: stream::base_bits_for_step
   std::string base_method = "edgebreaker";
+  int threads = 0;  // 0: all cores
   bool json = false;
   int format = 1;          // major version written
   uint64_t max_bytes = 0;  // format 2: cut at the last refinement point within this size
@@ -97,16 +100,13 @@ int run_encode(const EncodeArgs& a) {
   o.base_coder.method = a.base_method == "sequential" ? stream::DracoMethod::kSequential
                                                       : stream::DracoMethod::kEdgebreaker;
 
+  o.threads = a.threads;
   const bool tty = isatty(STDERR_FILENO) && !a.json;
   ProgressFunction progress;
+  EncodeProgress display;
   if (tty) {
-    progress = [](const char* stage, int index, int count) {
-      const int width = 20, filled = width * index / count;
-      std::fprintf(stderr, "\r[%.*s%*s] %d/%d %-24s", filled, "####################",
-                   width - filled, "", index, count, stage);
-      if (index == count) std::fprintf(stderr, "\n");
-      std::fflush(stderr);
-    };
+    progress = display.stages();
+    o.step_progress = display.steps();
   }
   Result<MeshEncoding> r = stream::encode_mesh_file(a.in, a.out, o, progress);
   if (tty && !r.is_ok()) std::fprintf(stderr, "\n");
@@ -244,6 +244,10 @@ void setup_encode(CLI::App& app) {
                   "format 2: split every unit into this many groups of base faces, so a viewer "
                   "can refine the regions it sees")
       ->check(CLI::Range(1, 65535));
+  cmd->add_option("--threads", a->threads,
+                  "encoder threads (0: all cores); the stream is the same for every count")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "print sizes and per-stage timings as JSON");
   cmd->callback([a] { exit_code() = run_encode(*a); });
 }

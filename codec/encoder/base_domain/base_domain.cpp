@@ -15,6 +15,7 @@
 #include "codec/encoder/base_domain/cut_mesh.h"
 #include "codec/encoder/base_domain/patch.h"
 #include "codec/encoder/base_domain/segment_insertion.h"
+#include "codec/encoder/parallel/parallel_for.h"
 
 namespace semiwave {
 namespace {
@@ -60,17 +61,49 @@ struct TileMap {
   Patch patch;
   std::vector<Vec2> uv;  // per patch vertex
 };
-Result<TileMap> map_tile(Builder& b, uint32_t tile, uint32_t seed) {
+Result<Patch> tile_patch(const Builder& b, uint32_t tile, uint32_t seed) {
   FaceSet set{&CutMesh::tile, tile, kNone};
   auto patch = base_domain::make_patch(b.mesh, base_domain::collect_faces(b.mesh, set, {seed}),
                                        "a Voronoi tile");
   if (!patch.is_ok()) {
     return internal("tile " + std::to_string(tile) + ": " + patch.status().message());
   }
+  return patch;
+}
+// Reads the builder only (safe on several threads); its re-solves are counted in *fallbacks.
+Result<TileMap> map_tile(const Builder& b, uint32_t tile, uint32_t seed, size_t* fallbacks) {
+  auto patch = tile_patch(b, tile, seed);
+  if (!patch.is_ok()) return patch.status();
   const base_domain::PatchMapOptions map_options{b.options.weights};
-  auto uv = base_domain::map_patch(patch.value(), {}, {}, map_options, &b.stats.param_fallbacks);
+  auto uv = base_domain::map_patch(patch.value(), {}, {}, map_options, fallbacks);
   if (!uv.is_ok()) return internal("tile " + std::to_string(tile) + ": " + uv.status().message());
   return TileMap{std::move(patch).value(), std::move(uv).value()};
+}
+
+bool same_patch(const Patch& a, const Patch& b) {
+  return a.faces == b.faces && a.vertices == b.vertices && a.triangles == b.triangles &&
+         a.loop == b.loop &&
+         std::equal(
+             a.positions.begin(), a.positions.end(), b.positions.begin(), b.positions.end(),
+             [](const Vec3& p, const Vec3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; });
+}
+
+// The circle maps of `tiles`, computed on the builder's threads (the solves are the cost).
+// maps[i] and fallbacks[i] belong to tiles[i].
+Status map_tiles(const Builder& b, const std::vector<uint32_t>& tiles,
+                 const std::vector<uint32_t>& tile_seed, std::vector<TileMap>* maps,
+                 std::vector<size_t>* fallbacks) {
+  maps->assign(tiles.size(), {});
+  fallbacks->assign(tiles.size(), 0);
+  return parallel::parallel_for(
+      tiles.size(), b.options.parallel.threads,
+      [&](size_t i) -> Status {
+        Result<TileMap> mapped = map_tile(b, tiles[i], tile_seed[tiles[i]], &(*fallbacks)[i]);
+        if (!mapped.is_ok()) return mapped.status();
+        (*maps)[i] = std::move(mapped).value();
+        return Status::ok();
+      },
+      b.options.parallel.progress_for("tiles"));
 }
 
 // A tile away from the input boundary needs its site inside, where all its curves can meet; the
@@ -89,12 +122,18 @@ Status move_boundary_sites(Builder& b) {
       on_tile_boundary[b.mesh.from(h)] = on_tile_boundary[b.mesh.to(h)] = 1;
     }
   }
+  std::vector<uint32_t> moving;
   for (uint32_t tile = 0; tile < tiles; ++tile) {
-    if (tile_on_input_boundary[tile] || !on_tile_boundary[b.sites[tile]]) continue;
-    Result<TileMap> mapped = map_tile(b, tile, tile_seed[tile]);
-    if (!mapped.is_ok()) return mapped.status();
-    const Patch& p = mapped.value().patch;
-    const std::vector<Vec2>& uv = mapped.value().uv;
+    if (!tile_on_input_boundary[tile] && on_tile_boundary[b.sites[tile]]) moving.push_back(tile);
+  }
+  std::vector<TileMap> maps;
+  std::vector<size_t> fallbacks;
+  SEMIWAVE_RETURN_IF_ERROR(map_tiles(b, moving, tile_seed, &maps, &fallbacks));
+  for (size_t m = 0; m < moving.size(); ++m) {
+    const uint32_t tile = moving[m];
+    b.stats.param_fallbacks += fallbacks[m];
+    const Patch& p = maps[m].patch;
+    const std::vector<Vec2>& uv = maps[m].uv;
     uint32_t best = kNone;
     for (uint32_t i = 0; i < p.vertices.size(); ++i) {
       if (on_tile_boundary[p.vertices[i]]) continue;
@@ -214,11 +253,26 @@ Status cut_initial_curves(Builder& b) {
   const uint32_t tiles = static_cast<uint32_t>(b.tiling.sites.size());
   const std::vector<uint32_t> tile_seed = tile_seeds(b);
   std::vector<uint8_t> locked;
+  // Every tile's map first, on the builder's threads. Cutting a tile changes only its own
+  // faces, so a tile's patch is normally as it was; one that changed is mapped again here.
+  std::vector<uint32_t> all_tiles(tiles);
+  for (uint32_t tile = 0; tile < tiles; ++tile) all_tiles[tile] = tile;
+  std::vector<TileMap> maps;
+  std::vector<size_t> fallbacks;
+  SEMIWAVE_RETURN_IF_ERROR(map_tiles(b, all_tiles, tile_seed, &maps, &fallbacks));
   for (uint32_t tile = 0; tile < tiles; ++tile) {
-    Result<TileMap> mapped = map_tile(b, tile, tile_seed[tile]);
-    if (!mapped.is_ok()) return mapped.status();
-    const Patch& p = mapped.value().patch;
-    const std::vector<Vec2>& uv = mapped.value().uv;
+    Result<Patch> now = tile_patch(b, tile, tile_seed[tile]);
+    if (!now.is_ok()) return now.status();
+    if (!same_patch(now.value(), maps[tile].patch)) {
+      fallbacks[tile] = 0;
+      Result<TileMap> mapped = map_tile(b, tile, tile_seed[tile], &fallbacks[tile]);
+      if (!mapped.is_ok()) return mapped.status();
+      maps[tile] = std::move(mapped).value();
+    }
+    b.stats.param_fallbacks += fallbacks[tile];
+    const TileMap mapped = std::move(maps[tile]);
+    const Patch& p = mapped.patch;
+    const std::vector<Vec2>& uv = mapped.uv;
     b.uv.resize(b.mesh.vertex_count());
     locked.assign(b.mesh.vertex_count(), 0);
     for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv[i];
@@ -319,10 +373,126 @@ Status cut_initial_curves(Builder& b) {
   return Status::ok();
 }
 
+// The square map of a base edge's diamond computed ahead of its turn, on a copy of the
+// diamond's faces (`patch` and `corners` in the copy's vertex numbering), used when the
+// diamond at its turn is the same up to numbering.
+struct DiamondMap {
+  bool computed = false;  // tried (a diamond that could not be mapped ahead maps at its turn)
+  Patch patch;
+  std::vector<uint32_t> corners;
+  Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
+  size_t fallbacks = 0;
+};
+
+const std::vector<Vec2>& diamond_square() {
+  static const std::vector<Vec2> square = {{0, 0}, {0.5, -0.5}, {1, 0}, {0.5, 0.5}};
+  return square;
+}
+
+std::vector<uint32_t> diamond_sites(const Builder& b, uint32_t e) {
+  const HalfedgeConnectivity& ba = b.base_adjacency;
+  const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
+  const uint32_t A = ba.from_vertex(h), B = ba.to_vertex(h);
+  const uint32_t C = ba.to_vertex(HalfedgeConnectivity::next(h));
+  const uint32_t D = ba.to_vertex(HalfedgeConnectivity::next(ht));
+  return {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
+}
+
+// The faces of `patch` as a cut mesh of their own (vertex i = patch vertex i, face i = patch
+// face i, so orders are kept; twins outside the patch dropped).
+CutMesh patch_mesh(const CutMesh& mesh, const Patch& patch) {
+  CutMesh sub;
+  sub.positions = patch.positions;
+  sub.triangles = patch.triangles;
+  const size_t faces = patch.faces.size();
+  sub.twin.assign(3 * faces, kNone);
+  sub.curve.resize(3 * faces);
+  sub.vertex_halfedge.assign(patch.vertices.size(), kNone);
+  for (size_t f = 0; f < faces; ++f) {
+    const uint32_t g = patch.faces[f];
+    sub.input_face.push_back(mesh.input_face[g]);
+    sub.tile.push_back(mesh.tile[g]);
+    sub.region.push_back(mesh.region[g]);
+    for (uint32_t k = 0; k < 3; ++k) {
+      const auto h = static_cast<uint32_t>(3 * f + k);
+      sub.curve[h] = mesh.curve[3 * g + k];
+      const uint32_t t = mesh.twin[3 * g + k];
+      if (t != kNone) {
+        const auto it = std::lower_bound(patch.faces.begin(), patch.faces.end(), t / 3);
+        if (it != patch.faces.end() && *it == t / 3) {
+          sub.twin[h] = static_cast<uint32_t>(3 * (it - patch.faces.begin()) + t % 3);
+        }
+      }
+      if (sub.vertex_halfedge[sub.triangles[f][k]] == kNone)
+        sub.vertex_halfedge[sub.triangles[f][k]] = h;
+    }
+  }
+  return sub;
+}
+
+// Index of `value` in `values`, or kNone.
+uint32_t index_in(const std::vector<uint32_t>& values, uint32_t value) {
+  const auto it = std::find(values.begin(), values.end(), value);
+  return it == values.end() ? kNone : static_cast<uint32_t>(it - values.begin());
+}
+
+// What straighten_edge does before inserting the segment (the diamond's patch, its dividing
+// edges split, its square map), on a copy: reads the builder only (safe on several threads).
+DiamondMap map_diamond_ahead(const Builder& b, uint32_t e) {
+  DiamondMap out;
+  out.computed = true;
+  const HalfedgeConnectivity& ba = b.base_adjacency;
+  const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
+  const uint32_t t1 = h / 3, t2 = ht / 3;
+  FaceSet set{&CutMesh::region, t1, t2};
+  auto whole = base_domain::make_patch(
+      b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
+      "a base edge's diamond");
+  if (!whole.is_ok()) return out;
+  CutMesh sub = patch_mesh(b.mesh, whole.value());
+  std::vector<uint32_t> seeds, corners;
+  for (uint32_t seed : {b.region_seed[t1], b.region_seed[t2]}) {
+    seeds.push_back(index_in(whole.value().faces, seed));
+  }
+  for (uint32_t site : diamond_sites(b, e))
+    corners.push_back(index_in(whole.value().vertices, site));
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    auto patch = base_domain::make_patch(sub, base_domain::collect_faces(sub, set, seeds, e),
+                                         "a base edge's diamond");
+    if (!patch.is_ok() || base_domain::corner_positions(patch.value(), corners).empty()) {
+      return out;
+    }
+    out.patch = std::move(patch).value();
+    if (base_domain::split_dividing_edges(sub, out.patch, corners) == 0) break;
+    if (attempt == 1) return out;
+  }
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  out.uv =
+      base_domain::map_patch(out.patch, corners, diamond_square(), map_options, &out.fallbacks);
+  out.corners = std::move(corners);
+  return out;
+}
+
+// Whether the diamond `p` with corner sites `sites` is the one mapped ahead, up to numbering.
+bool same_diamond(const Patch& p, const std::vector<uint32_t>& sites, const DiamondMap& ahead) {
+  if (ahead.corners.size() != sites.size() || p.triangles != ahead.patch.triangles ||
+      p.loop != ahead.patch.loop || p.positions.size() != ahead.patch.positions.size()) {
+    return false;
+  }
+  for (size_t c = 0; c < sites.size(); ++c) {
+    if (index_in(p.vertices, sites[c]) != index_in(ahead.patch.vertices, ahead.corners[c])) {
+      return false;
+    }
+  }
+  return std::equal(
+      p.positions.begin(), p.positions.end(), ahead.patch.positions.begin(),
+      [](const Vec3& a, const Vec3& q) { return a.x == q.x && a.y == q.y && a.z == q.z; });
+}
+
 // Redraws interior base edge e as the diagonal A -> B of its diamond A, D, B, C mapped onto a
 // square. Returns false (leaving the edge as it was) when the diamond is degenerate or the
-// segment cannot be inserted.
-bool straighten_edge(Builder& b, uint32_t e) {
+// segment cannot be inserted. `ahead` (may be null): the diamond's map computed earlier.
+bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
   const HalfedgeConnectivity& ba = b.base_adjacency;
   const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
   const uint32_t t1 = h / 3, t2 = ht / 3;
@@ -343,9 +513,14 @@ bool straighten_edge(Builder& b, uint32_t e) {
     if (base_domain::split_dividing_edges(b.mesh, p, sites) == 0) break;
     if (attempt == 1) return false;
   }
-  const std::vector<Vec2> square = {{0, 0}, {0.5, -0.5}, {1, 0}, {0.5, 0.5}};
-  base_domain::PatchMapOptions map_options{b.options.weights};
-  auto uv = base_domain::map_patch(p, sites, square, map_options, &b.stats.param_fallbacks);
+  Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
+  if (ahead && !ahead->corners.empty() && same_diamond(p, sites, *ahead)) {
+    uv = ahead->uv;
+    b.stats.param_fallbacks += ahead->fallbacks;
+  } else {
+    base_domain::PatchMapOptions map_options{b.options.weights};
+    uv = base_domain::map_patch(p, sites, diamond_square(), map_options, &b.stats.param_fallbacks);
+  }
   if (!uv.is_ok()) return false;
   b.uv.resize(b.mesh.vertex_count());
   std::vector<uint8_t> locked(b.mesh.vertex_count(), 0);
@@ -387,14 +562,55 @@ bool straighten_edge(Builder& b, uint32_t e) {
   return b.region_seed[t2] != kNone;
 }
 
+// The edges go one by one in index order (each redraws the curves of its two base faces), but
+// their diamonds' maps, the cost, are computed ahead on the builder's threads: an edge's map is
+// ready once every earlier edge of its two faces has gone (its diamond is then as it will be at
+// its turn; straighten_edge checks that and maps again if not).
 Status straighten(Builder& b) {
+  const parallel::ItemProgress progress = b.options.parallel.progress_for("edges");
+  const uint32_t edges = b.base_edge_count();
+  const HalfedgeConnectivity& ba = b.base_adjacency;
+  // Per edge: the last earlier edge sharing one of its faces (kNone: none).
+  std::vector<uint32_t> last_edge_of_face(ba.face_count(), kNone), previous(edges, kNone);
+  for (uint32_t e = 0; e < edges; ++e) {
+    const uint32_t h = ba.edge_halfedge(e);
+    for (uint32_t half : {h, ba.twin(h)}) {
+      if (half == HalfedgeConnectivity::kInvalid) continue;
+      uint32_t& last = last_edge_of_face[half / 3];
+      if (last != kNone && (previous[e] == kNone || last > previous[e])) previous[e] = last;
+      last = e;
+    }
+  }
+  constexpr uint32_t kLookahead = 256;  // edges mapped ahead at most (memory)
+  const bool ahead = parallel::resolve_threads(b.options.parallel.threads, edges) > 1;
   for (int pass = 0; pass < b.options.straightening_passes; ++pass) {
-    for (uint32_t e = 0; e < b.base_edge_count(); ++e) {
-      if (b.base_adjacency.is_boundary_edge(e)) continue;
-      if (straighten_edge(b, e)) {
-        ++b.stats.straightened_edges;
-      } else {
-        ++b.stats.straightening_skipped;
+    std::vector<DiamondMap> maps(edges);
+    uint32_t next = 0;
+    while (next < edges) {
+      std::vector<uint32_t> ready;  // interior edges whose earlier neighbours have all gone
+      for (uint32_t e = next; ahead && e < edges && e < next + kLookahead; ++e) {
+        if (!ba.is_boundary_edge(e) && !maps[e].computed &&
+            (previous[e] == kNone || previous[e] < next)) {
+          ready.push_back(e);
+        }
+      }
+      SEMIWAVE_RETURN_IF_ERROR(
+          parallel::parallel_for(ready.size(), b.options.parallel.threads, [&](size_t i) {
+            maps[ready[i]] = map_diamond_ahead(b, ready[i]);
+            return Status::ok();
+          }));
+      // In order, as long as the next edge's map is there (made from its final diamond: no
+      // edge between previous[e] and e shares a face with e).
+      while (next < edges && (!ahead || ba.is_boundary_edge(next) || maps[next].computed)) {
+        const uint32_t e = next++;
+        if (progress) progress(e + 1, edges);
+        if (ba.is_boundary_edge(e)) continue;
+        if (straighten_edge(b, e, ahead ? &maps[e] : nullptr)) {
+          ++b.stats.straightened_edges;
+        } else {
+          ++b.stats.straightening_skipped;
+        }
+        maps[e] = DiamondMap{};  // free its patch
       }
     }
   }
@@ -408,6 +624,10 @@ Status parameterize_regions(Builder& b, BaseDomain& domain) {
   const std::vector<Vec2> canonical = {{0, 0}, {1, 0}, {0, 1}};
   base_domain::PatchMapOptions map_options{b.options.weights};
   std::vector<std::pair<uint32_t, uint32_t>> vertex_chart;  // cut vertex -> (face, chart vertex)
+  // The regions' patches in face order (splitting a region's dividing edges changes the cut
+  // mesh), then their maps on the builder's threads, then the charts in face order.
+  std::vector<Patch> patches(faces);
+  std::vector<std::vector<uint32_t>> corners_of(faces);
   for (uint32_t t = 0; t < faces; ++t) {
     const Triangle& bt = b.tiling.base_triangles[t];
     const std::vector<uint32_t> corners = {b.sites[bt[0]], b.sites[bt[1]], b.sites[bt[2]]};
@@ -429,16 +649,28 @@ Status parameterize_regions(Builder& b, BaseDomain& domain) {
       if (attempt == 2)
         return internal("base face " + std::to_string(t) + ": dividing edges remain");
     }
-    auto uv = base_domain::map_patch(p, corners, canonical, map_options, &b.stats.param_fallbacks);
-    if (!uv.is_ok())
-      return internal("base face " + std::to_string(t) + ": " + uv.status().message());
-    Chart& chart = domain.charts[t];
-    chart.uv = std::move(uv.value());
-    chart.xyz = p.positions;
-    chart.triangles = p.triangles;
-    if (vertex_chart.size() < b.mesh.vertex_count()) {
-      vertex_chart.resize(b.mesh.vertex_count(), {kNone, kNone});
-    }
+    patches[t] = std::move(p);
+    corners_of[t] = corners;
+  }
+  std::vector<size_t> fallbacks(faces, 0);
+  SEMIWAVE_RETURN_IF_ERROR(parallel::parallel_for(
+      faces, b.options.parallel.threads,
+      [&](size_t t) -> Status {
+        const Patch& p = patches[t];
+        auto uv = base_domain::map_patch(p, corners_of[t], canonical, map_options, &fallbacks[t]);
+        if (!uv.is_ok())
+          return internal("base face " + std::to_string(t) + ": " + uv.status().message());
+        Chart& chart = domain.charts[t];
+        chart.uv = std::move(uv.value());
+        chart.xyz = p.positions;
+        chart.triangles = p.triangles;
+        return Status::ok();
+      },
+      b.options.parallel.progress_for("charts")));
+  vertex_chart.resize(b.mesh.vertex_count(), {kNone, kNone});
+  for (uint32_t t = 0; t < faces; ++t) {
+    b.stats.param_fallbacks += fallbacks[t];
+    const Patch& p = patches[t];
     for (uint32_t i = 0; i < p.vertices.size(); ++i) {
       auto& vc = vertex_chart[p.vertices[i]];
       if (vc.first == kNone) vc = {t, i};
@@ -594,7 +826,15 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
         refine_voronoi_tiling(input, adjacency.value(), tiling.value(), regions, tiling_options);
     tiling_seconds += seconds_since(start);
     if (!refined.is_ok()) break;
-    auto next = domain_from_tiling(input, adjacency.value(), refined.value(), options);
+    BaseDomainOptions round_options = options;
+    if (options.parallel.progress) {
+      round_options.parallel.progress = [&options, round](const std::string& step, size_t done,
+                                                          size_t total) {
+        options.parallel.progress("fidelity round " + std::to_string(round + 1) + ": " + step, done,
+                                  total);
+      };
+    }
+    auto next = domain_from_tiling(input, adjacency.value(), refined.value(), round_options);
     if (!next.is_ok()) break;  // the previous domain is valid: keep it
     const size_t sites = refined.value().sites.size();
     if (sites <= tiling.value().sites.size()) break;  // the repair pruned what was added

@@ -19,6 +19,7 @@
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
 #include "codec/common/vec3.h"
+#include "codec/encoder/parallel/parallel_for.h"
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/tiling/voronoi_tiling.h"
 
@@ -105,6 +106,9 @@ struct BaseDomainOptions {
   int straightening_passes = 1;                               // 0 keeps the initial curves
   TilingOptions tiling;
   FidelityOptions fidelity;
+  // Threads for the tiles' and charts' maps (the domain does not depend on the count) and
+  // progress within the stage.
+  parallel::Options parallel;
 };
 
 // Builds the base domain of `input`.

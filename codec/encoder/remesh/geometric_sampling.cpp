@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "codec/common/halfedge.h"
+#include "codec/encoder/parallel/parallel_for.h"
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/remesh/chart_clipping.h"
 #include "codec/encoder/remesh/chart_grid.h"
@@ -243,6 +244,12 @@ bool reparameterize(const std::array<Vec2, 3>& region, const StretchRelaxation& 
   return true;
 }
 
+// A vertex a cell computed, placed unless an earlier cell placed it.
+struct PlacedCorner {
+  uint32_t vertex = 0;
+  Vec3 position;
+};
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -252,7 +259,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
                         const BaseFaceMap& face_map, int geometric_levels,
                         std::vector<Vec3>* positions, std::vector<double>* level_seconds,
-                        GeometricSamplingStats* stats, const StretchRelaxation& relaxation) {
+                        GeometricSamplingStats* stats, const StretchRelaxation& relaxation,
+                        const parallel::Options& options) {
   const int levels = hierarchy.levels();
   const int g = std::min(std::max(geometric_levels, 0), levels);
   const int64_t resolution = int64_t{1} << g;  // lattice of level g
@@ -300,34 +308,51 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
     return it == vertex_at.end() ? UINT32_MAX : it->second;
   };
 
+  // Vertices are placed by the first cell (in cell order) that holds them, as one thread would:
+  // cells run on any thread and return their corners, merged here in cell order.
+  auto place_first = [&](const std::vector<PlacedCorner>& corners) {
+    for (const PlacedCorner& c : corners) {
+      if (!placed[c.vertex]) {
+        (*positions)[c.vertex] = c.position;
+        placed[c.vertex] = 1;
+      }
+    }
+  };
+  const int threads = options.threads;
   auto start = std::chrono::steady_clock::now();
   std::vector<Cell> cells(faces);
-  for (uint32_t f = 0; f < faces; ++f) {
-    cells[f].face = f;
-    cells[f].chart = base_cell_chart(domain, face_map, f);
-    if (relaxation.iterations > 0) {  // the base chart too: its inner splits follow the surface
-      auto adjacency =
-          HalfedgeConnectivity::build(cells[f].chart.uv.size(), cells[f].chart.triangles);
-      if (adjacency.is_ok()) {
-        std::vector<char> fixed_vertex(cells[f].chart.uv.size(), 0);
-        for (const auto& loop : adjacency.value().boundary_loops()) {
-          for (uint32_t v : loop) fixed_vertex[v] = 1;
+  std::vector<std::vector<PlacedCorner>> corners_of(faces);
+  SEMIWAVE_RETURN_IF_ERROR(parallel::parallel_for(
+      faces, threads,
+      [&](size_t fi) -> Status {
+        const auto f = static_cast<uint32_t>(fi);
+        cells[f].face = f;
+        cells[f].chart = base_cell_chart(domain, face_map, f);
+        if (relaxation.iterations > 0) {  // the base chart too: its inner splits follow the surface
+          auto adjacency =
+              HalfedgeConnectivity::build(cells[f].chart.uv.size(), cells[f].chart.triangles);
+          if (adjacency.is_ok()) {
+            std::vector<char> fixed_vertex(cells[f].chart.uv.size(), 0);
+            for (const auto& loop : adjacency.value().boundary_loops()) {
+              for (uint32_t v : loop) fixed_vertex[v] = 1;
+            }
+            reduce_stretch(fixed_vertex, relaxation, &cells[f].chart);
+          }
         }
-        reduce_stretch(fixed_vertex, relaxation, &cells[f].chart);
-      }
-    }
-    const ChartGrid grid(cells[f].chart);
-    const std::array<Vec2, 3> corners{Vec2{0, 0}, Vec2{1, 0}, Vec2{0, 1}};
-    const auto lattice = cell_corners(cells[f]);
-    for (int c = 0; c < 3; ++c) {
-      const uint32_t v = vertex_of(f, lattice[c], 0);
-      if (v == UINT32_MAX) return Status(StatusCode::kInternal, "base vertex not in the lattice");
-      if (!placed[v]) {
-        (*positions)[v] = locate_in_chart(grid, corners[c]);
-        placed[v] = 1;
-      }
-    }
-  }
+        const ChartGrid grid(cells[f].chart);
+        const std::array<Vec2, 3> corners{Vec2{0, 0}, Vec2{1, 0}, Vec2{0, 1}};
+        const auto lattice = cell_corners(cells[f]);
+        for (int c = 0; c < 3; ++c) {
+          const uint32_t v = vertex_of(f, lattice[c], 0);
+          if (v == UINT32_MAX) {
+            return Status(StatusCode::kInternal, "base vertex not in the lattice");
+          }
+          corners_of[f].push_back({v, locate_in_chart(grid, corners[c])});
+        }
+        return Status::ok();
+      },
+      options.progress_for("base charts")));
+  for (const auto& corners : corners_of) place_first(corners);
   (*level_seconds)[0] = seconds_since(start);
 
   // Children of a cell in its own canonical coordinates: corners c0, c1, c2, midpoints m01,
@@ -337,96 +362,136 @@ Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hi
     start = std::chrono::steady_clock::now();
     const int64_t n = int64_t{1} << (level + 1);
     std::vector<Cell> next(static_cast<size_t>(faces) * static_cast<size_t>(n * n));
-    for (Cell& cell : cells) {
-      const auto lc = cell_corners(cell);
-      auto twice = [](Lattice a) { return Lattice{2 * a[0], 2 * a[1]}; };
-      auto sum = [](Lattice a, Lattice b) { return Lattice{a[0] + b[0], a[1] + b[1]}; };
-      const Lattice L0 = twice(lc[0]), L1 = twice(lc[1]), L2 = twice(lc[2]);
-      const Lattice M01 = sum(lc[0], lc[1]), M12 = sum(lc[1], lc[2]), M20 = sum(lc[2], lc[0]);
-      struct Child {
-        std::array<Vec2, 3> region;
-        std::array<Lattice, 3> lattice;
-      };
-      const std::array<Child, 4> children{
-          Child{{c0, m01, m20}, {L0, M01, M20}}, Child{{m01, c1, m12}, {M01, L1, M12}},
-          Child{{m20, m12, c2}, {M20, M12, L2}}, Child{{m01, m12, m20}, {M01, M12, M20}}};
-      const ChartGrid grid(cell.chart);
-      for (const Child& child : children) {
-        for (int c = 0; c < 3; ++c) {
-          const uint32_t v = vertex_of(cell.face, child.lattice[c], level + 1);
-          if (v == UINT32_MAX) {
-            return Status(StatusCode::kInternal, "geometric level " + std::to_string(level + 1) +
-                                                     ": lattice point missing");
+    corners_of.assign(cells.size(), {});
+    std::vector<std::array<size_t, 2>> cell_stats(cells.size(), {0, 0});  // subcharts, fallbacks
+    SEMIWAVE_RETURN_IF_ERROR(parallel::parallel_for(
+        cells.size(), threads,
+        [&](size_t ci) -> Status {
+          const Cell& cell = cells[ci];
+          const auto lc = cell_corners(cell);
+          auto twice = [](Lattice a) { return Lattice{2 * a[0], 2 * a[1]}; };
+          auto sum = [](Lattice a, Lattice b) { return Lattice{a[0] + b[0], a[1] + b[1]}; };
+          const Lattice L0 = twice(lc[0]), L1 = twice(lc[1]), L2 = twice(lc[2]);
+          const Lattice M01 = sum(lc[0], lc[1]), M12 = sum(lc[1], lc[2]), M20 = sum(lc[2], lc[0]);
+          struct Child {
+            std::array<Vec2, 3> region;
+            std::array<Lattice, 3> lattice;
+          };
+          const std::array<Child, 4> children{
+              Child{{c0, m01, m20}, {L0, M01, M20}}, Child{{m01, c1, m12}, {M01, L1, M12}},
+              Child{{m20, m12, c2}, {M20, M12, L2}}, Child{{m01, m12, m20}, {M01, M12, M20}}};
+          const ChartGrid grid(cell.chart);
+          for (const Child& child : children) {
+            for (int c = 0; c < 3; ++c) {
+              const uint32_t v = vertex_of(cell.face, child.lattice[c], level + 1);
+              if (v == UINT32_MAX) {
+                return Status(
+                    StatusCode::kInternal,
+                    "geometric level " + std::to_string(level + 1) + ": lattice point missing");
+              }
+              corners_of[ci].push_back({v, locate_in_chart(grid, child.region[c])});
+            }
+            // Which cell of the next level the child is: its lattice corners tell up from down.
+            // Up cells hold the lattice point (min i, min k) of their corners, down cells do not.
+            Cell out;
+            out.face = cell.face;
+            out.i = std::min({child.lattice[0][0], child.lattice[1][0], child.lattice[2][0]});
+            out.k = std::min({child.lattice[0][1], child.lattice[1][1], child.lattice[2][1]});
+            out.down = true;
+            for (const Lattice& l : child.lattice) {
+              if (l[0] == out.i && l[1] == out.k) out.down = false;
+            }
+            // Re-parameterize the child's region on its own (clip, then map by arclength).
+            Chart piece = without_unused_vertices(clip_chart(grid, child.region));
+            ++cell_stats[ci][0];
+            if (!reparameterize(child.region, relaxation, &piece)) {
+              ++cell_stats[ci][1];
+              piece = without_unused_vertices(clip_chart(grid, child.region));
+              map_affinely(child.region, &piece);
+            }
+            // Corner order of the child must be the cell's canonical order.
+            const auto expected = cell_corners(out);
+            if (expected[0] != child.lattice[0] || expected[1] != child.lattice[1] ||
+                expected[2] != child.lattice[2]) {
+              // Rotate the piece's parameter plane so the cell's corners are c0, c1, c2.
+              int shift = 0;
+              while (shift < 3 && child.lattice[shift] != expected[0]) ++shift;
+              if (shift == 3) return Status(StatusCode::kInternal, "child cell corners mismatch");
+              for (Vec2& uv : piece.uv) {
+                const double bc[3] = {1.0 - uv.x - uv.y, uv.x, uv.y};
+                uv = {bc[(shift + 1) % 3], bc[(shift + 2) % 3]};
+              }
+            }
+            out.chart = std::move(piece);
+            next[cell_index(out.face, out.i, out.k, out.down, n)] = std::move(out);
           }
-          if (!placed[v]) {
-            (*positions)[v] = locate_in_chart(grid, child.region[c]);
-            placed[v] = 1;
-          }
-        }
-        // Which cell of the next level the child is: its lattice corners tell up from down.
-        // Up cells hold the lattice point (min i, min k) of their corners, down cells do not.
-        Cell out;
-        out.face = cell.face;
-        out.i = std::min({child.lattice[0][0], child.lattice[1][0], child.lattice[2][0]});
-        out.k = std::min({child.lattice[0][1], child.lattice[1][1], child.lattice[2][1]});
-        out.down = true;
-        for (const Lattice& l : child.lattice) {
-          if (l[0] == out.i && l[1] == out.k) out.down = false;
-        }
-        // Re-parameterize the child's region on its own (clip, then map by arclength).
-        Chart piece = without_unused_vertices(clip_chart(grid, child.region));
-        ++stats->subcharts;
-        if (!reparameterize(child.region, relaxation, &piece)) {
-          ++stats->affine_fallbacks;
-          piece = without_unused_vertices(clip_chart(grid, child.region));
-          map_affinely(child.region, &piece);
-        }
-        // Corner order of the child must be the cell's canonical order.
-        const auto expected = cell_corners(out);
-        if (expected[0] != child.lattice[0] || expected[1] != child.lattice[1] ||
-            expected[2] != child.lattice[2]) {
-          // Rotate the piece's parameter plane so the cell's corners are c0, c1, c2.
-          int shift = 0;
-          while (shift < 3 && child.lattice[shift] != expected[0]) ++shift;
-          if (shift == 3) return Status(StatusCode::kInternal, "child cell corners mismatch");
-          for (Vec2& uv : piece.uv) {
-            const double bc[3] = {1.0 - uv.x - uv.y, uv.x, uv.y};
-            uv = {bc[(shift + 1) % 3], bc[(shift + 2) % 3]};
-          }
-        }
-        out.chart = std::move(piece);
-        next[cell_index(out.face, out.i, out.k, out.down, n)] = std::move(out);
-      }
+          return Status::ok();
+        },
+        options.progress_for("level " + std::to_string(level + 1) + " regions")));
+    for (size_t ci = 0; ci < cells.size(); ++ci) {
+      place_first(corners_of[ci]);
+      stats->subcharts += cell_stats[ci][0];
+      stats->affine_fallbacks += cell_stats[ci][1];
     }
+    corners_of.clear();
     cells = std::move(next);
     (*level_seconds)[level + 1] = seconds_since(start);
   }
 
-  // Parametric levels: every remaining vertex at its place in its level-g cell's map.
+  // Parametric levels: every remaining vertex at its place in its level-g cell's map. The
+  // cells' grids are built first (in parallel), then vertices are placed in parallel.
   std::vector<std::unique_ptr<ChartGrid>> grids(cells.size());
   const double to_lattice = static_cast<double>(resolution);
+  auto cell_of = [&](uint32_t v, Vec2* local) {
+    const DomainPoint& p = points[v];
+    const double x = p.u * to_lattice, y = p.v * to_lattice;
+    int64_t i = std::min(static_cast<int64_t>(std::floor(x)), resolution - 1);
+    int64_t k = std::min(static_cast<int64_t>(std::floor(y)), resolution - 1);
+    if (i + k > resolution - 1) {  // on the far side: the up cell just before it
+      if (i > 0) {
+        --i;
+      } else {
+        --k;
+      }
+    }
+    const double fx = x - static_cast<double>(i), fy = y - static_cast<double>(k);
+    const bool down = fx + fy > 1.0;
+    *local = down ? Vec2{fy - 1.0 + fx, 1.0 - fx} : Vec2{fx, fy};
+    return cell_index(p.face, i, k, down, resolution);
+  };
+  if (g < levels) {
+    std::vector<char> needed(cells.size(), 0);
+    for (uint32_t v = hierarchy.vertex_count(g); v < hierarchy.vertex_count(levels); ++v) {
+      Vec2 local;
+      needed[cell_of(v, &local)] = 1;
+    }
+    SEMIWAVE_RETURN_IF_ERROR(parallel::parallel_for(
+        cells.size(), threads,
+        [&](size_t c) {
+          if (needed[c]) grids[c] = std::make_unique<ChartGrid>(cells[c].chart);
+          return Status::ok();
+        },
+        options.progress_for("cell grids")));
+  }
+  constexpr uint32_t kVerticesPerItem = 4096;
   for (int level = g + 1; level <= levels; ++level) {
     start = std::chrono::steady_clock::now();
-    for (uint32_t v = hierarchy.vertex_count(level - 1); v < hierarchy.vertex_count(level); ++v) {
-      const DomainPoint& p = points[v];
-      const double x = p.u * to_lattice, y = p.v * to_lattice;
-      int64_t i = std::min(static_cast<int64_t>(std::floor(x)), resolution - 1);
-      int64_t k = std::min(static_cast<int64_t>(std::floor(y)), resolution - 1);
-      if (i + k > resolution - 1) {  // on the far side: the up cell just before it
-        if (i > 0) {
-          --i;
-        } else {
-          --k;
-        }
-      }
-      const double fx = x - static_cast<double>(i), fy = y - static_cast<double>(k);
-      const bool down = fx + fy > 1.0;
-      const Vec2 local = down ? Vec2{fy - 1.0 + fx, 1.0 - fx} : Vec2{fx, fy};
-      const size_t c = cell_index(p.face, i, k, down, resolution);
-      if (!grids[c]) grids[c] = std::make_unique<ChartGrid>(cells[c].chart);
-      (*positions)[v] = locate_in_chart(*grids[c], local);
-      placed[v] = 1;
-    }
+    const uint32_t first = hierarchy.vertex_count(level - 1), end = hierarchy.vertex_count(level);
+    const size_t items = (end - first + kVerticesPerItem - 1) / kVerticesPerItem;
+    SEMIWAVE_RETURN_IF_ERROR(parallel::parallel_for(
+        items, threads,
+        [&](size_t item) {
+          const auto from = static_cast<uint32_t>(first + item * kVerticesPerItem);
+          const uint32_t to = std::min(end, from + kVerticesPerItem);
+          for (uint32_t v = from; v < to; ++v) {
+            Vec2 local;
+            const size_t c = cell_of(v, &local);
+            (*positions)[v] = locate_in_chart(*grids[c], local);
+            placed[v] = 1;
+          }
+          return Status::ok();
+        },
+        options.progress_for("level " + std::to_string(level) + " samples")));
     (*level_seconds)[level] = seconds_since(start);
   }
   for (size_t v = 0; v < placed.size(); ++v) {

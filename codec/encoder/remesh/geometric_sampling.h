@@ -11,6 +11,7 @@
 #include "codec/common/semi_regular.h"
 #include "codec/common/status.h"
 #include "codec/encoder/base_domain/base_domain.h"
+#include "codec/encoder/parallel/parallel_for.h"
 #include "codec/encoder/remesh/base_correspondence.h"
 
 namespace semiwave {
@@ -35,11 +36,15 @@ struct StretchRelaxation {
 // scale-free L2 stretch exceeds relaxation.threshold is then relaxed towards least L2 stretch
 // (Yoshizawa et al. 2004, that many re-weighted solves, the best kept), so parts of the surface a
 // convex-combination map collapses (horns, ears, limbs inside a region) get their share of the
-// samples. Preconditions: as remesh() (face_map relates the hierarchy's base faces to domain faces,
-// with the same orientation). Errors: kInternal if a level's vertex is not reached.
+// samples. Base charts, the regions of each level and the parametric samples run on
+// options.threads threads; the result does not depend on the count (each vertex is placed by the
+// first cell in cell order that holds it, as with one thread). Preconditions: as remesh() (face_map
+// relates the hierarchy's base faces to domain faces, with the same orientation). Errors: kInternal
+// if a level's vertex is not reached.
 Status sample_geometric(const BaseDomain& domain, const SemiRegularHierarchy& hierarchy,
                         const BaseFaceMap& face_map, int geometric_levels,
                         std::vector<Vec3>* positions, std::vector<double>* level_seconds,
-                        GeometricSamplingStats* stats, const StretchRelaxation& relaxation = {});
+                        GeometricSamplingStats* stats, const StretchRelaxation& relaxation = {},
+                        const parallel::Options& options = {});
 
 }  // namespace semiwave

@@ -55,7 +55,8 @@ Result<Remesh> remesh(const BaseDomain& domain, const SurfaceLocator& locator,
     GeometricSamplingStats stats;
     SEMIWAVE_RETURN_IF_ERROR(sample_geometric(
         domain, hierarchy, face_map, options.geometric_levels, &out.positions, &out.level_seconds,
-        &stats, StretchRelaxation{options.stretch_iterations, options.stretch_threshold}));
+        &stats, StretchRelaxation{options.stretch_iterations, options.stretch_threshold},
+        options.parallel));
     out.subcharts = stats.subcharts;
     out.affine_fallbacks = stats.affine_fallbacks;
   } else {

@@ -23,6 +23,7 @@
 #include "codec/common/tri_mesh.h"
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/base_domain/surface_locator.h"
+#include "codec/encoder/parallel/parallel_for.h"
 #include "codec/encoder/remesh/base_correspondence.h"
 
 namespace semiwave {
@@ -45,6 +46,8 @@ struct RemeshOptions {
   int stretch_iterations = 0;
   // Only maps whose scale-free L2 stretch exceeds this are relaxed (geometric_sampling.h).
   double stretch_threshold = 0.0;
+  // Threads for the geometric levels (their result does not depend on the count) and progress.
+  parallel::Options parallel;
 };
 
 struct Remesh {

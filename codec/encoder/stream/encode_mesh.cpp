@@ -53,7 +53,19 @@ int levels_for_mesh(size_t input_faces, size_t base_faces) {
   while (affordable < kMaxAutomaticLevels && finest(affordable + 1) <= kMaxAutomaticFinestFaces) {
     ++affordable;
   }
-  return std::min(wanted, std::max(needed, affordable));
+  int j = std::min(wanted, std::max(needed, affordable));
+  while (j < kMaxStreamLevels && finest(j) < input_faces &&
+         finest(j + 1) <= kMaxDecodableFinestFaces) {
+    ++j;
+  }
+  return j;
+}
+
+int automatic_base_faces(size_t input_faces) {
+  const double over_deepest =
+      static_cast<double>(input_faces) / std::ldexp(1.0, 2 * kMaxLevelsOverAutomaticBase);
+  if (over_deepest <= static_cast<double>(kAutomaticBaseFaces)) return 0;
+  return static_cast<int>(std::ceil(kBaseFacesMargin * over_deepest));
 }
 
 FidelityOptions default_fidelity() {
@@ -64,9 +76,11 @@ FidelityOptions default_fidelity() {
 
 Result<BaseDomain> build_encoder_domain(const TriMesh& input, const EncodeMeshOptions& options) {
   BaseDomainOptions domain_options;
-  domain_options.target_base_faces = options.base_faces;
+  domain_options.target_base_faces =
+      options.base_faces > 0 ? options.base_faces : automatic_base_faces(input.triangles.size());
   domain_options.weights = options.weights;
   domain_options.fidelity = options.fidelity;
+  domain_options.parallel = {options.threads, options.step_progress};
   return build_base_domain_for_any_mesh(input, domain_options);
 }
 
@@ -128,6 +142,7 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   remesh_options.geometric_levels = std::min(options.geometric_levels, stream_options.levels);
   remesh_options.stretch_iterations = options.stretch_iterations;
   remesh_options.stretch_threshold = options.stretch_threshold;
+  remesh_options.parallel = {options.threads, options.step_progress};
   // The remesh over a decoded base (its order is the hierarchy's) that stands for the domain
   // through `map`.
   auto remesh_over = [&](const TriMesh& base, const BaseFaceMap& map) -> Result<Remesh> {

@@ -12,6 +12,7 @@
 #include "codec/common/tri_mesh.h"
 #include "codec/encoder/base_domain/base_domain.h"
 #include "codec/encoder/mesh/mesh_repair.h"
+#include "codec/encoder/parallel/parallel_for.h"
 #include "codec/encoder/param/parameterize.h"
 #include "codec/encoder/stream/stream_writer.h"
 
@@ -83,14 +84,32 @@ inline constexpr int kAutomaticLevels = -1;
 // 474-face base, i.e. 28x -> 112x its 4.3k faces; the factor 4 used before gave J = 4 to every
 // mesh whose base had grown); `semiwave rd` at J = 5 instead of 4: best PSNR knot1 75.0 -> 84.1
 // dB, mushroom 78.1 -> 87.9, fandisk 75.4 -> 84.6, at 8 bpv +0.3 to +0.5 dB.
+// Inputs finer than that finest level (beyond the dev set; bunny00's 75k faces get 262k) get
+// the smallest J whose finest level has at least the input's faces, within the format's J <= 12
+// and the decoder's default face limit (2^26, swv_decoder_limits): the finest level is never
+// coarser than the input. The dev meshes keep J = 5.
 inline constexpr int kMaxAutomaticLevels = 5;
 inline constexpr uint64_t kFinestFacesPerInputFace = 32;
 inline constexpr uint64_t kMinFinestFacesPerInputFace = 4;
 inline constexpr uint64_t kMaxAutomaticFinestFaces = uint64_t{1} << 20;
+inline constexpr int kMaxStreamLevels = 12;
+inline constexpr uint64_t kMaxDecodableFinestFaces = uint64_t{1} << 26;
 int levels_for_mesh(size_t input_faces, size_t base_faces);
 
+// Automatic base size (EncodeMeshOptions::base_faces 0): the tiling's own (about 250 faces,
+// voronoi_tiling.h) while J <= kMaxLevelsOverAutomaticBase over it reaches the input's faces;
+// beyond, kBaseFacesMargin times the faces that J = kMaxLevelsOverAutomaticBase needs, so the
+// finest level stays at most a few times the input (J = 8 over 250 faces would be 16.8M faces
+// for a 4.8M-face scan) and the charts' solves, which cost more than linearly in a chart's
+// size, stay bounded. 0 means "the tiling's automatic size". The dev meshes (at most 75k faces)
+// keep their bases.
+inline constexpr int kMaxLevelsOverAutomaticBase = 6;
+inline constexpr double kBaseFacesMargin = 1.25;  // the tiling lands near, not at, its target
+inline constexpr size_t kAutomaticBaseFaces = 250;
+int automatic_base_faces(size_t input_faces);
+
 struct EncodeMeshOptions {
-  int base_faces = 0;  // 0: automatic
+  int base_faces = 0;  // 0: automatic (automatic_base_faces)
   param::Weights weights = param::Weights::kShapePreserving;
   FidelityOptions fidelity = default_fidelity();  // base domain: sites where charts are poor
   // remesh: levels sampled geometrically before parametric ones (capped at J)
@@ -101,6 +120,11 @@ struct EncodeMeshOptions {
   StreamOptions stream = automatic_levels();  // levels kAutomaticLevels: levels_for_mesh
   // quantization_bits 0 (the default here): base_bits_for_step(stream.quantization.step).
   BaseMeshCoderOptions base_coder = automatic_base_bits();
+  // Threads for the base domain's tiles and charts and the remesh's regions (0: all cores); the
+  // stream is the same for every count. step_progress (may be empty) reports progress within
+  // those stages ("tiles", "charts", "level 2 regions", ...), from any of the threads.
+  int threads = 0;
+  parallel::StepProgress step_progress;
 
   static StreamOptions automatic_levels() {
     StreamOptions o;

@@ -24,3 +24,21 @@ TEST_CASE("levels_for_mesh: 32x the input's faces, at most J = 5 and about 1M fa
   CHECK(levels_for_mesh(4000000, 300000) == 3);
   CHECK(levels_for_mesh(4000000, 30000) == 5);  // 31M faces: 7.7x, the cap on J
 }
+
+TEST_CASE("levels_for_mesh: the finest level is at least as fine as the input", "[stream]") {
+  using semiwave::stream::automatic_base_faces;
+  // bunny00 Loop-subdivided once, twice, three times over a ~250-face base: J = 6 (1M faces
+  // for 302k and 1.2M; 262k at J = 5 would be coarser than the input).
+  CHECK(levels_for_mesh(301632, 256) == 6);
+  CHECK(levels_for_mesh(1206528, 300) == 6);  // 1.23M
+  CHECK(levels_for_mesh(1206528, 256) == 7);  // 1.05M at J = 6 is still coarser
+  // The format's and the decoder's limits: J <= 12, at most 2^26 finest faces.
+  CHECK(levels_for_mesh(size_t{1} << 40, 20) == 10);  // 20 * 4^11 = 84M faces > 2^26
+  CHECK(levels_for_mesh(size_t{1} << 40, 1) == 12);   // 4^12 = 16.8M faces
+  // Base size: the tiling's own up to 250 * 4^6 = 1.02M input faces, then growing with it.
+  CHECK(automatic_base_faces(75408) == 0);  // bunny00 and every dev mesh
+  CHECK(automatic_base_faces(301632) == 0);
+  CHECK(automatic_base_faces(1206528) == 369);   // 1.25 * 1206528 / 4^6
+  CHECK(automatic_base_faces(4826112) == 1473);  // three subdivisions: J = 6 over ~1.5k faces
+  CHECK(levels_for_mesh(4826112, 1473) == 6);    // 6.0M faces
+}
