@@ -1,9 +1,9 @@
 // `semiwave bench-scale [MESH] [--subdivisions 0,1,2,3] [--threads 1,2] [--json]`: how the
 // encoder scales with the input. MESH (default bunny00.off in SEMIWAVE_DATA_DIR) and its Loop
 // subdivisions (OpenMesh's LoopT, cached under ~/.cache/semiwave/scale/ as binary PLY so
-// repeated runs reuse them) are encoded with the defaults, once per thread count, each encode
-// in a child process of its own so that peak memory does not mix between inputs: per stage
-// wall and CPU seconds and peak resident memory (VmHWM, reset at each stage with
+// repeated runs reuse them) are encoded with `semiwave encode`'s defaults, once per thread count,
+// each encode in a child process of its own so that peak memory does not mix between inputs: per
+// stage wall and CPU seconds and peak resident memory (VmHWM, reset at each stage with
 // /proc/self/clear_refs). Draco's encoder (the library, positions only, the draco_encoder
 // defaults -qp 11 -cl 7) runs on the same repaired input in a child too.
 #include <sys/wait.h>
@@ -25,6 +25,7 @@
 #include "codec/encoder/rd/draco_coder.h"
 #include "codec/encoder/rd/loop_subdivide.h"
 #include "codec/encoder/stream/encode_mesh.h"
+#include "codec/encoder/wavelet/quantize.h"
 #include "tools/semiwave/command.h"
 
 namespace semiwave::cli {
@@ -113,7 +114,8 @@ struct Span {
 };
 
 nlohmann::json encode_child(const std::string& input, int threads) {
-  stream::EncodeMeshOptions options;
+  stream::EncodeMeshOptions options;  // as `semiwave encode` sets them
+  options.stream.quantization = wavelet::recommended_quantization(options.stream.quantization.step);
   options.threads = threads;
   nlohmann::json stages = nlohmann::json::array();
   std::string current;

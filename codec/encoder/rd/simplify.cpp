@@ -1,20 +1,21 @@
 #include "codec/encoder/rd/simplify.h"
 
 // GCC 12 reports OpenMesh's own property storage (a value-initialised VectorT pushed into a
-// std::vector) as maybe-uninitialized once inlined here; a false positive in library code.
+// std::vector) as maybe-uninitialized once inlined; a false positive in library code.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
 #include <meshoptimizer.h>
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "codec/encoder/rd/openmesh_mesh.h"
 
 namespace semiwave::rd {
 namespace {
@@ -72,21 +73,9 @@ TriMesh simplify_meshopt(const TriMesh& mesh, size_t target_vertices) {
   return result;
 }
 
-struct DoubleTraits : public OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-};
-using OMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
-
 TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
   OMesh om;
-  std::vector<OMesh::VertexHandle> handles;
-  handles.reserve(mesh.positions.size());
-  for (const Vec3& p : mesh.positions)
-    handles.push_back(om.add_vertex(OMesh::Point(p.x, p.y, p.z)));
-  for (const Triangle& t : mesh.triangles) {
-    om.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);  // invalid handle if non-manifold
-  }
+  to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
   OpenMesh::Decimater::DecimaterT<OMesh> decimater(om);
   OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
   decimater.add(quadric);
@@ -94,22 +83,8 @@ TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
   decimater.initialize();
   decimater.decimate_to(target_vertices);
   om.garbage_collection();
-
-  std::vector<Vec3> positions(om.n_vertices());
-  for (const auto v : om.vertices()) {
-    const OMesh::Point& p = om.point(v);
-    positions[static_cast<size_t>(v.idx())] = {p[0], p[1], p[2]};
-  }
-  std::vector<Triangle> triangles;
-  triangles.reserve(om.n_faces());
-  for (const auto f : om.faces()) {
-    Triangle t{};
-    int k = 0;
-    for (const auto v : om.fv_range(f))
-      t[static_cast<size_t>(k++)] = static_cast<uint32_t>(v.idx());
-    triangles.push_back(t);
-  }
-  return compact(positions, triangles);
+  const TriMesh decimated = from_openmesh(om);
+  return compact(decimated.positions, decimated.triangles);
 }
 
 }  // namespace

@@ -1,0 +1,53 @@
+// TriMesh <-> OpenMesh's triangle mesh (double positions), for the rd tools that run OpenMesh's
+// algorithms (quadric decimation, Loop subdivision). Include from .cpp files only, after
+// silencing GCC 12's maybe-uninitialized false positive in OpenMesh (as simplify.cpp does).
+#pragma once
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <cstddef>
+#include <vector>
+
+#include "codec/common/tri_mesh.h"
+
+namespace semiwave::rd {
+
+struct OpenMeshTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
+
+// Adds `mesh` to the empty `om`; returns the faces OpenMesh could not add (non-manifold ones).
+// Precondition: every index < mesh.positions.size().
+inline size_t to_openmesh(const TriMesh& mesh, OMesh* om) {
+  std::vector<OMesh::VertexHandle> handles;
+  handles.reserve(mesh.positions.size());
+  for (const Vec3& p : mesh.positions)
+    handles.push_back(om->add_vertex(OMesh::Point(p.x, p.y, p.z)));
+  size_t refused = 0;
+  for (const Triangle& t : mesh.triangles) {
+    refused += !om->add_face(handles[t[0]], handles[t[1]], handles[t[2]]).is_valid();
+  }
+  return refused;
+}
+
+// `om` (garbage-collected) as a TriMesh, OpenMesh's vertex and face order.
+inline TriMesh from_openmesh(const OMesh& om) {
+  TriMesh out;
+  out.positions.resize(om.n_vertices());
+  for (const auto v : om.vertices()) {
+    const OMesh::Point& p = om.point(v);
+    out.positions[static_cast<size_t>(v.idx())] = {p[0], p[1], p[2]};
+  }
+  out.triangles.reserve(om.n_faces());
+  for (const auto f : om.faces()) {
+    Triangle t{};
+    int k = 0;
+    for (const auto v : om.fv_range(f))
+      t[static_cast<size_t>(k++)] = static_cast<uint32_t>(v.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace semiwave::rd
