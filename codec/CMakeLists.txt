@@ -19,7 +19,8 @@ find_package(TinyGLTF CONFIG REQUIRED)  # glTF 2.0 / GLB input and output (libti
 semiwave_module(semiwave_mesh encoder/mesh DEPS semiwave_common
   PRIVATE_DEPS CGAL::CGAL TinyGLTF::TinyGLTF)
 semiwave_module(semiwave_param encoder/param DEPS semiwave_common Eigen3::Eigen)
-semiwave_module(semiwave_tiling encoder/tiling DEPS semiwave_common semiwave_mesh)
+semiwave_module(semiwave_tiling encoder/tiling DEPS semiwave_common semiwave_mesh
+  PRIVATE_DEPS OpenMeshCore OpenMeshTools)
 semiwave_module(semiwave_base_domain encoder/base_domain
   DEPS semiwave_common semiwave_mesh semiwave_param semiwave_tiling Eigen3::Eigen)
 semiwave_module(semiwave_remesh encoder/remesh

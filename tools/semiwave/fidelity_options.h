@@ -26,6 +26,11 @@ inline void add_fidelity_options(CLI::App* cmd, FidelityOptions* fidelity) {
                   "base domain: fidelity sites at most this times the first tiling's sites")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--decimation-spacing", fidelity->decimation_spacing,
+                  "base domain: first sites where quadric decimation keeps vertices, at least "
+                  "this many site spacings apart (0: farthest-point sampling alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 }  // namespace semiwave::cli

@@ -787,16 +787,19 @@ std::vector<std::vector<uint32_t>> unfaithful_charts(const BaseDomain& domain, d
 Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptions& options) {
   if (options.target_base_faces < 0 || options.straightening_passes < 0 ||
       options.fidelity.rounds < 0 || !(options.fidelity.max_stretch > 0) ||
-      !(options.fidelity.max_area_share > 0) || !(options.fidelity.max_added_sites >= 0)) {
+      !(options.fidelity.max_area_share > 0) || !(options.fidelity.max_added_sites >= 0) ||
+      !(options.fidelity.decimation_spacing >= 0)) {
     return Status(StatusCode::kInvalidArgument,
-                  "base domain: target_base_faces, straightening_passes and fidelity rounds must "
-                  "be >= 0, fidelity limits > 0");
+                  "base domain: target_base_faces, straightening_passes, fidelity rounds and "
+                  "decimation_spacing must be >= 0, fidelity limits > 0");
   }
   auto adjacency = validate_base_domain_input(input);
   if (!adjacency.is_ok()) return adjacency.status();
   auto start = std::chrono::steady_clock::now();
   TilingOptions tiling_options = options.tiling;
   if (options.target_base_faces > 0) tiling_options.target_base_faces = options.target_base_faces;
+  if (options.fidelity.decimation_spacing > 0)
+    tiling_options.decimation_spacing = options.fidelity.decimation_spacing;
   auto tiling = build_voronoi_tiling(input, adjacency.value(), tiling_options);
   if (!tiling.is_ok()) return tiling.status();
   double tiling_seconds = seconds_since(start);

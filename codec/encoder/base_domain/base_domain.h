@@ -92,12 +92,15 @@ struct BaseDomain {
 // is built again; at most `rounds` times. The rounds ask for at most max_added_sites times the
 // first tiling's sites in all, worst charts first when that budget runs out (the tiling's repair
 // may add a few sites of its own to keep Eck's conditions).
+// Before any round, decimation_spacing > 0 places the first tiling's sites where quadric
+// decimation keeps vertices (TilingOptions::decimation_spacing; it overrides tiling's value).
 // The limits below are the encoder's (stream::default_fidelity, where they are measured).
 struct FidelityOptions {
   int rounds = 0;  // 0: the seed's domain as it is
   double max_stretch = 2;
   double max_area_share = 2;
   double max_added_sites = 1;
+  double decimation_spacing = 0;  // 0: the tiling's own (farthest-point sampling by default)
 };
 
 struct BaseDomainOptions {

@@ -71,6 +71,7 @@ int automatic_base_faces(size_t input_faces) {
 FidelityOptions default_fidelity() {
   FidelityOptions f;
   f.rounds = kDefaultFidelityRounds;
+  f.decimation_spacing = kDefaultDecimationSpacing;
   return f;
 }
 

@@ -65,6 +65,18 @@ bool has_identity_component(const BaseDomain& domain);
 // 534 faces): camel -2.6 dB at 1 bpv, -0.7 at 4. Limits of 3 and half the sites: camel +0.5 dB
 // over the best alternative at 1 bpv (-3.3 here), but its Hausdorff 0.35 % and bones 71.7 dB.
 inline constexpr int kDefaultFidelityRounds = 4;
+// The first sites where quadric decimation keeps vertices, half a site spacing apart at least
+// (FidelityOptions::decimation_spacing). Measured with `semiwave rd --codecs semiwave
+// --samples 20000` on the 9 dev meshes, same binary and run conditions, against farthest-point
+// sites: gain over the best alternative at 1 / 2 / 4 / 8 / 16 bpv ChineseDragon-10kv +1.2 /
+// +0.2 / +2.1 / -0.1 / -1.9 dB, mushroom at 2 / 4 / 8 +6.3 / +1.4 / +0.7, bones at 4 / 8 +0.6 /
+// +4.4, elephant at 4 / 8 / 16 +1.7 / +0.6 / +0.5, cow +0.6 / +0.7 / +1.4, fandisk +0.4 to
+// +1.1 everywhere, camel +0.9 at 4; fandisk's Hausdorff 0.262 -> 0.225 % of the diagonal,
+// cow's 0.270 -> 0.251; cow's level 0 42.6 -> 44.1 dB (191 instead of 176 vertices). Losses:
+// bunny00 -1.6 dB at 0.5 bpv, -1.7 at 4, -1.2 at 16 (still +4.7 to +9.1 over the alternatives
+// up to 8 bpv), knot1 -1.7 at 2 and -0.4 at 4, bones -0.3 at 16 and its best PSNR 84.2 -> 83.8.
+// Spacing 0.7 did worse than 0.5 on bunny00 at 0.5, 1, 8 and 16 bpv (better at 4: +9.7 dB).
+inline constexpr double kDefaultDecimationSpacing = 0.5;
 FidelityOptions default_fidelity();
 
 // EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.

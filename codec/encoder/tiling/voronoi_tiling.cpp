@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "codec/encoder/tiling/decimation_sites.h"
 #include "codec/encoder/tiling/tile_growth.h"
 #include "codec/encoder/tiling/tiling_analysis.h"
 
@@ -27,10 +28,14 @@ constexpr double kSmallTile = 0.2;
 constexpr int kPruneAttempts = 12;
 constexpr int kPruneRepairRounds = 8;    // a pruned tiling must come back valid quickly
 constexpr double kSizeTolerance = 1.25;  // base faces over target that trigger a second placement
+// Decimation-guided sites only up to this many input faces: beyond, the decimation would cost
+// several times the rest of the encoder's base domain (1.3 s of CPU at 75k faces).
+constexpr uint32_t kMaxDecimationFaces = 1u << 17;
 
 struct SiteSet {
   std::vector<uint32_t> sites;
   std::vector<uint32_t> site_of;  // per vertex: its tile or kNone
+  std::vector<uint8_t> pinned;    // per vertex (or empty): a site relaxation must not move
 
   void add(uint32_t v) {
     site_of[v] = static_cast<uint32_t>(sites.size());
@@ -115,8 +120,9 @@ std::vector<uint32_t> sites_per_component(const MeshGraph& graph, int target,
 // Boundary sites evenly spaced by arc length along every loop, then geodesic farthest-point
 // sampling inside each component.
 // `only`: place the sites of that component alone (kNone: of every component).
-void place_initial_sites(const MeshGraph& graph, int target, uint32_t seed, uint32_t only,
-                         SiteSet* set) {
+void place_initial_sites(const MeshGraph& graph, int target, const TilingOptions& options,
+                         uint32_t only, SiteSet* set) {
+  const uint32_t seed = options.seed;
   std::vector<uint32_t> per_loop;
   const std::vector<uint32_t> per_component = sites_per_component(graph, target, &per_loop);
   for (uint32_t l = 0; l < graph.loops.size(); ++l) {
@@ -166,6 +172,26 @@ void place_initial_sites(const MeshGraph& graph, int target, uint32_t seed, uint
   }
   std::vector<uint32_t> placed(graph.component_count, 0);
   for (uint32_t s : set->sites) ++placed[graph.vertex_component[s]];
+  if (options.decimation_spacing > 0 && graph.face_count() <= kMaxDecimationFaces) {
+    size_t budget = 0;
+    for (uint32_t c = 0; c < graph.component_count; ++c) {
+      if (only == kNone || c == only) budget += per_component[c];
+    }
+    set->pinned.assign(graph.vertex_count(), 0);
+    for (uint32_t v : decimation_survivors(*graph.mesh, budget)) {
+      if (v >= graph.vertex_count() || !graph.vertex_used[v]) continue;
+      const uint32_t c = graph.vertex_component[v];
+      if ((only != kNone && c != only) || placed[c] >= per_component[c]) continue;
+      const double area_per_site = graph.component_area[c] / per_component[c];
+      const double spacing = std::sqrt(2.0 * area_per_site / std::sqrt(3.0));
+      if (distances[v] < options.decimation_spacing * spacing || !eligible(graph, *set, v, false))
+        continue;
+      set->add(v);
+      set->pinned[v] = 1;
+      distances.add_source(v);
+      ++placed[c];
+    }
+  }
   const std::vector<uint32_t> boundary_placed = placed;
   const bool fresh_start = only != kNone;
   for (uint32_t c = 0; c < graph.component_count; ++c) {
@@ -258,7 +284,8 @@ void relax_sites(const MeshGraph& graph, const std::vector<uint32_t>& face_tile,
   }
   for (uint32_t t = 0; t < nt; ++t) {
     const uint32_t old = set->sites[t];
-    if (target[t] == old || graph.feature_corner[old]) continue;
+    if (target[t] == old || graph.feature_corner[old] || (!set->pinned.empty() && set->pinned[old]))
+      continue;
     set->site_of[old] = kNone;
     if (eligible(graph, *set, target[t], graph.boundary_vertex[old] != 0)) {
       set->sites[t] = target[t];
@@ -340,7 +367,9 @@ Result<Tiling> repair_tiling(const MeshGraph& graph, int target, uint32_t seed, 
       for (uint32_t s : set.sites) {
         if (graph.vertex_component[s] != c) kept.add(s);
       }
-      place_initial_sites(graph, target, seed + 7919 * restarts[c], c, &kept);
+      TilingOptions fresh;  // a fresh start samples by distance alone, from another seed
+      fresh.seed = seed + 7919 * restarts[c];
+      place_initial_sites(graph, target, fresh, c, &kept);
       set = std::move(kept);
       rounds_in_violation[c] = 0;
     }
@@ -449,7 +478,7 @@ Result<Tiling> tile_with_sites_for(const MeshGraph& graph, int placement_target,
                                    const TilingOptions& options) {
   SiteSet set;
   set.site_of.assign(graph.vertex_count(), kNone);
-  place_initial_sites(graph, placement_target, options.seed, kNone, &set);
+  place_initial_sites(graph, placement_target, options, kNone, &set);
   FaceTiles tiles;
   for (int round = 0; round < options.relaxation_rounds; ++round) {
     if (!grow_tiles(graph, set.sites, &tiles).is_ok()) break;
@@ -521,9 +550,11 @@ Status check_adjacency(const TriMesh& mesh, const HalfedgeConnectivity& adjacenc
 
 Result<Tiling> build_voronoi_tiling(const TriMesh& mesh, const HalfedgeConnectivity& adjacency,
                                     const TilingOptions& options) {
-  if (options.target_base_faces < 0 || options.relaxation_rounds < 0) {
+  if (options.target_base_faces < 0 || options.relaxation_rounds < 0 ||
+      !(options.decimation_spacing >= 0)) {
     return Status(StatusCode::kInvalidArgument,
-                  "target_base_faces and relaxation_rounds must not be negative");
+                  "target_base_faces, relaxation_rounds and decimation_spacing must not be "
+                  "negative");
   }
   if (mesh.face_count() == 0) return Status(StatusCode::kInvalidMesh, "the mesh has no faces");
   SEMIWAVE_RETURN_IF_ERROR(check_adjacency(mesh, adjacency));

@@ -73,6 +73,13 @@ struct TilingOptions {
   int target_base_faces = 0;
   int relaxation_rounds = 3;  // Lloyd-like moves of each site toward the centre of its tile
   uint32_t seed = 1;          // picks the first site of each component (deterministic per seed)
+  // > 0: after boundary sites and feature corners, sites at the vertices that quadric
+  // decimation to the site count keeps (decimation_sites.h), each one taken when it is at
+  // least decimation_spacing times the site spacing from the sites so far; relaxation leaves
+  // them in place; farthest-point sampling places the rest. 0: farthest-point sampling alone.
+  // Meshes of more than 2^17 faces always take farthest-point sampling (the decimation would
+  // cost more than the rest of the tiling several times over).
+  double decimation_spacing = 0;
 };
 
 // Builds the tiling and its dual.
