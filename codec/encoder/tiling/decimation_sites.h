@@ -1,6 +1,7 @@
 // Site candidates from quadric decimation: the input vertices that survive OpenMesh's quadric
-// edge-collapse decimation (Garland and Heckbert 1997) down to a given vertex count. Decimation keeps the vertices a coarse mesh needs most (tips of protrusions, curved
-// regions, crease ends), so sites taken there give a base mesh closer to a decimated one.
+// edge-collapse decimation (Garland and Heckbert 1997) down to a given vertex count. Decimation
+// keeps the vertices a coarse mesh needs most (tips of protrusions, curved regions, crease ends),
+// so sites taken there give a base mesh closer to a decimated one.
 #pragma once
 
 #include <cstddef>

@@ -117,8 +117,9 @@ std::vector<uint32_t> sites_per_component(const MeshGraph& graph, int target,
   return counts;
 }
 
-// Boundary sites evenly spaced by arc length along every loop, then geodesic farthest-point
-// sampling inside each component.
+// Boundary sites evenly spaced by arc length along every loop, feature corners, the decimation
+// survivors options.decimation_spacing admits (pinned against relaxation), then geodesic
+// farthest-point sampling inside each component.
 // `only`: place the sites of that component alone (kNone: of every component).
 void place_initial_sites(const MeshGraph& graph, int target, const TilingOptions& options,
                          uint32_t only, SiteSet* set) {

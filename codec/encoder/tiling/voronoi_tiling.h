@@ -3,9 +3,10 @@
 //
 // Tiles are sets of input FACES grown by multi-source Dijkstra from sites (input vertices), so
 // tile boundaries are chains of input edges and tile corners (Voronoi vertices) are input
-// vertices. Sites are placed by geodesic farthest-point sampling, relaxed toward the centres of
-// their tiles, then more sites are added (and degenerate corners resolved locally) until every
-// condition below holds and the dual is a valid triangulation with the input's topology; a
+// vertices. Sites are placed by geodesic farthest-point sampling (optionally after sites where
+// quadric decimation keeps vertices: TilingOptions::decimation_spacing), relaxed toward the
+// centres of their tiles, then more sites are added (and degenerate corners resolved locally) until
+// every condition below holds and the dual is a valid triangulation with the input's topology; a
 // component that cannot be repaired starts again from other sites. Sliver tiles the repair left
 // lose their site when the conditions still hold without it.
 //

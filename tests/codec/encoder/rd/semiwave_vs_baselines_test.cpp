@@ -128,8 +128,8 @@ TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size bea
     const char* step;
     double margin_db;
   };
-  for (const Case& c : {Case{"ChineseDragon-10kv.off", "0.001", 1.0},
-                        Case{"fandisk.off", "0.0016", 1.0}}) {
+  for (const Case& c :
+       {Case{"ChineseDragon-10kv.off", "0.001", 1.0}, Case{"fandisk.off", "0.0016", 1.0}}) {
     const std::vector<Point> points =
         run_rd({semiwave::test::real_mesh(c.mesh), "--codecs", "draco,semiwave", "--draco-bits",
                 "8", "--levels", "4", "--steps", c.step});

@@ -1,10 +1,11 @@
 // Decimation-guided sites (TilingOptions::decimation_spacing): the survivors of quadric
 // decimation, and a tiling that takes its sites there and still meets Eck's conditions.
+#include "codec/encoder/tiling/decimation_sites.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <set>
 
-#include "codec/encoder/tiling/decimation_sites.h"
 #include "codec/encoder/tiling/surface_topology.h"
 #include "codec/encoder/tiling/voronoi_tiling.h"
 #include "tests/codec/encoder/tiling/tiling_fixture.h"
