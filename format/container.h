@@ -42,6 +42,8 @@ enum ChunkType : uint32_t {
   kChunkEnd = fourcc("DONE"),       // empty; the last chunk
   // Format 2.0 only (HEAD, BASE and DONE are shared; HEAD's payload differs).
   kChunkLayer = fourcc("LAYR"),  // one or more refinement units (bit-plane, level, faces)
+  // Format 2.0, ancillary: face groups, their boxes and the LAYR chunks serving each.
+  kChunkRegionIndex = fourcc("rIDX"),
 };
 
 // Ancillary chunks (first byte a lowercase ASCII letter) may be skipped by decoders.

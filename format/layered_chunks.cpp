@@ -14,6 +14,8 @@ FormatStatus fail(FormatStatus s, std::string* why, const std::string& text) {
   return s;
 }
 
+}  // namespace
+
 void put_f32(ByteWriter& w, float v) {
   uint32_t bits;
   std::memcpy(&bits, &v, 4);
@@ -27,7 +29,6 @@ bool get_f32(ByteReader& r, float* v) {
   return true;
 }
 
-// LEB128, canonical (spec/FORMAT.md 5.1's varint), at most 5 bytes, value < 2^32.
 void put_varint(ByteWriter& w, uint32_t v) {
   while (v >= 0x80) {
     w.u8(static_cast<uint8_t>(v | 0x80));
@@ -50,8 +51,6 @@ bool get_varint(ByteReader& r, uint32_t* v) {
   }
   return false;
 }
-
-}  // namespace
 
 std::vector<uint8_t> serialize_layered_header(const LayeredHeader& h) {
   ByteWriter w;

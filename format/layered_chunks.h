@@ -13,6 +13,14 @@
 
 namespace semiwave::format {
 
+// LEB128, canonical (spec/FORMAT.md 5.1's varint), at most 5 bytes, value < 2^32; get_varint
+// fails on a short, over-long or too large encoding.
+void put_varint(ByteWriter& w, uint32_t v);
+bool get_varint(ByteReader& r, uint32_t* v);
+// IEEE-754 binary32, little-endian bits.
+void put_f32(ByteWriter& w, float v);
+bool get_f32(ByteReader& r, float* v);
+
 struct LayeredHeader {
   uint8_t transform = 3;  // format/chunks.h's values (butterfly-normal by default)
   uint8_t levels = 0;     // J

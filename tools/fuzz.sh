@@ -13,9 +13,10 @@ cmake --build "$build" --target fuzz_decoder -j "$(nproc)"
 corpus="$build/fuzz-corpus"
 mkdir -p "$corpus"
 # Seeds: each golden stream behind the mode bytes 0x00 (as is), 0x40 (CRCs rewritten after
-# mutation) and 0x85 / 0xC0 (fed in 6-byte / 1-byte pieces).
+# mutation), 0x85 / 0xC0 (fed in 6-byte / 1-byte pieces) and 0x20 / 0x60 (a region client
+# fetching indexed chunks, CRCs as is / rewritten).
 for g in "$root"/tests/codec/decoder/golden/*.swv; do
-  for mode in 00 40 85 c0; do
+  for mode in 00 40 85 c0 20 60; do
     { printf "\\x$mode"; cat "$g"; } > "$corpus/$(basename "$g" .swv)-$mode"
   done
 done

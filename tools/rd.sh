@@ -8,7 +8,9 @@
 #
 # Writes OUT_DIR/rd.csv, OUT_DIR/<mesh>.svg and .png (tools/plot/rd_render.sh) and
 # OUT_DIR/summary.txt (also printed); then OUT_DIR/layers/ (issue #16: one 2.0 stream against
-# separate encodes; SEMIWAVE_RD_LAYERS=0 skips it). Builds the CLI in $SEMIWAVE_BUILD_DIR (default build/).
+# separate encodes; SEMIWAVE_RD_LAYERS=0 skips it) and OUT_DIR/regions.txt (issue #16 part 2:
+# the bytes a viewer fetches for a region of 10 % of the surface against the whole stream,
+# semiwave bench-regions; SEMIWAVE_RD_REGIONS=0 skips it). Builds the CLI in $SEMIWAVE_BUILD_DIR (default build/).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SEMIWAVE_BUILD_DIR:-$root/build}"
@@ -33,5 +35,10 @@ if [[ "${SEMIWAVE_RD_LAYERS:-1}" != 0 ]]; then
     --codecs semiwave,semiwave-layers --layers-step 0.0001220703125 \
     --steps 0.001953125,0.0009765625,0.00048828125,0.000244140625,0.0001220703125 "$@" |
     tee "$out/layers/summary.txt"
+fi
+# Issue #16 part 2: region streams, a region of 10 % of the surface fetched by byte range.
+if [[ "${SEMIWAVE_RD_REGIONS:-1}" != 0 ]]; then
+  "$build/tools/semiwave" bench-regions "${meshes[@]}" --regions 4,8,16,32 --area 0.1 |
+    tee "$out/regions.txt"
 fi
 echo "rd.sh: results in $out"

@@ -247,3 +247,55 @@ const char* swv_decoder_error_name(swv_status code) {
 }
 
 }  // extern "C"
+
+extern "C" {
+
+swv_status swv_decoder_region_index(const swv_decoder* decoder, swv_region_index_info* info) {
+  if (decoder == nullptr || info == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  const semiwave::format::RegionIndex* index = decoder->impl.region_index();
+  if (index == nullptr) return SWV_ERROR_LEVEL_NOT_READY;
+  info->region_count = static_cast<uint32_t>(index->groups.size());
+  info->chunk_count = static_cast<uint32_t>(index->chunks.size());
+  info->layers_offset = decoder->impl.indexed_chunk_offset(0);
+  info->end_offset = decoder->impl.indexed_chunk_offset(index->chunks.size());
+  return SWV_OK;
+}
+
+swv_status swv_decoder_region(const swv_decoder* decoder, uint32_t region, swv_region_info* info) {
+  if (decoder == nullptr || info == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  const semiwave::format::RegionIndex* index = decoder->impl.region_index();
+  if (index == nullptr) return SWV_ERROR_LEVEL_NOT_READY;
+  if (region >= index->groups.size()) return SWV_ERROR_INVALID_ARGUMENT;
+  const semiwave::format::RegionGroup& g = index->groups[region];
+  info->first_face = g.first_face;
+  info->face_count = g.face_count;
+  for (int k = 0; k < 3; ++k) {
+    info->bbox_min[k] = g.bbox_min[k];
+    info->bbox_max[k] = g.bbox_max[k];
+  }
+  return SWV_OK;
+}
+
+swv_status swv_decoder_indexed_chunk(const swv_decoder* decoder, uint32_t chunk,
+                                     swv_indexed_chunk* info) {
+  if (decoder == nullptr || info == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  const semiwave::format::RegionIndex* index = decoder->impl.region_index();
+  if (index == nullptr) return SWV_ERROR_LEVEL_NOT_READY;
+  if (chunk >= index->chunks.size()) return SWV_ERROR_INVALID_ARGUMENT;
+  info->offset = decoder->impl.indexed_chunk_offset(chunk);
+  info->size = index->chunks[chunk].size;
+  info->region = index->chunks[chunk].group;
+  return SWV_OK;
+}
+
+swv_status swv_decoder_skip_to(swv_decoder* decoder, uint64_t offset) {
+  if (decoder == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (decoder->api_error != SWV_OK) return decoder->api_error;
+  try {
+    return decoder->impl.skip_to(offset);
+  } catch (...) {
+    return decoder->api_error = SWV_ERROR_INTERNAL;
+  }
+}
+
+}  // extern "C"

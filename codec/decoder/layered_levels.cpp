@@ -44,6 +44,21 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
                                        &why) != format::FormatStatus::kOk) {
     return fail(SWV_ERROR_MALFORMED, label + ": " + why);
   }
+  // A region stream's chunk serves the one group the index names.
+  if (have_index_) {
+    const uint32_t g = region_index_.chunks[next_indexed_].group;
+    const format::RegionGroup& group = region_index_.groups[g];
+    for (const format::LayerUnit& u : units) {
+      if (u.first_face < group.first_face ||
+          u.first_face + u.face_count > group.first_face + group.face_count) {
+        return fail(SWV_ERROR_MALFORMED,
+                    label + ": unit on faces " + std::to_string(u.first_face) + " +" +
+                        std::to_string(u.face_count) + " outside group " + std::to_string(g) +
+                        " (faces " + std::to_string(group.first_face) + " +" +
+                        std::to_string(group.face_count) + ") the region index gives it");
+      }
+    }
+  }
   // Plane order per (level, face), checked for the whole chunk before any unit is applied:
   // every face of a unit must be at the plane above it (or have none yet, for any plane).
   std::vector<std::pair<int, std::vector<uint8_t>>> planes;  // levels this chunk changes

@@ -136,6 +136,49 @@ swv_status swv_decoder_predicted_mesh_double(const swv_decoder* decoder, int lev
                                              uint32_t* indices, size_t index_capacity,
                                              size_t* vertex_count, size_t* triangle_count);
 
+/* Region streams (format 2.0 written with face groups, spec/FORMAT-2.md 4.3): an index right
+ * after the base mesh lists the groups of base faces (regions), a box per region, and the
+ * size and region of every coefficient chunk after it, which follow the index back to back.
+ * A viewer fetches the stream up to the end of the index, then, by byte range, only the
+ * chunks of the regions it sees, each fed after swv_decoder_skip_to(its offset); those
+ * regions are refined, the others keep zero details (no cracks: every level is one mesh). */
+typedef struct swv_region_index_info {
+  uint32_t region_count;  /* groups of base faces, >= 1 */
+  uint32_t chunk_count;   /* coefficient chunks after the index */
+  uint64_t layers_offset; /* stream offset of the first of them: the byte after the index */
+  uint64_t end_offset;    /* stream offset after the last of them (where 'DONE' is, if sent) */
+} swv_region_index_info;
+
+typedef struct swv_region_info {
+  uint32_t first_face, face_count; /* base faces [first_face, first_face + face_count) */
+  float bbox_min[3], bbox_max[3];  /* contains the region's finest-level positions once the
+                                      whole stream is in (informative: prefixes may differ) */
+} swv_region_info;
+
+typedef struct swv_indexed_chunk {
+  uint64_t offset; /* stream offset of the chunk's first byte */
+  uint32_t size;   /* bytes to fetch, framing included */
+  uint32_t region; /* the region whose coefficients it refines */
+} swv_indexed_chunk;
+
+/* SWV_OK and *info filled once the index chunk is in; SWV_ERROR_LEVEL_NOT_READY before it or
+ * for a stream without one. O(1). */
+swv_status swv_decoder_region_index(const swv_decoder* decoder, swv_region_index_info* info);
+/* Region `region` (< region_count) and indexed chunk `chunk` (< chunk_count, in stream
+ * order); SWV_ERROR_LEVEL_NOT_READY without an index, SWV_ERROR_INVALID_ARGUMENT for an index
+ * out of range or a NULL pointer. O(1). */
+swv_status swv_decoder_region(const swv_decoder* decoder, uint32_t region, swv_region_info* info);
+swv_status swv_decoder_indexed_chunk(const swv_decoder* decoder, uint32_t chunk,
+                                     swv_indexed_chunk* info);
+/* Declares that the next byte fed is stream byte `offset`, which must be the offset of an
+ * indexed chunk not yet reached, or end_offset (to feed 'DONE'); the bytes in between are
+ * never asked for. Allowed only after the index and between chunks (no partial chunk fed).
+ * Misuse returns SWV_ERROR_INVALID_ARGUMENT and changes nothing (not sticky); an offset past
+ * max_stream_bytes is SWV_ERROR_LIMIT_EXCEEDED (sticky). Every chunk fed after the index is
+ * still checked against it: the indexed size, and units inside the indexed region only
+ * (SWV_ERROR_MALFORMED). O(log chunk_count). */
+swv_status swv_decoder_skip_to(swv_decoder* decoder, uint64_t offset);
+
 /* The sticky error (SWV_OK if none) and its message ("" if none): the message names the
  * chunk, e.g. "chunk #3 'LEVL' (level 2) at byte 1180: checksum mismatch". The pointer
  * stays valid until the decoder is destroyed. */

@@ -42,6 +42,18 @@ class Decoder {
     return get_mesh(true, level, positions, indices);
   }
 
+  // Region streams (swv_decoder_region_index and the calls after it).
+  swv_status region_index(swv_region_index_info* info) const {
+    return swv_decoder_region_index(d_, info);
+  }
+  swv_status region(uint32_t i, swv_region_info* info) const {
+    return swv_decoder_region(d_, i, info);
+  }
+  swv_status indexed_chunk(uint32_t i, swv_indexed_chunk* info) const {
+    return swv_decoder_indexed_chunk(d_, i, info);
+  }
+  swv_status skip_to(uint64_t offset) { return swv_decoder_skip_to(d_, offset); }
+
   const swv_decoder* get() const { return d_; }
 
  private:

@@ -159,6 +159,7 @@ swv_status StreamDecoder::step(const uint8_t* data, size_t size, size_t* used, s
       return fail(SWV_ERROR_INTERNAL, "unexpected framing status");
   }
   if (swv_status s = handle_chunk(chunk)) return s;
+  last_type_ = chunk.type;
   *used = chunk.total_size;
   unit_offset_ += chunk.total_size;
   ++chunk_index_;
@@ -176,6 +177,10 @@ swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
       return fail(SWV_ERROR_MALFORMED, label + ": the first chunk must be 'HEAD'");
     }
     return layered_ ? handle_layered_header(chunk) : handle_header(chunk);
+  }
+  if (layered_ && chunk.type == format::kChunkRegionIndex) return handle_region_index(chunk);
+  if (have_index_) {
+    if (swv_status s = check_indexed_position(chunk)) return s;
   }
   if (!known) {
     if (format::is_ancillary(chunk.type)) return SWV_OK;  // skippable by definition
@@ -195,7 +200,11 @@ swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
   }
   // Stage::kLevels
   if (chunk.type == format::kChunkLevel) return handle_level(chunk);
-  if (chunk.type == format::kChunkLayer) return handle_layer(chunk);
+  if (chunk.type == format::kChunkLayer) {
+    const swv_status s = handle_layer(chunk);
+    if (s == SWV_OK && have_index_) ++next_indexed_;
+    return s;
+  }
   if (layered_) {  // any prefix of the layers is a complete 2.0 stream
     if (chunk.length != 0) return fail(SWV_ERROR_MALFORMED, label + ": end chunk not empty");
     stage_ = Stage::kDone;

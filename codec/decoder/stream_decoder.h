@@ -20,6 +20,7 @@
 #include "format/chunks.h"
 #include "format/container.h"
 #include "format/layered_chunks.h"
+#include "format/region_index.h"
 
 struct ZSTD_DCtx_s;
 
@@ -68,6 +69,13 @@ class StreamDecoder {
   // outside 0..J. The decoder's state is unchanged; cost linear in the level's size.
   Status predicted_positions(int level, std::vector<Vec3>* out) const;
 
+  // Format 2.0 region streams (region_index.cpp): the index once its chunk is in (else null),
+  // the stream offset of indexed chunk i (i = chunk count: the end of the last one), and a
+  // jump over indexed chunks the caller does not fetch (swv_decoder_skip_to's contract).
+  const format::RegionIndex* region_index() const { return have_index_ ? &region_index_ : nullptr; }
+  uint64_t indexed_chunk_offset(size_t i) const { return chunk_offsets_[i]; }
+  swv_status skip_to(uint64_t offset);
+
   swv_status error() const { return error_; }
   const std::string& error_message() const { return error_message_; }
   // Bytes accepted so far (the stream offset of the next byte).
@@ -94,6 +102,10 @@ class StreamDecoder {
   swv_status handle_layered_header(const format::ChunkView& chunk);
   swv_status handle_layer(const format::ChunkView& chunk);
   swv_status resynthesize();
+  // The region index (only right after BASE), and the rule for every chunk after it: the
+  // next indexed LAYR chunk with its indexed size, or DONE after the last one.
+  swv_status handle_region_index(const format::ChunkView& chunk);
+  swv_status check_indexed_position(const format::ChunkView& chunk);
   // Level `level` from `coarse` (the stream's transform and update; coefficients null: zero).
   Status synthesize(int level, const std::vector<Vec3>& coarse, const QuantizedLevel* quantized,
                     std::vector<Vec3>* fine) const;
@@ -110,6 +122,7 @@ class StreamDecoder {
   uint64_t unit_offset_ = 0;  // stream offset of the unit being decoded
   uint32_t chunk_index_ = 0;  // index of the chunk being decoded (the preamble is not one)
   int label_level_ = -1;      // level of the LEVL chunk being decoded, for messages
+  uint32_t last_type_ = 0;    // type of the last chunk accepted (0 before the first)
 
   format::Preamble preamble_;
   format::StreamHeader header_;
@@ -140,6 +153,14 @@ class StreamDecoder {
   int dirty_from_ = 1 << 30;  // lowest level whose positions are stale
   int finest_received_ = 0;   // finest level with at least one unit
   uint64_t units_applied_ = 0;
+
+  // Region index: chunk_offsets_[i] is indexed chunk i's stream offset (one more entry: the
+  // end of the last); next_indexed_ the chunk expected next.
+  bool have_index_ = false;
+  format::RegionIndex region_index_;
+  std::vector<uint64_t> chunk_offsets_;
+  size_t next_indexed_ = 0;
+  uint32_t index_chunk_number_ = 0;  // chunk_index_ of the index chunk
 };
 
 }  // namespace semiwave::decoder

@@ -1,9 +1,13 @@
 // libFuzzer target over the decoder's whole input surface. Input = one mode byte, then the
 // stream bytes. Mode bit 7: feed in pieces of 1 + (mode & 0x3F) bytes (the incremental
 // paths); bit 6: first rewrite every chunk's CRC to match, so mutations get past the
-// checksum into the header, Draco, zstd and coefficient parsers. Then finish(), every
-// ready level is read back, and the finest level is predicted from them. Any crash, sanitizer
-// report, leak or hang is a bug. Seeds: the golden streams with a few mode bytes (tools/fuzz.sh).
+// checksum into the header, Draco, zstd and coefficient parsers. Mode 0x20 without bit 7: a
+// range-fetching client, once a region index is in (fed whole, a chunk at a time, up to it):
+// only the indexed chunks of the odd regions, each after skip_to, then the end chunk; the
+// index's offsets, sizes and boxes are read through the C API and checked against the stream.
+// Then finish(), every ready level is read back, and the finest level is predicted from them. Any
+// crash, sanitizer report, leak or hang is a bug. Seeds: the golden streams with a few mode bytes
+// (tools/fuzz.sh).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -25,6 +29,36 @@ void fix_checksums(std::vector<uint8_t>* s) {
   }
 }
 
+// The region client of mode 0x20. Chunks up to the index are fed whole, by their framing.
+void feed_regions(swv_decoder* d, const std::vector<uint8_t>& s) {
+  const size_t preamble = semiwave::format::kPreambleSize;
+  if (swv_decoder_feed(d, s.data(), s.size() < preamble ? s.size() : preamble) != SWV_OK) return;
+  size_t pos = preamble;
+  swv_region_index_info info;
+  while (swv_decoder_region_index(d, &info) != SWV_OK) {
+    if (pos + semiwave::format::kChunkOverhead > s.size()) return;
+    const uint64_t end = pos + uint64_t{semiwave::format::kChunkOverhead} +
+                         semiwave::format::load_u32(s.data() + pos + 4);
+    if (end > s.size() || swv_decoder_feed(d, s.data() + pos, end - pos) != SWV_OK) return;
+    pos = end;
+  }
+  if (info.layers_offset != pos || info.end_offset < pos) __builtin_trap();
+  uint64_t next = info.layers_offset;
+  for (uint32_t i = 0; i < info.chunk_count; ++i) {
+    swv_indexed_chunk c;
+    if (swv_decoder_indexed_chunk(d, i, &c) != SWV_OK || c.offset != next) __builtin_trap();
+    next += c.size;
+    swv_region_info r;
+    if (swv_decoder_region(d, c.region, &r) != SWV_OK) __builtin_trap();
+    if (c.region % 2 == 0 || c.offset + c.size > s.size()) continue;
+    if (swv_decoder_skip_to(d, c.offset) != SWV_OK) return;
+    if (swv_decoder_feed(d, s.data() + c.offset, c.size) != SWV_OK) return;
+  }
+  if (next != info.end_offset) __builtin_trap();
+  if (info.end_offset >= s.size() || swv_decoder_skip_to(d, info.end_offset) != SWV_OK) return;
+  swv_decoder_feed(d, s.data() + info.end_offset, s.size() - info.end_offset);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -40,9 +74,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   swv_decoder* d = swv_decoder_create(&limits);
   if (d == nullptr) return 0;
   const size_t piece = (mode & 0x80u) ? 1 + (mode & 0x3Fu) : stream.size() + 1;
-  for (size_t i = 0; i < stream.size(); i += piece) {
-    const size_t n = piece < stream.size() - i ? piece : stream.size() - i;
-    if (swv_decoder_feed(d, stream.data() + i, n) != SWV_OK) break;
+  if ((mode & 0xA0u) == 0x20u) {
+    feed_regions(d, stream);
+  } else {
+    for (size_t i = 0; i < stream.size(); i += piece) {
+      const size_t n = piece < stream.size() - i ? piece : stream.size() - i;
+      if (swv_decoder_feed(d, stream.data() + i, n) != SWV_OK) break;
+    }
   }
   swv_decoder_finish(d);
   (void)swv_decoder_error_message(d);

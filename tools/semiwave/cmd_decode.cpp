@@ -1,5 +1,7 @@
-// `semiwave decode IN.swv OUT_MESH [--level k] [--bytes N] [--best-effort] [--json]`:
-// decodes a stream (or its first N bytes, as a viewer mid-download does) and writes one level.
+// `semiwave decode IN.swv OUT_MESH [--level k] [--bytes N | --region BOX] [--best-effort]
+// [--json]`: decodes a stream (or its first N bytes, as a viewer mid-download does, or only
+// the regions of a region stream that meet a box, as a viewer fetching by byte range does)
+// and writes one level.
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -11,6 +13,7 @@
 #include "codec/decoder/semiwave_decoder.hpp"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/region_fetch.h"
 
 namespace semiwave::cli {
 namespace {
@@ -22,6 +25,7 @@ struct DecodeArgs {
   bool best_effort = false;
   bool predict = false;  // levels beyond the ready ones: predicted, missing coefficients = 0
   bool json = false;
+  std::vector<double> region;  // x0 y0 z0 x1 y1 z1, or empty
 };
 
 int run_decode(const DecodeArgs& a) {
@@ -33,9 +37,20 @@ int run_decode(const DecodeArgs& a) {
   if (prefix) bytes.resize(static_cast<size_t>(a.bytes));
 
   Decoder d;
-  swv_status s = d.feed(bytes);
-  // A prefix is expected to stop mid-stream; a whole file must be complete.
-  if (s == SWV_OK && !prefix) s = d.finish();
+  swv_status s = SWV_OK;
+  RegionFetch fetched;
+  const bool by_region = !a.region.empty();
+  if (by_region) {
+    const double lo[3] = {a.region[0], a.region[1], a.region[2]};
+    const double hi[3] = {a.region[3], a.region[4], a.region[5]};
+    const Status f = fetch_regions(
+        bytes, [&](const swv_region_info& r) { return region_box_meets(r, lo, hi); }, &d, &fetched);
+    if (!f.is_ok()) return report_error(Status(f.code(), a.in + ": " + f.message()));
+  } else {
+    s = d.feed(bytes);
+    // A prefix is expected to stop mid-stream; a whole file must be complete.
+    if (s == SWV_OK && !prefix) s = d.finish();
+  }
   const int ready = d.levels_ready();
   const int total = d.level_count();
   std::string warning;
@@ -89,7 +104,7 @@ int run_decode(const DecodeArgs& a) {
   if (a.json) {
     nlohmann::json j = {{"input", a.in},
                         {"output", a.out},
-                        {"bytes_read", bytes.size()},
+                        {"bytes_read", by_region ? fetched.bytes_fetched : bytes.size()},
                         {"level", level},
                         {"predicted", predicted},
                         {"levels_ready", ready},
@@ -98,13 +113,25 @@ int run_decode(const DecodeArgs& a) {
                         {"vertices", mesh.positions.size()},
                         {"triangles", mesh.triangles.size()}};
     if (!warning.empty()) j["error"] = warning;
+    if (by_region) {
+      j["bytes_fetched"] = fetched.bytes_fetched;
+      j["regions"] = fetched.region_count;
+      j["regions_fetched"] = fetched.selected;
+      j["ranges_fetched"] = fetched.ranges;
+    }
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << (predicted ? "predicted level " : "decoded level ") << level << " of levels 0.."
               << total - 1 << (predicted ? " from level " + std::to_string(ready - 1) : "") << " ("
               << mesh.positions.size() << " vertices, " << mesh.triangles.size()
-              << " triangles) from " << bytes.size() << " bytes" << (prefix ? " (prefix)" : "")
-              << " -> " << a.out << "\n";
+              << " triangles) from ";
+    if (by_region) {
+      std::cout << fetched.bytes_fetched << " of " << bytes.size() << " bytes ("
+                << fetched.selected.size() << " of " << fetched.region_count << " regions)";
+    } else {
+      std::cout << bytes.size() << " bytes" << (prefix ? " (prefix)" : "");
+    }
+    std::cout << " -> " << a.out << "\n";
   }
   return 0;
 }
@@ -118,10 +145,17 @@ void setup_decode(CLI::App& app) {
   cmd->add_option("OUT_MESH", a->out, "the mesh to write (format by extension)")->required();
   cmd->add_option("--level", a->level, "level to write (default: the finest available)")
       ->check(CLI::NonNegativeNumber);
+  auto* region = cmd->add_option(
+      "--region", a->region,
+      "x0,y0,z0,x1,y1,z1: a region stream (encode --format 2 --regions N) fetched as a viewer "
+      "would, only the header, base mesh, region index and the chunks of the regions whose "
+      "boxes meet this box; those regions are refined, the rest keep zero details");
+  region->delimiter(',')->expected(6);
   cmd->add_option("--bytes", a->bytes,
                   "decode only the first N bytes, as a viewer mid-download; writes the finest "
                   "level complete within them")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(region);
   cmd->add_flag("--best-effort", a->best_effort,
                 "on a corrupt or truncated stream, write the finest level before the error "
                 "(warning on stderr, exit 0) instead of failing");

@@ -91,6 +91,7 @@ int run_encode(const EncodeArgs& a) {
   o.stream.writer.format_major = static_cast<uint8_t>(a.format);
   o.stream.writer.layered.max_bytes = a.max_bytes;
   o.stream.writer.layered.regions = a.regions;
+  o.stream.writer.layered.region_index = a.regions > 1;  // one group per chunk, rIDX after BASE
   if ((a.max_bytes || a.regions != 1) && a.format != 2) {
     return report_error(Status(StatusCode::kInvalidArgument,
                                "--bytes and --regions cut or split a format 2 stream: add "
@@ -145,6 +146,7 @@ int run_encode(const EncodeArgs& a) {
         {"refinement_points", st.refinement_points},
         {"layer_coded_bytes", st.layer_coded_bytes},
         {"layer_entropy_bytes", st.layer_entropy_bytes},
+        {"region_index_bytes", st.region_index_bytes},
         {"complete_bytes", a.format == 2 ? st.complete_bytes : e.stream.bytes.size()},
         {"level_sizes", levels},
         {"repairs", repairs_json(e.repairs)},
@@ -241,8 +243,9 @@ void setup_encode(CLI::App& app) {
                   "format 2: end the stream at its last refinement point within N bytes")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--regions", a->regions,
-                  "format 2: split every unit into this many groups of base faces, so a viewer "
-                  "can refine the regions it sees")
+                  "format 2: split every unit into this many groups of base faces, one group "
+                  "per chunk, with a region index after the base mesh, so a viewer can fetch "
+                  "and refine only the regions it sees (semiwave decode --region)")
       ->check(CLI::Range(1, 65535));
   cmd->add_option("--threads", a->threads,
                   "encoder threads (0: all cores); the stream is the same for every count")

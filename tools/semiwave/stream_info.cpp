@@ -16,6 +16,7 @@
 #include "format/coefficient_layout.h"
 #include "format/container.h"
 #include "format/layered_chunks.h"
+#include "format/region_index.h"
 #include "tools/semiwave/command.h"
 
 namespace semiwave::cli {
@@ -91,6 +92,24 @@ void describe_layered_chunk(const format::ChunkView& c, nlohmann::json* j, nlohm
                       {"faces", u.face_count}});
     }
     (*cj)["units"] = list;
+  }
+  format::RegionIndex index;
+  if (c.type == format::kChunkRegionIndex &&
+      format::parse_region_index(c.payload, c.length, header.base_face_count, &index, &why) ==
+          format::FormatStatus::kOk) {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const format::RegionGroup& g : index.groups) {
+      groups.push_back({{"first_face", g.first_face},
+                        {"faces", g.face_count},
+                        {"bbox_min", g.bbox_min},
+                        {"bbox_max", g.bbox_max}});
+    }
+    nlohmann::json sizes = nlohmann::json::array(), served = nlohmann::json::array();
+    for (const format::IndexedChunk& ic : index.chunks) {
+      sizes.push_back(ic.size);
+      served.push_back(ic.group);
+    }
+    (*cj)["region_index"] = {{"groups", groups}, {"chunk_bytes", sizes}, {"chunk_groups", served}};
   }
 }
 
@@ -262,6 +281,10 @@ int print_stream_info(const std::string& path, bool json) {
           }
         }
         std::cout << ")";
+      }
+      if (c.contains("region_index")) {
+        std::cout << " (region index: " << c["region_index"]["groups"].size() << " groups, "
+                  << c["region_index"]["chunk_bytes"].size() << " chunks)";
       }
       if (!c["crc_ok"].get<bool>()) std::cout << " CRC MISMATCH";
       std::cout << "\n";

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "codec/decoder/region_ranges.h"
+#include "codec/encoder/stream/region_boxes.h"
 #include "format/bitplane_coding.h"
 #include "format/container.h"
 #include "format/range_coder.h"
@@ -32,6 +33,7 @@ double reconstruction(int32_t q, int k) {
 
 struct Unit {
   format::LayerUnit header;
+  uint32_t group = 0;
   double gain = 0;   // estimated distortion decrease
   size_t bytes = 0;  // coded alone, header included
 };
@@ -106,15 +108,108 @@ size_t unit_header_bytes(const format::LayerUnit& u) {
   return w.size() - 1;
 }
 
+// Chunk framing of `payload` as write_chunk lays it out, for the index's sizes.
+size_t framed_size(const std::vector<uint8_t>& payload) {
+  return payload.size() + format::kChunkOverhead;
+}
+
+// A region stream (spec/FORMAT-2.md 4.3): units in the greedy order, each group's pending
+// units closing into a chunk of that group alone once they pass the group's share of the
+// chunk size; then the index of the chunks kept under max_bytes, and the chunks.
+Result<std::vector<uint8_t>> write_region_stream(
+    const format::LayeredHeader& header, const std::vector<uint8_t>& draco_bytes,
+    const SemiRegularLayout& layout, const std::vector<LevelData>& data,
+    const std::vector<uint32_t>& edge_starts, const std::vector<Unit>& order,
+    std::vector<format::RegionGroup> groups, double cap, const LayeredOptions& options,
+    LayeredStatistics& st) {
+  const size_t group_count = groups.size();
+  format::RegionIndex index;
+  index.groups = std::move(groups);
+  std::vector<std::vector<uint8_t>> payloads;
+  std::vector<std::vector<format::LayerUnit>> pending(group_count);
+  std::vector<size_t> pending_bytes(group_count, 0);
+  size_t closed = 0;
+  auto flush = [&](uint32_t g) {
+    if (pending[g].empty()) return;
+    format::ByteWriter payload;
+    format::write_layer_chunk_header(payload, pending[g]);
+    const std::vector<uint8_t> coded = code_units(pending[g], data, layout, edge_starts);
+    payload.raw(coded);
+    st.coded_bytes += coded.size();
+    payloads.push_back(std::move(payload.bytes()));
+    index.chunks.push_back({static_cast<uint32_t>(framed_size(payloads.back())), g});
+    closed += pending_bytes[g];
+    pending[g].clear();
+    pending_bytes[g] = 0;
+  };
+  const size_t fixed = format::kPreambleSize + 2 * format::kChunkOverhead +
+                       format::kLayeredHeaderSize + draco_bytes.size();
+  for (const Unit& u : order) {
+    st.entropy_bytes += unit_entropy_bits(u.header, data[u.header.level], layout, edge_starts) / 8;
+    // The single-group share (a fraction of the bytes before), split among the groups.
+    const double share =
+        std::max(64.0, std::min(cap, options.chunk_growth * static_cast<double>(fixed + closed)) /
+                           static_cast<double>(group_count));
+    const uint32_t g = u.group;
+    if (!pending[g].empty() && (pending_bytes[g] + u.bytes > share || pending[g].size() == 255)) {
+      flush(g);
+    }
+    pending[g].push_back(u.header);
+    pending_bytes[g] += u.bytes;
+  }
+  for (uint32_t g = 0; g < group_count; ++g) flush(g);
+
+  format::ByteWriter out;
+  format::write_preamble(out, format::kLayeredMajorVersion);
+  const std::vector<uint8_t> head = format::serialize_layered_header(header);
+  format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
+  st.header_bytes = out.size();
+  format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
+  st.base_bytes = out.size() - st.header_bytes;
+  // Stream size with the first n chunks: the index shrinks with n, so the largest n within
+  // max_bytes is found by counting down.
+  auto size_with = [&](size_t n) {
+    format::RegionIndex kept = index;
+    kept.chunks.resize(n);
+    size_t size =
+        out.size() + format::serialize_region_index(kept).size() + 2 * format::kChunkOverhead;
+    for (size_t i = 0; i < n; ++i) size += index.chunks[i].size;
+    return size;
+  };
+  st.complete_bytes = size_with(payloads.size());
+  size_t kept = payloads.size();
+  if (options.max_bytes) {
+    if (size_with(0) > options.max_bytes) {
+      return Status(StatusCode::kInvalidArgument,
+                    "layered writer: " + std::to_string(options.max_bytes) +
+                        " bytes cannot hold the header, the base mesh and the region index (" +
+                        std::to_string(size_with(0)) + ")");
+    }
+    while (size_with(kept) > options.max_bytes) --kept;
+  }
+  index.chunks.resize(kept);
+  const std::vector<uint8_t> index_bytes = format::serialize_region_index(index);
+  format::write_chunk(out, format::kChunkRegionIndex, index_bytes.data(), index_bytes.size());
+  st.index_bytes = framed_size(index_bytes);
+  for (size_t i = 0; i < kept; ++i) {
+    format::write_chunk(out, format::kChunkLayer, payloads[i].data(), payloads[i].size());
+    st.refinement_points.push_back(out.size());
+    st.units += payloads[i][0];
+  }
+  format::write_chunk(out, format::kChunkEnd, nullptr, 0);
+  return std::move(out.bytes());
+}
+
 }  // namespace
 
 Result<std::vector<uint8_t>> write_layered_stream(
     const format::LayeredHeader& header, const std::vector<uint8_t>& draco_bytes,
     const SemiRegularLayout& layout, const std::vector<QuantizedLevel>& levels,
-    const std::vector<double>& weights, const LayeredOptions& options, LayeredStatistics* stats) {
+    const std::vector<double>& weights, const std::vector<Vec3>& finest,
+    const LayeredOptions& options, LayeredStatistics* stats) {
   const int J = header.levels;
   if (levels.size() != static_cast<size_t>(J) + 1 || weights.size() != levels.size() ||
-      layout.levels() != J || options.regions == 0) {
+      layout.levels() != J || options.regions == 0 || finest.size() != layout.vertex_count(J)) {
     return Status(StatusCode::kInvalidArgument,
                   "layered writer: levels, weights and layout differ");
   }
@@ -154,8 +249,9 @@ Result<std::vector<uint8_t>> write_layered_stream(
       std::vector<Unit> group_units;
       for (uint32_t g = 0; g < groups; ++g) {
         Unit u;
-        const uint32_t f0 = static_cast<uint32_t>(uint64_t{faces} * g / groups);
-        const uint32_t f1 = static_cast<uint32_t>(uint64_t{faces} * (g + 1) / groups);
+        const uint32_t f0 = group_first_face(faces, groups, g);
+        const uint32_t f1 = group_first_face(faces, groups, g + 1);
+        u.group = g;
         u.header = {static_cast<uint8_t>(j), static_cast<uint8_t>(k), f0, f1 - f0};
         for (const format::VertexRange& r :
              decoder::region_vertex_ranges(layout, edge_starts, j, f0, f1)) {
@@ -224,6 +320,11 @@ Result<std::vector<uint8_t>> write_layered_stream(
     if (best < 0) break;
     for (const Unit& u : planes[best][next[best]]) order.push_back(u);
     ++next[best];
+  }
+
+  if (options.region_index && groups > 1) {
+    return write_region_stream(header, draco_bytes, layout, data, edge_starts, order,
+                               region_groups(layout, groups, finest), cap, options, st);
   }
 
   // Chunks: consecutive units until the chunk reaches its share; then code and frame them.

@@ -9,6 +9,7 @@
 #include "codec/common/quantization.h"
 #include "codec/common/semi_regular_layout.h"
 #include "codec/common/status.h"
+#include "codec/common/vec3.h"
 #include "format/layered_chunks.h"
 
 namespace semiwave::stream {
@@ -21,6 +22,10 @@ struct LayeredOptions {
   // Every unit split into this many groups of base faces (view-dependent streams; 1 = only
   // units above chunk_cap are split).
   uint32_t regions = 1;
+  // With regions > 1: every LAYR chunk holds the units of one group only, and a region index
+  // (rIDX: groups, boxes, chunk sizes) follows BASE, so a viewer can fetch by byte range the
+  // chunks of the groups it sees (spec/FORMAT-2.md 4.3).
+  bool region_index = false;
   // > 0: the stream ends (with DONE) at the last refinement point within this many bytes.
   uint64_t max_bytes = 0;
 };
@@ -28,6 +33,7 @@ struct LayeredOptions {
 struct LayeredStatistics {
   size_t header_bytes = 0;                // preamble and HEAD
   size_t base_bytes = 0;                  // the BASE chunk
+  size_t index_bytes = 0;                 // the rIDX chunk (region streams only)
   std::vector<size_t> refinement_points;  // stream offset after each LAYR chunk written
   size_t units = 0;                       // units written
   size_t complete_bytes = 0;              // the stream's size without max_bytes
@@ -38,15 +44,14 @@ struct LayeredStatistics {
 };
 
 // levels[j] (j = 1..J): the closed loop's integers, all at header's steps; weights[j]: squared
-// finest-level displacement per unit squared coefficient of level j (level_basis_energy).
+// finest-level displacement per unit squared coefficient of level j (level_basis_energy);
+// finest: the complete stream's finest-level positions (the region index's boxes).
 // Fails (kInvalidArgument) when a |q| reaches 2^30, sizes disagree, or max_bytes cannot hold
 // the base mesh.
-Result<std::vector<uint8_t>> write_layered_stream(const format::LayeredHeader& header,
-                                                  const std::vector<uint8_t>& draco_bytes,
-                                                  const SemiRegularLayout& layout,
-                                                  const std::vector<QuantizedLevel>& levels,
-                                                  const std::vector<double>& weights,
-                                                  const LayeredOptions& options,
-                                                  LayeredStatistics* stats = nullptr);
+Result<std::vector<uint8_t>> write_layered_stream(
+    const format::LayeredHeader& header, const std::vector<uint8_t>& draco_bytes,
+    const SemiRegularLayout& layout, const std::vector<QuantizedLevel>& levels,
+    const std::vector<double>& weights, const std::vector<Vec3>& finest,
+    const LayeredOptions& options, LayeredStatistics* stats = nullptr);
 
 }  // namespace semiwave::stream

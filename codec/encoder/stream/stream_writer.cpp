@@ -80,11 +80,13 @@ Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
   header.bbox_max = {static_cast<float>(hi.x), static_cast<float>(hi.y), static_cast<float>(hi.z)};
   LayeredStatistics layered;
   auto bytes = write_layered_stream(header, input.base.draco_bytes, layout.value(), loop.levels,
-                                    weights.value(), opt.writer.layered, &layered);
+                                    weights.value(), loop.reconstruction.back(), opt.writer.layered,
+                                    &layered);
   if (!bytes.is_ok()) return bytes.status();
   *stats = StreamStatistics{};
   stats->preamble_and_header_bytes = layered.header_bytes;
   stats->level_bytes = {layered.base_bytes};
+  stats->region_index_bytes = layered.index_bytes;
   stats->level_packed_bytes = {0};
   stats->level_zero_run_parts = {0};
   stats->end_bytes = format::kChunkOverhead;

@@ -69,6 +69,7 @@ struct StreamStatistics {
   size_t complete_bytes = 0;
   double layer_entropy_bytes = 0;  // LayeredStatistics::entropy_bytes and coded_bytes
   size_t layer_coded_bytes = 0;
+  size_t region_index_bytes = 0;  // the rIDX chunk of a region stream, framing included
   double closed_loop_seconds = 0, entropy_seconds = 0;
 };
 

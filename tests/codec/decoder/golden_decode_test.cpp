@@ -97,10 +97,11 @@ TEST_CASE("every prefix decodes to the right levels or reports truncation", "[go
 
 TEST_CASE("every single-byte change is detected or harmless", "[golden][corrupt]") {
   std::vector<std::string> names(std::begin(kGoldens), std::end(kGoldens));
-  names.push_back("ico_layers_j3");  // format 2.0 (layered_golden_test.cpp)
+  names.push_back("ico_layers_j3");   // format 2.0 (layered_golden_test.cpp)
+  names.push_back("ico_regions_j3");  // format 2.0 with a region index (region_stream_test.cpp)
   for (const std::string& name : names) {
     INFO(name);
-    const bool layered = name == "ico_layers_j3";
+    const bool layered = name == "ico_layers_j3" || name == "ico_regions_j3";
     const auto bytes = golden_stream(name);
     const auto pinned = golden_digests(name);
     size_t harmless = 0;

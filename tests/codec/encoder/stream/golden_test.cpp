@@ -68,6 +68,12 @@ std::vector<Golden> goldens() {
   layers.writer.format_major = format::kLayeredMajorVersion;
   layers.writer.layered.regions = 2;
   g.push_back({"ico_layers_j3", layers});
+  // A region stream: four groups of 20 base faces, each LAYR chunk one group's, and the
+  // region index after BASE (spec/FORMAT-2.md 4.3).
+  StreamOptions regions = layers;
+  regions.writer.layered.regions = 4;
+  regions.writer.layered.region_index = true;
+  g.push_back({"ico_regions_j3", regions});
   return g;
 }
 

@@ -193,3 +193,52 @@ TEST_CASE("2.0: face groups split every unit; corrupt units are refused whole",
   REQUIRE(d.finish() == SWV_OK);
   CHECK(squared_error(finest(d, 2), e.value().reconstruction[2]) == 0.0);
 }
+
+TEST_CASE("2.0 region streams: one group per chunk, the unsplit reconstruction, cut with its index",
+          "[stream][layered][regions]") {
+  StreamOptions o = layered_options(3, 1.0 / 2048);
+  auto in = procedural_stream_input(o, 1);  // 320 base faces
+  REQUIRE(in.is_ok());
+  auto plain = encode_stream(in.value());
+  REQUIRE(plain.is_ok());
+  StreamInput regional = in.value();
+  regional.options.writer.layered.regions = 8;
+  regional.options.writer.layered.region_index = true;
+  auto e = encode_stream(regional);
+  REQUIRE(e.is_ok());
+  const auto& bytes = e.value().bytes;
+  CHECK(e.value().stats.region_index_bytes > format::kChunkOverhead);
+  Decoder full, unsplit;
+  REQUIRE(full.feed(bytes) == SWV_OK);
+  REQUIRE(full.finish() == SWV_OK);
+  REQUIRE(unsplit.feed(plain.value().bytes) == SWV_OK);
+  // The same integers in other units: the complete streams decode to the same mesh.
+  CHECK(finest(full, 3) == finest(unsplit, 3));
+  swv_region_index_info info;
+  REQUIRE(full.region_index(&info) == SWV_OK);
+  CHECK(info.region_count == 8);
+  CHECK(info.chunk_count == e.value().stats.refinement_points.size());
+  CHECK(info.end_offset + format::kChunkOverhead == bytes.size());
+  std::vector<int> chunks_per_region(8, 0);
+  for (uint32_t i = 0; i < info.chunk_count; ++i) {
+    swv_indexed_chunk c;
+    REQUIRE(full.indexed_chunk(i, &c) == SWV_OK);
+    CHECK(c.offset + c.size == e.value().stats.refinement_points[i]);
+    ++chunks_per_region[c.region];
+  }
+  for (int n : chunks_per_region) CHECK(n > 1);
+  const uint32_t all_chunks = info.chunk_count;
+  // Cut at half the size: the index lists only the chunks kept, and the cut stream decodes.
+  regional.options.writer.layered.max_bytes = bytes.size() / 2;
+  auto cut = encode_stream(regional);
+  REQUIRE(cut.is_ok());
+  CHECK(cut.value().bytes.size() <= bytes.size() / 2);
+  CHECK(cut.value().stats.complete_bytes == bytes.size());
+  Decoder d;
+  REQUIRE(d.feed(cut.value().bytes) == SWV_OK);
+  REQUIRE(d.finish() == SWV_OK);
+  REQUIRE(d.region_index(&info) == SWV_OK);
+  CHECK(info.chunk_count == cut.value().stats.refinement_points.size());
+  CHECK(info.chunk_count > 0);
+  CHECK(info.chunk_count < all_chunks);
+}

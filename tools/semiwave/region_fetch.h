@@ -1,0 +1,34 @@
+// A region stream fed as a viewer fetching by HTTP range would (spec/FORMAT-2.md 4.3): the
+// stream up to the end of its region index, then only the indexed chunks of the regions it
+// selects, each after Decoder::skip_to, then DONE. The bytes it skips are never read.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "codec/common/status.h"
+#include "codec/decoder/semiwave_decoder.hpp"
+
+namespace semiwave::cli {
+
+struct RegionFetch {
+  uint32_t region_count = 0;
+  std::vector<uint32_t> selected;                     // regions fetched, ascending
+  std::vector<std::pair<uint64_t, uint64_t>> ranges;  // byte ranges read, [begin, end)
+  uint64_t bytes_fetched = 0;                         // their total
+  bool complete = false;                              // DONE was fed
+};
+
+// Feeds `d` (fresh) from `stream` with the regions whose info `select` accepts. Fails with
+// kUnsupportedFormat for a stream without a region index, kMalformedInput when the decoder
+// refuses a byte (its message included).
+Status fetch_regions(const std::vector<uint8_t>& stream,
+                     const std::function<bool(const swv_region_info&)>& select, Decoder* d,
+                     RegionFetch* out);
+
+// Whether region r's box meets the box [lo, hi] (closed boxes).
+bool region_box_meets(const swv_region_info& r, const double lo[3], const double hi[3]);
+
+}  // namespace semiwave::cli
