@@ -245,7 +245,8 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("--regions", a->regions,
                   "format 2: split every unit into this many groups of base faces, one group "
                   "per chunk, with a region index after the base mesh, so a viewer can fetch "
-                  "and refine only the regions it sees (semiwave decode --region)")
+                  "and refine only the regions it sees (semiwave decode --region); 8 fetches "
+                  "the fewest bytes for 10 % regions on the dev meshes (README)")
       ->check(CLI::Range(1, 65535));
   cmd->add_option("--threads", a->threads,
                   "encoder threads (0: all cores); the stream is the same for every count")
