@@ -1,5 +1,6 @@
 // The C API of semiwave_decoder.h over StreamDecoder. No exception crosses the boundary:
 // std::bad_alloc becomes SWV_ERROR_OUT_OF_MEMORY, anything else SWV_ERROR_INTERNAL.
+#include <algorithm>
 #include <new>
 #include <vector>
 
@@ -78,6 +79,30 @@ swv_status copy_predicted_mesh(const swv_decoder* d, int level, T* vertices, siz
     if (!impl.predicted_positions(level, &positions).is_ok()) return SWV_ERROR_INTERNAL;
     copy_positions(positions, vertices);
     if (indices) impl.write_triangles(level, indices);
+    return SWV_OK;
+  } catch (const std::bad_alloc&) {
+    return SWV_ERROR_OUT_OF_MEMORY;
+  } catch (...) {
+    return SWV_ERROR_INTERNAL;
+  }
+}
+
+template <typename T>
+swv_status copy_adaptive_mesh(const swv_decoder* d, T* vertices, size_t vertex_capacity,
+                              uint32_t* indices, size_t index_capacity, size_t* vertex_count,
+                              size_t* triangle_count) {
+  if (d == nullptr) return SWV_ERROR_INVALID_ARGUMENT;
+  if (d->impl.levels_ready() == 0) return SWV_ERROR_LEVEL_NOT_READY;
+  try {
+    std::vector<semiwave::Vec3> positions;
+    std::vector<uint32_t> triangles;
+    d->impl.adaptive_mesh(&positions, &triangles);
+    const swv_status s =
+        check_capacity(positions.size(), triangles.size() / 3, vertices, vertex_capacity, indices,
+                       index_capacity, vertex_count, triangle_count);
+    if (s != SWV_OK) return s;
+    if (vertices) copy_positions(positions, vertices);
+    if (indices) std::copy(triangles.begin(), triangles.end(), indices);
     return SWV_OK;
   } catch (const std::bad_alloc&) {
     return SWV_ERROR_OUT_OF_MEMORY;
@@ -286,6 +311,22 @@ swv_status swv_decoder_indexed_chunk(const swv_decoder* decoder, uint32_t chunk,
   info->size = index->chunks[chunk].size;
   info->region = index->chunks[chunk].group;
   return SWV_OK;
+}
+
+swv_status swv_decoder_adaptive_mesh(const swv_decoder* decoder, float* vertices,
+                                     size_t vertex_capacity, uint32_t* indices,
+                                     size_t index_capacity, size_t* vertex_count,
+                                     size_t* triangle_count) {
+  return copy_adaptive_mesh(decoder, vertices, vertex_capacity, indices, index_capacity,
+                            vertex_count, triangle_count);
+}
+
+swv_status swv_decoder_adaptive_mesh_double(const swv_decoder* decoder, double* vertices,
+                                            size_t vertex_capacity, uint32_t* indices,
+                                            size_t index_capacity, size_t* vertex_count,
+                                            size_t* triangle_count) {
+  return copy_adaptive_mesh(decoder, vertices, vertex_capacity, indices, index_capacity,
+                            vertex_count, triangle_count);
 }
 
 swv_status swv_decoder_skip_to(swv_decoder* decoder, uint64_t offset) {

@@ -179,6 +179,25 @@ swv_status swv_decoder_indexed_chunk(const swv_decoder* decoder, uint32_t chunk,
  * (SWV_ERROR_MALFORMED). O(log chunk_count). */
 swv_status swv_decoder_skip_to(swv_decoder* decoder, uint64_t offset);
 
+/* The adaptive mesh a region client draws (spec/FORMAT-2.md 7): every base face at the finest
+ * level it has received coefficients of (in a 2.0 stream; in 1.0 every face at the finest ready
+ * level), with the positions of the finest ready level, and no cracks or T-junctions: on a
+ * base edge between two levels, each coarse triangle along it is split to the finer side's
+ * vertices (a fan from its opposite corner, or, when two or three of its sides are split, from
+ * a new vertex at its corners' centroid, appended after the level's vertices). Faces never
+ * refined stay base triangles. The vertex buffer holds every vertex of the finest ready level
+ * (those not referenced included) then the centroids. Same buffer contract as
+ * swv_decoder_mesh; SWV_ERROR_LEVEL_NOT_READY before the base mesh. Cost: linear in the
+ * output, on every call (the size query too). */
+swv_status swv_decoder_adaptive_mesh(const swv_decoder* decoder, float* vertices,
+                                     size_t vertex_capacity, uint32_t* indices,
+                                     size_t index_capacity, size_t* vertex_count,
+                                     size_t* triangle_count);
+swv_status swv_decoder_adaptive_mesh_double(const swv_decoder* decoder, double* vertices,
+                                            size_t vertex_capacity, uint32_t* indices,
+                                            size_t index_capacity, size_t* vertex_count,
+                                            size_t* triangle_count);
+
 /* The sticky error (SWV_OK if none) and its message ("" if none): the message names the
  * chunk, e.g. "chunk #3 'LEVL' (level 2) at byte 1180: checksum mismatch". The pointer
  * stays valid until the decoder is destroyed. */

@@ -42,6 +42,22 @@ class Decoder {
     return get_mesh(true, level, positions, indices);
   }
 
+  // The adaptive mesh (swv_decoder_adaptive_mesh), cleared on failure.
+  template <typename Real>
+  swv_status adaptive_mesh(std::vector<Real>* positions, std::vector<uint32_t>* indices) const {
+    size_t v = 0, t = 0;
+    swv_status s = adaptive(static_cast<Real*>(nullptr), 0, nullptr, 0, &v, &t);
+    if (s != SWV_OK) return s;
+    positions->resize(3 * v);
+    indices->resize(3 * t);
+    s = adaptive(positions->data(), v, indices->data(), 3 * t, nullptr, nullptr);
+    if (s != SWV_OK) {
+      positions->clear();
+      indices->clear();
+    }
+    return s;
+  }
+
   // Region streams (swv_decoder_region_index and the calls after it).
   swv_status region_index(swv_region_index_info* info) const {
     return swv_decoder_region_index(d_, info);
@@ -81,6 +97,13 @@ class Decoder {
                   size_t* v, size_t* t) const {
     return predicted ? swv_decoder_predicted_mesh_double(d_, level, p, vc, i, ic, v, t)
                      : swv_decoder_mesh_double(d_, level, p, vc, i, ic, v, t);
+  }
+
+  swv_status adaptive(float* p, size_t vc, uint32_t* i, size_t ic, size_t* v, size_t* t) const {
+    return swv_decoder_adaptive_mesh(d_, p, vc, i, ic, v, t);
+  }
+  swv_status adaptive(double* p, size_t vc, uint32_t* i, size_t ic, size_t* v, size_t* t) const {
+    return swv_decoder_adaptive_mesh_double(d_, p, vc, i, ic, v, t);
   }
 
   swv_decoder* d_;

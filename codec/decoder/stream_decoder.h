@@ -76,6 +76,15 @@ class StreamDecoder {
   uint64_t indexed_chunk_offset(size_t i) const { return chunk_offsets_[i]; }
   swv_status skip_to(uint64_t offset);
 
+  // The adaptive mesh (adaptive_mesh.cpp, spec/FORMAT-2.md 7): every base face at
+  // face_level (the finest level with a unit on it in 2.0, the finest ready level in 1.0),
+  // from the finest ready level's positions, the coarse side of each base edge between two
+  // levels split to the finer side's points (a fan from the opposite corner, or from a new
+  // centroid vertex appended after the level's vertices when two or three sides split).
+  // Preconditions: levels_ready() > 0. Linear in the output.
+  int face_level(uint32_t f) const;
+  void adaptive_mesh(std::vector<Vec3>* positions, std::vector<uint32_t>* triangles) const;
+
   swv_status error() const { return error_; }
   const std::string& error_message() const { return error_message_; }
   // Bytes accepted so far (the stream offset of the next byte).

@@ -85,6 +85,13 @@ TEST_CASE("decode --region fetches some regions and reads none of the bytes it s
   CHECK(read_file(dir + "/zeroed.off") == read_file(dir + "/region.off"));
   // The whole zeroed file is not a stream a decoder accepts: the skipped bytes were zero.
   CHECK(run_cli({"decode", dir + "/zeroed.swv", dir + "/whole.off"}).exit_code == 2);
+  // --adaptive: region 0's 20 faces at level 3, the other 60 base triangles split where they
+  // meet them (swv_decoder_adaptive_mesh; its mesh properties: region_stream_test.cpp).
+  const nlohmann::json adaptive = run_json(
+      {"decode", stream, dir + "/adaptive.off", "--region", corners, "--adaptive", "--json"});
+  CHECK(adaptive["adaptive"] == true);
+  CHECK(adaptive["triangles"].get<size_t>() > 20 * 64 + 60);
+  CHECK(adaptive["triangles"].get<size_t>() < 2 * 20 * 64);
   // A box meeting no region: header, base and index only, the base's prediction.
   const nlohmann::json far = run_json(
       {"decode", stream, dir + "/far.off", "--region", "100,100,100,101,101,101", "--json"});

@@ -5,7 +5,8 @@
 // range-fetching client, once a region index is in (fed whole, a chunk at a time, up to it):
 // only the indexed chunks of the odd regions, each after skip_to, then the end chunk; the
 // index's offsets, sizes and boxes are read through the C API and checked against the stream.
-// Then finish(), every ready level is read back, and the finest level is predicted from them. Any
+// Then finish(), every ready level is read back, the finest level is predicted from them, and
+// the adaptive mesh is read. Any
 // crash, sanitizer report, leak or hang is a bug. Seeds: the golden streams with a few mode bytes
 // (tools/fuzz.sh).
 #include <cstddef>
@@ -106,6 +107,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::vector<uint32_t> idx(3 * t);
     const swv_status s = swv_decoder_predicted_mesh_double(d, levels - 1, xyz.data(), v, idx.data(),
                                                            idx.size(), nullptr, nullptr);
+    if (s != SWV_OK && s != SWV_ERROR_OUT_OF_MEMORY) __builtin_trap();
+    for (uint32_t i : idx) {
+      if (s == SWV_OK && i >= v) __builtin_trap();
+    }
+  }
+  // The adaptive mesh: valid indices whatever the faces' levels.
+  if (ready > 0) {
+    size_t v = 0, t = 0;
+    if (swv_decoder_adaptive_mesh(d, nullptr, 0, nullptr, 0, &v, &t) != SWV_OK) __builtin_trap();
+    std::vector<float> xyz(3 * v);
+    std::vector<uint32_t> idx(3 * t);
+    const swv_status s =
+        swv_decoder_adaptive_mesh(d, xyz.data(), v, idx.data(), idx.size(), nullptr, nullptr);
     if (s != SWV_OK && s != SWV_ERROR_OUT_OF_MEMORY) __builtin_trap();
     for (uint32_t i : idx) {
       if (s == SWV_OK && i >= v) __builtin_trap();

@@ -1,7 +1,7 @@
-// `semiwave decode IN.swv OUT_MESH [--level k] [--bytes N | --region BOX] [--best-effort]
-// [--json]`: decodes a stream (or its first N bytes, as a viewer mid-download does, or only
-// the regions of a region stream that meet a box, as a viewer fetching by byte range does)
-// and writes one level.
+// `semiwave decode IN.swv OUT_MESH [--level k] [--bytes N | --region BOX] [--adaptive]
+// [--best-effort] [--json]`: decodes a stream (or its first N bytes, as a viewer mid-download
+// does, or only the regions of a region stream that meet a box, as a viewer fetching by byte
+// range does) and writes one level, or the adaptive mesh (each base face at its own level).
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -26,6 +26,7 @@ struct DecodeArgs {
   bool predict = false;  // levels beyond the ready ones: predicted, missing coefficients = 0
   bool json = false;
   std::vector<double> region;  // x0 y0 z0 x1 y1 z1, or empty
+  bool adaptive = false;  // every base face at its own finest level (swv_decoder_adaptive_mesh)
 };
 
 int run_decode(const DecodeArgs& a) {
@@ -83,8 +84,11 @@ int run_decode(const DecodeArgs& a) {
   TriMesh mesh;
   std::vector<double> xyz;
   std::vector<uint32_t> idx;
-  const bool predicted = level >= ready;
-  if ((predicted ? d.predicted_mesh(level, &xyz, &idx) : d.mesh(level, &xyz, &idx)) != SWV_OK) {
+  const bool predicted = !a.adaptive && level >= ready;
+  const swv_status got = a.adaptive  ? d.adaptive_mesh(&xyz, &idx)
+                         : predicted ? d.predicted_mesh(level, &xyz, &idx)
+                                     : d.mesh(level, &xyz, &idx);
+  if (got != SWV_OK) {
     return report_error(Status(StatusCode::kInternal, "decoder refused a ready level"));
   }
   mesh.positions.resize(xyz.size() / 3);
@@ -107,6 +111,7 @@ int run_decode(const DecodeArgs& a) {
                         {"bytes_read", by_region ? fetched.bytes_fetched : bytes.size()},
                         {"level", level},
                         {"predicted", predicted},
+                        {"adaptive", a.adaptive},
                         {"levels_ready", ready},
                         {"levels_in_stream", total},
                         {"complete", d.complete()},
@@ -121,8 +126,11 @@ int run_decode(const DecodeArgs& a) {
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << (predicted ? "predicted level " : "decoded level ") << level << " of levels 0.."
-              << total - 1 << (predicted ? " from level " + std::to_string(ready - 1) : "") << " ("
+    std::cout << (a.adaptive  ? "adaptive mesh up to level "
+                  : predicted ? "predicted level "
+                              : "decoded level ")
+              << level << " of levels 0.." << total - 1
+              << (predicted ? " from level " + std::to_string(ready - 1) : "") << " ("
               << mesh.positions.size() << " vertices, " << mesh.triangles.size()
               << " triangles) from ";
     if (by_region) {
@@ -162,6 +170,11 @@ void setup_decode(CLI::App& app) {
   cmd->add_flag("--predict", a->predict,
                 "levels not yet complete are predicted from the finest complete one (missing "
                 "coefficients taken as zero); the default level becomes the stream's finest");
+  cmd->add_flag("--adaptive", a->adaptive,
+                "write the adaptive mesh: every base face at the finest level it has "
+                "coefficients of (with --region: the fetched regions refined, the others base "
+                "triangles), the coarse side of each edge between levels split to the finer "
+                "side's vertices (no cracks, no T-junctions)");
   cmd->add_flag("--json", a->json, "print a JSON summary");
   cmd->callback([a] { exit_code() = run_decode(*a); });
 }

@@ -1,7 +1,10 @@
 // The 2.0 region golden (ico_regions_j3: 80 base faces in 4 groups, J = 3): its region index
 // against the chunks that follow it, a client fetching some regions by byte range (and
-// reading none of the bytes it skips), skip_to's misuse, and every index inconsistency.
+// reading none of the bytes it skips), skip_to's misuse, every index inconsistency, and the
+// adaptive mesh of a partial fetch.
 #include <catch2/catch.hpp>
+#include <map>
+#include <utility>
 
 #include "format/container.h"
 #include "format/region_index.h"
@@ -279,4 +282,65 @@ TEST_CASE("region index: misplaced, repeated or inconsistent indexes are malform
   const auto pinned = golden_digests("ico_loop_j3");
   for (int k = 0; k < d.levels_ready(); ++k) CHECK(digest(d, k) == pinned[k]);
   CHECK(d.region_index(nullptr) == SWV_ERROR_INVALID_ARGUMENT);
+}
+
+namespace {
+
+// Every directed edge once and its reverse once: closed, consistently oriented, no T-junction.
+void check_conforming(const std::vector<double>& xyz, const std::vector<uint32_t>& idx) {
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (size_t t = 0; t < idx.size(); t += 3) {
+    for (int e = 0; e < 3; ++e) {
+      REQUIRE(idx[t + e] < xyz.size() / 3);
+      ++directed[{idx[t + e], idx[t + (e + 1) % 3]}];
+    }
+  }
+  size_t bad = 0;
+  for (const auto& [edge, count] : directed) {
+    const auto back = directed.find({edge.second, edge.first});
+    if (count != 1 || back == directed.end() || back->second != 1) ++bad;
+  }
+  CHECK(bad == 0);
+}
+
+}  // namespace
+
+TEST_CASE("adaptive mesh: fetched regions at the finest level, the rest base triangles, conforming",
+          "[golden][regions][adaptive]") {
+  const auto bytes = golden_stream("ico_regions_j3");
+  Decoder some;
+  fetch(some, bytes, {true, false, true, false});
+  std::vector<double> xyz, fine;
+  std::vector<uint32_t> idx, fine_idx;
+  REQUIRE(some.adaptive_mesh(&xyz, &idx) == SWV_OK);
+  REQUIRE(some.mesh(3, &fine, &fine_idx) == SWV_OK);
+  check_conforming(xyz, idx);
+  // 40 faces at level 3 (64 triangles each), 40 base triangles, some split along the edges
+  // they share with the refined faces; the level's own vertices keep their positions.
+  CHECK(idx.size() / 3 > 40 * 64 + 40);
+  CHECK(idx.size() / 3 < 80 * 64);
+  REQUIRE(xyz.size() >= fine.size());
+  CHECK(std::vector<double>(xyz.begin(), xyz.begin() + fine.size()) == fine);
+  // Everything fetched: the finest level itself; nothing fetched: the base mesh.
+  Decoder every, none;
+  fetch(every, bytes, {true, true, true, true});
+  REQUIRE(every.adaptive_mesh(&xyz, &idx) == SWV_OK);
+  REQUIRE(every.mesh(3, &fine, &fine_idx) == SWV_OK);
+  CHECK(xyz == fine);
+  CHECK(idx == fine_idx);
+  fetch(none, bytes, {false, false, false, false});
+  REQUIRE(none.adaptive_mesh(&xyz, &idx) == SWV_OK);
+  REQUIRE(none.mesh(0, &fine, &fine_idx) == SWV_OK);
+  CHECK(idx == fine_idx);
+  CHECK(std::vector<double>(xyz.begin(), xyz.begin() + fine.size()) == fine);
+  // A 1.0 stream: every face at the finest ready level.
+  Decoder loop;
+  const auto loop_bytes = golden_stream("ico_loop_j3");
+  REQUIRE(loop.feed(loop_bytes.data(), loop_bytes.size() / 2) == SWV_OK);
+  REQUIRE(loop.levels_ready() > 0);
+  REQUIRE(loop.adaptive_mesh(&xyz, &idx) == SWV_OK);
+  REQUIRE(loop.mesh(loop.levels_ready() - 1, &fine, &fine_idx) == SWV_OK);
+  CHECK(idx == fine_idx);
+  Decoder empty;
+  CHECK(empty.adaptive_mesh(&xyz, &idx) == SWV_ERROR_LEVEL_NOT_READY);
 }
