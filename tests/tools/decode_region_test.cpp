@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "tests/codec/decoder/golden/golden_hash.h"
@@ -27,6 +28,25 @@ nlohmann::json run_json(const std::vector<std::string>& args, int expected_exit 
   INFO(r.err);
   REQUIRE(r.exit_code == expected_exit);
   return nlohmann::json::parse(r.out);
+}
+
+// The vertex lines of an .off file used by its first `triangles` triangles.
+std::vector<std::string> off_region_vertices(const std::string& path, size_t triangles) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);  // OFF
+  size_t v = 0, f = 0, e = 0;
+  in >> v >> f >> e;
+  std::getline(in, line);
+  std::vector<std::string> vertices(v);
+  for (std::string& p : vertices) std::getline(in, p);
+  std::vector<std::string> used;
+  for (size_t t = 0; t < triangles && t < f; ++t) {
+    size_t n = 0, a = 0, b = 0, c = 0;
+    in >> n >> a >> b >> c;
+    for (size_t i : {a, b, c}) used.push_back(vertices.at(i));
+  }
+  return used;
 }
 
 TEST_CASE("decode --region fetches some regions and reads none of the bytes it skips",
@@ -92,6 +112,16 @@ TEST_CASE("decode --region fetches some regions and reads none of the bytes it s
   CHECK(adaptive["adaptive"] == true);
   CHECK(adaptive["triangles"].get<size_t>() > 20 * 64 + 60);
   CHECK(adaptive["triangles"].get<size_t>() < 2 * 20 * 64);
+  // --halo: region 0 and the regions sharing a base vertex with it; region 0's faces then have
+  // the full stream's vertices exactly (the lines of the .off files, same writer).
+  const nlohmann::json halo =
+      run_json({"decode", stream, dir + "/halo.off", "--region", corners, "--halo", "--json"});
+  CHECK(halo["halo_regions"].get<size_t>() + 1 == halo["regions_fetched"].size());
+  CHECK(halo["halo_regions"].get<size_t>() >= 1);
+  REQUIRE(run_cli({"decode", stream, dir + "/full.off"}).exit_code == 0);
+  const std::vector<std::string> with_halo = off_region_vertices(dir + "/halo.off", 20 * 64);
+  CHECK(with_halo == off_region_vertices(dir + "/full.off", 20 * 64));
+  CHECK(with_halo != off_region_vertices(dir + "/region.off", 20 * 64));
   // A box meeting no region: header, base and index only, the base's prediction.
   const nlohmann::json far = run_json(
       {"decode", stream, dir + "/far.off", "--region", "100,100,100,101,101,101", "--json"});

@@ -26,6 +26,7 @@ struct DecodeArgs {
   bool predict = false;  // levels beyond the ready ones: predicted, missing coefficients = 0
   bool json = false;
   std::vector<double> region;  // x0 y0 z0 x1 y1 z1, or empty
+  bool halo = false;           // --region: also the regions sharing a base vertex with them
   bool adaptive = false;  // every base face at its own finest level (swv_decoder_adaptive_mesh)
 };
 
@@ -45,7 +46,8 @@ int run_decode(const DecodeArgs& a) {
     const double lo[3] = {a.region[0], a.region[1], a.region[2]};
     const double hi[3] = {a.region[3], a.region[4], a.region[5]};
     const Status f = fetch_regions(
-        bytes, [&](const swv_region_info& r) { return region_box_meets(r, lo, hi); }, &d, &fetched);
+        bytes, [&](const swv_region_info& r) { return region_box_meets(r, lo, hi); }, &d, &fetched,
+        a.halo);
     if (!f.is_ok()) return report_error(Status(f.code(), a.in + ": " + f.message()));
   } else {
     s = d.feed(bytes);
@@ -122,6 +124,7 @@ int run_decode(const DecodeArgs& a) {
       j["bytes_fetched"] = fetched.bytes_fetched;
       j["regions"] = fetched.region_count;
       j["regions_fetched"] = fetched.selected;
+      j["halo_regions"] = fetched.halo_regions;
       j["ranges_fetched"] = fetched.ranges;
     }
     std::cout << j.dump(2) << "\n";
@@ -170,6 +173,10 @@ void setup_decode(CLI::App& app) {
   cmd->add_flag("--predict", a->predict,
                 "levels not yet complete are predicted from the finest complete one (missing "
                 "coefficients taken as zero); the default level becomes the stream's finest");
+  cmd->add_flag("--halo", a->halo,
+                "with --region: also fetch the regions sharing a base vertex with those, which "
+                "the full stream's quality inside the box needs (README, Regions)")
+      ->needs(region);
   cmd->add_flag("--adaptive", a->adaptive,
                 "write the adaptive mesh: every base face at the finest level it has "
                 "coefficients of (with --region: the fetched regions refined, the others base "

@@ -16,7 +16,7 @@ bool region_box_meets(const swv_region_info& r, const double lo[3], const double
 
 Status fetch_regions(const std::vector<uint8_t>& stream,
                      const std::function<bool(const swv_region_info&)>& select, Decoder* d,
-                     RegionFetch* out) {
+                     RegionFetch* out, bool halo) {
   *out = RegionFetch{};
   auto refused = [&](const std::string& what) {
     return Status(StatusCode::kMalformedInput, what + ": " + d->error_message());
@@ -47,10 +47,30 @@ Status fetch_regions(const std::vector<uint8_t>& stream,
   }
   out->region_count = index.region_count;
   std::vector<bool> wanted(index.region_count);
+  std::vector<swv_region_info> infos(index.region_count);
   for (uint32_t r = 0; r < index.region_count; ++r) {
-    swv_region_info info;
-    if (d->region(r, &info) != SWV_OK) return refused("region " + std::to_string(r));
-    wanted[r] = select(info);
+    if (d->region(r, &infos[r]) != SWV_OK) return refused("region " + std::to_string(r));
+    wanted[r] = select(infos[r]);
+  }
+  if (halo) {
+    std::vector<float> xyz;
+    std::vector<uint32_t> base;
+    if (d->mesh(0, &xyz, &base) != SWV_OK) return refused("base mesh");
+    std::vector<bool> near(xyz.size() / 3, false);
+    for (uint32_t r = 0; r < index.region_count; ++r) {
+      for (size_t i = 3 * size_t{infos[r].first_face};
+           wanted[r] && i < 3 * size_t{infos[r].first_face + infos[r].face_count}; ++i) {
+        near[base[i]] = true;
+      }
+    }
+    for (uint32_t r = 0; r < index.region_count; ++r) {
+      for (size_t i = 3 * size_t{infos[r].first_face};
+           !wanted[r] && i < 3 * size_t{infos[r].first_face + infos[r].face_count}; ++i) {
+        if (near[base[i]]) wanted[r] = true, ++out->halo_regions;
+      }
+    }
+  }
+  for (uint32_t r = 0; r < index.region_count; ++r) {
     if (wanted[r]) out->selected.push_back(r);
   }
   for (uint32_t i = 0; i < index.chunk_count; ++i) {

@@ -16,17 +16,20 @@ namespace semiwave::cli {
 struct RegionFetch {
   uint32_t region_count = 0;
   std::vector<uint32_t> selected;                     // regions fetched, ascending
+  uint32_t halo_regions = 0;                          // of them, added as the halo
   std::vector<std::pair<uint64_t, uint64_t>> ranges;  // byte ranges read, [begin, end)
   uint64_t bytes_fetched = 0;                         // their total
   bool complete = false;                              // DONE was fed
 };
 
-// Feeds `d` (fresh) from `stream` with the regions whose info `select` accepts. Fails with
-// kUnsupportedFormat for a stream without a region index, kMalformedInput when the decoder
-// refuses a byte (its message included).
+// Feeds `d` (fresh) from `stream` with the regions whose info `select` accepts, and with
+// `halo` also every region sharing a base vertex with them (the neighbours whose coefficients
+// the selected regions' boundary vertices and stencils need for the full stream's quality
+// there). Fails with kUnsupportedFormat for a stream without a region index, kMalformedInput
+// when the decoder refuses a byte (its message included).
 Status fetch_regions(const std::vector<uint8_t>& stream,
                      const std::function<bool(const swv_region_info&)>& select, Decoder* d,
-                     RegionFetch* out);
+                     RegionFetch* out, bool halo = false);
 
 // Whether region r's box meets the box [lo, hi] (closed boxes).
 bool region_box_meets(const swv_region_info& r, const double lo[3], const double hi[3]);
