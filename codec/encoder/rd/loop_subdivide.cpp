@@ -9,7 +9,7 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 #include <string>
 
-#include "codec/encoder/rd/openmesh_mesh.h"
+#include "codec/encoder/mesh/openmesh_mesh.h"
 
 namespace semiwave::rd {
 

@@ -8,14 +8,12 @@
 
 #include <meshoptimizer.h>
 
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "codec/encoder/rd/openmesh_mesh.h"
+#include "codec/encoder/mesh/openmesh_mesh.h"
 
 namespace semiwave::rd {
 namespace {
@@ -76,12 +74,7 @@ TriMesh simplify_meshopt(const TriMesh& mesh, size_t target_vertices) {
 TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
   OMesh om;
   to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
-  OpenMesh::Decimater::DecimaterT<OMesh> decimater(om);
-  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
-  decimater.add(quadric);
-  decimater.module(quadric).unset_max_err();
-  decimater.initialize();
-  decimater.decimate_to(target_vertices);
+  decimate_quadric(&om, target_vertices);
   om.garbage_collection();
   const TriMesh decimated = from_openmesh(om);
   return compact(decimated.positions, decimated.triangles);

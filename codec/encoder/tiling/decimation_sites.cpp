@@ -6,35 +6,14 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include "codec/encoder/mesh/openmesh_mesh.h"
 
 namespace semiwave {
-namespace {
-
-struct DoubleTraits : public OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-};
-using OMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
-
-}  // namespace
 
 std::vector<uint32_t> decimation_survivors(const TriMesh& mesh, size_t target_vertices) {
   OMesh om;
-  std::vector<OMesh::VertexHandle> handles;
-  handles.reserve(mesh.positions.size());
-  for (const Vec3& p : mesh.positions)
-    handles.push_back(om.add_vertex(OMesh::Point(p.x, p.y, p.z)));
-  for (const Triangle& t : mesh.triangles)
-    om.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);  // invalid if non-manifold
-  OpenMesh::Decimater::DecimaterT<OMesh> decimater(om);
-  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
-  decimater.add(quadric);
-  decimater.module(quadric).unset_max_err();
-  decimater.initialize();
-  decimater.decimate_to(target_vertices);
+  to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
+  decimate_quadric(&om, target_vertices);
   // No garbage collection: handles keep the input's indices; vertices() skips deleted ones.
   std::vector<uint32_t> survivors;
   for (const auto v : om.vertices()) {

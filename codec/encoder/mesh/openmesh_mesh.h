@@ -1,15 +1,19 @@
-// TriMesh <-> OpenMesh's triangle mesh (double positions), for the rd tools that run OpenMesh's
-// algorithms (quadric decimation, Loop subdivision). Include from .cpp files only, after
-// silencing GCC 12's maybe-uninitialized false positive in OpenMesh (as simplify.cpp does).
+// TriMesh <-> OpenMesh's triangle mesh (double positions), and OpenMesh's quadric decimation,
+// for the code that runs OpenMesh's algorithms (the tiling's decimation sites, the rd tools'
+// simplify + Draco and Loop subdivision). Include from .cpp files of modules that link
+// OpenMeshCore and OpenMeshTools only, after silencing GCC 12's maybe-uninitialized false
+// positive in OpenMesh (as simplify.cpp does).
 #pragma once
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <cstddef>
 #include <vector>
 
 #include "codec/common/tri_mesh.h"
 
-namespace semiwave::rd {
+namespace semiwave {
 
 struct OpenMeshTraits : public OpenMesh::DefaultTraits {
   using Point = OpenMesh::Vec3d;
@@ -50,4 +54,21 @@ inline TriMesh from_openmesh(const OMesh& om) {
   return out;
 }
 
-}  // namespace semiwave::rd
+// Quadric-decimates `om` (halfedge collapses ordered by Garland-Heckbert error, no error bound:
+// OpenMesh's DecimaterT with ModQuadricT) until `target_vertices` remain or no collapse is legal.
+// Deleted elements stay marked: their status is requested here and outlives the decimater
+// (whose destructor releases its own request), so `om.vertices()` skips them and
+// `om.garbage_collection()` removes them; until then handles keep their input indices.
+inline void decimate_quadric(OMesh* om, size_t target_vertices) {
+  om->request_vertex_status();
+  om->request_edge_status();
+  om->request_face_status();
+  OpenMesh::Decimater::DecimaterT<OMesh> decimater(*om);
+  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
+  decimater.add(quadric);
+  decimater.module(quadric).unset_max_err();
+  decimater.initialize();
+  decimater.decimate_to(target_vertices);
+}
+
+}  // namespace semiwave
