@@ -230,7 +230,7 @@ void setup_encode(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--base-bits", a->base_bits,
                   "Draco position bits of the base mesh (0: from the step, 8..16)")
-      ->check(CLI::Range(0, 30))
+      ->check(CLI::Range(0, stream::kMaxBaseQuantizationBits))
       ->capture_default_str();
   cmd->add_option("--base-method", a->base_method, "Draco connectivity coder of the base mesh")
       ->check(CLI::IsMember({"edgebreaker", "sequential"}));

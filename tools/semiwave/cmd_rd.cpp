@@ -266,7 +266,7 @@ void setup_rd(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--base-bits", args->base_bits,
                   "Semiwave: Draco position bits of the base mesh (0: from each step)")
-      ->check(CLI::Range(0, 30));
+      ->check(CLI::Range(0, stream::kMaxBaseQuantizationBits));
   cmd->add_option("--geometric", args->geometric, "Semiwave: levels sampled geometrically")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

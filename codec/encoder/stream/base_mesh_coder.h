@@ -15,9 +15,14 @@ namespace semiwave::stream {
 
 // Defaults chosen by measurement on base meshes of a few hundred faces (spec/FORMAT.md,
 // section 9.2): edgebreaker, 14-bit positions, Draco speed 0 (best compression).
+// Draco's encoder allocates about 2^bits * 9 bytes beyond 24 bits (2.4 GB at 28, killed at 30),
+// and it decodes positions to floats, whose 24-bit mantissa holds no finer grid: 24 is the most
+// the base is coded with.
+inline constexpr int kMaxBaseQuantizationBits = 24;
+
 struct BaseMeshCoderOptions {
   DracoMethod method = DracoMethod::kEdgebreaker;
-  int quantization_bits = 14;  // positions, 1..30 (Draco quantizes on the bounding box)
+  int quantization_bits = 14;  // positions, 1..24 (Draco quantizes on the bounding box)
   int speed = 0;               // Draco encoder speed 0..10 (decoder speed is set equal)
 };
 

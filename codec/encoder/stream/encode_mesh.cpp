@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 
 #include "codec/common/semi_regular.h"
 #include "codec/encoder/base_domain/base_domain.h"
@@ -119,10 +120,16 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   }
   out.base_bits = coder.quantization_bits;
   // Draco moves each coordinate by at most half a cell of (2^bits - 1) cells over the base's
-  // largest extent, so each vertex by at most sqrt(3)/2 of a cell (< diagonal / (2^bits - 1)).
+  // largest extent, so each vertex by at most sqrt(3)/2 of a cell (< diagonal / (2^bits - 1)),
+  // and then stores it as a float: a few float ulps more (they dominate past ~20 bits, where
+  // --base-bits 24 used to fail the match).
   auto draco_tolerance = [&](const TriMesh& mesh) {
-    return bounding_box(mesh.positions).diagonal() /
-           (std::ldexp(1.0, coder.quantization_bits) - 1.0);
+    const BoundingBox box = bounding_box(mesh.positions);
+    const double magnitude = std::max({std::abs(box.min.x), std::abs(box.min.y),
+                                       std::abs(box.min.z), std::abs(box.max.x),
+                                       std::abs(box.max.y), std::abs(box.max.z)});
+    return box.diagonal() / (std::ldexp(1.0, coder.quantization_bits) - 1.0) +
+           8.0 * magnitude * std::numeric_limits<float>::epsilon();
   };
   Result<CodedBaseMesh> coded = encode_base_mesh(d.base, coder);
   if (!coded.is_ok()) return coded.status();

@@ -80,7 +80,7 @@ TEST_CASE("normal placement: counts, determinism, on the surface, the prefix pro
     // Every vertex inside a base face of levels geometric+1..4 is placed (base-edge vertices
     // keep the parametric placement).
     uint64_t inside_faces = fine.vertex_count(4) - fine.vertex_count(geometric);
-    for (int l = geometric + 1; l <= 4; ++l)
+    for (unsigned l = static_cast<unsigned>(geometric) + 1; l <= 4; ++l)
       inside_faces -= uint64_t{fine.base_edge_count()} << (l - 1);
     CHECK(b.normal_pierced + b.normal_missed + b.normal_flip_reverted == inside_faces);
     // Bit for bit: the same run twice, and level 3 of the J = 4 remesh is the J = 3 remesh.
@@ -280,7 +280,7 @@ TEST_CASE("diag: where the remesh misses the input", "[.diag]") {
     size_t over = 0;
     for (auto& w : worst) over += w.first > 0.0025;
     std::printf("  input vertices farther than 0.25%%: %zu of %zu\n", over, worst.size());
-    for (int i = 0; i < 8; ++i) {
+    for (size_t i = 0; i < std::min<size_t>(8, worst.size()); ++i) {
       const uint32_t v = worst[i].second;
       const DomainPoint p = d.vertex_map[v];
       const Vec3 x = input.value().positions[v];

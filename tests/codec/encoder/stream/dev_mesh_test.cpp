@@ -46,3 +46,17 @@ TEST_CASE("dev meshes: decoded levels equal the closed loop's prediction", "[str
     }
   }
 }
+
+TEST_CASE("dev meshes: the finest base precision still matches the domain's base",
+          "[stream][dev]") {
+  // Past ~20 bits Draco's float output, not its grid, bounds the decoded base's offset; the
+  // encoder's match allows for it (it used to fail with an internal error at 24 bits).
+  auto mesh = read_mesh(test::real_mesh("cow.off"));
+  REQUIRE(mesh.is_ok());
+  stream::EncodeMeshOptions options;
+  options.stream.levels = 1;
+  options.base_coder.quantization_bits = stream::kMaxBaseQuantizationBits;
+  auto encoded = stream::encode_mesh(mesh.value(), options);
+  REQUIRE(encoded.is_ok());
+  CHECK(encoded.value().base_bits == stream::kMaxBaseQuantizationBits);
+}

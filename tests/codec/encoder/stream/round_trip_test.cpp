@@ -158,4 +158,10 @@ TEST_CASE("encoder refuses bad input with clear errors", "[stream]") {
   CHECK(encode_base_mesh(procedural_base_mesh(), bad).status().code() ==
         StatusCode::kInvalidArgument);
   CHECK(encode_base_mesh(TriMesh{}).status().code() == StatusCode::kInvalidMesh);
+  // Past the float mantissa Draco's encoder needs gigabytes (killed at 30 bits): refused.
+  bad.quantization_bits = kMaxBaseQuantizationBits + 1;
+  CHECK(encode_base_mesh(procedural_base_mesh(), bad).status().code() ==
+        StatusCode::kInvalidArgument);
+  bad.quantization_bits = kMaxBaseQuantizationBits;
+  CHECK(encode_base_mesh(procedural_base_mesh(), bad).is_ok());
 }
