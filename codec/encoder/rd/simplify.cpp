@@ -80,18 +80,7 @@ TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
   return compact(decimated.positions, decimated.triangles);
 }
 
-}  // namespace
-
-const char* simplifier_name(Simplifier s) {
-  return s == Simplifier::kMeshoptimizer ? "meshopt" : "openmesh";
-}
-
-Result<TriMesh> simplify(const TriMesh& mesh, size_t target_vertices, Simplifier simplifier) {
-  if (target_vertices < 4) {
-    return Status(
-        StatusCode::kInvalidArgument,
-        "simplify: target vertex count must be at least 4, got " + std::to_string(target_vertices));
-  }
+Status check_mesh(const TriMesh& mesh) {
   if (mesh.triangles.empty() || mesh.positions.empty()) {
     return Status(StatusCode::kInvalidMesh, "simplify: empty mesh");
   }
@@ -102,6 +91,49 @@ Result<TriMesh> simplify(const TriMesh& mesh, size_t target_vertices, Simplifier
       }
     }
   }
+  return Status::ok();
+}
+
+}  // namespace
+
+const char* simplifier_name(Simplifier s) {
+  return s == Simplifier::kMeshoptimizer ? "meshopt" : "openmesh";
+}
+
+Result<TriMesh> simplify_keeping(const TriMesh& mesh, const std::vector<uint32_t>& keep) {
+  SEMIWAVE_RETURN_IF_ERROR(check_mesh(mesh));
+  std::vector<uint8_t> kept(mesh.positions.size(), 0);
+  size_t distinct = 0;
+  for (uint32_t v : keep) {
+    if (v >= mesh.positions.size()) {
+      return Status(StatusCode::kInvalidArgument, "simplify_keeping: vertex index out of range");
+    }
+    distinct += kept[v] == 0;
+    kept[v] = 1;
+  }
+  if (distinct < 4) {
+    return Status(StatusCode::kInvalidArgument, "simplify_keeping: fewer than 4 vertices to keep");
+  }
+  OMesh om;
+  to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
+  om.request_vertex_status();
+  for (const auto v : om.vertices()) {
+    if (kept[static_cast<size_t>(v.idx())]) om.status(v).set_locked(true);
+  }
+  decimate_quadric(&om, distinct);
+  om.garbage_collection();
+  om.release_vertex_status();
+  const TriMesh decimated = from_openmesh(om);
+  return compact(decimated.positions, decimated.triangles);
+}
+
+Result<TriMesh> simplify(const TriMesh& mesh, size_t target_vertices, Simplifier simplifier) {
+  if (target_vertices < 4) {
+    return Status(
+        StatusCode::kInvalidArgument,
+        "simplify: target vertex count must be at least 4, got " + std::to_string(target_vertices));
+  }
+  SEMIWAVE_RETURN_IF_ERROR(check_mesh(mesh));
   if (target_vertices >= mesh.positions.size()) return compact(mesh.positions, mesh.triangles);
   return simplifier == Simplifier::kMeshoptimizer ? simplify_meshopt(mesh, target_vertices)
                                                   : simplify_openmesh(mesh, target_vertices);

@@ -9,10 +9,10 @@ namespace semiwave::stream {
 
 Result<CodedBaseMesh> encode_base_mesh(const TriMesh& base, const BaseMeshCoderOptions& options) {
   if (options.quantization_bits > kMaxBaseQuantizationBits) {
-    return Status(StatusCode::kInvalidArgument,
-                  "base mesh position bits must be at most " +
-                      std::to_string(kMaxBaseQuantizationBits) + " (Draco decodes to floats), got " +
-                      std::to_string(options.quantization_bits));
+    return Status(StatusCode::kInvalidArgument, "base mesh position bits must be at most " +
+                                                    std::to_string(kMaxBaseQuantizationBits) +
+                                                    " (Draco decodes to floats), got " +
+                                                    std::to_string(options.quantization_bits));
   }
   DracoEncodeSettings settings;
   settings.quantization_bits = options.quantization_bits;

@@ -125,9 +125,9 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   // --base-bits 24 used to fail the match).
   auto draco_tolerance = [&](const TriMesh& mesh) {
     const BoundingBox box = bounding_box(mesh.positions);
-    const double magnitude = std::max({std::abs(box.min.x), std::abs(box.min.y),
-                                       std::abs(box.min.z), std::abs(box.max.x),
-                                       std::abs(box.max.y), std::abs(box.max.z)});
+    const double magnitude =
+        std::max({std::abs(box.min.x), std::abs(box.min.y), std::abs(box.min.z),
+                  std::abs(box.max.x), std::abs(box.max.y), std::abs(box.max.z)});
     return box.diagonal() / (std::ldexp(1.0, coder.quantization_bits) - 1.0) +
            8.0 * magnitude * std::numeric_limits<float>::epsilon();
   };

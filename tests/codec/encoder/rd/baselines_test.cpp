@@ -111,6 +111,42 @@ TEST_CASE("simplifiers reach the target and keep input positions", "[rd][simplif
         StatusCode::kInvalidMesh);
 }
 
+TEST_CASE("simplify_keeping keeps exactly the given vertices, as a closed surface",
+          "[rd][simplify]") {
+  const TriMesh cow = load("cow.off");
+  std::vector<uint32_t> keep;
+  for (uint32_t v = 0; v < cow.positions.size(); v += 23) keep.push_back(v);
+  auto kept = rd::simplify_keeping(cow, keep);
+  REQUIRE(kept.is_ok());
+  const TriMesh& m = kept.value();
+  // The result's positions are the kept vertices' (in OpenMesh's order).
+  auto less = [](const Vec3& a, const Vec3& b) {
+    return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
+  };
+  std::vector<Vec3> expected, got = m.positions;
+  for (uint32_t v : keep) expected.push_back(cow.positions[v]);
+  std::sort(expected.begin(), expected.end(), less);
+  std::sort(got.begin(), got.end(), less);
+  REQUIRE(got.size() == expected.size());
+  size_t different = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    different +=
+        got[i].x != expected[i].x || got[i].y != expected[i].y || got[i].z != expected[i].z;
+  }
+  CHECK(different == 0);
+  // The cow is a closed genus-0 surface: Euler V - E + F = 2 with E = 3F/2.
+  CHECK(m.triangles.size() == 2 * m.positions.size() - 4);
+  // Every 23rd vertex, blind to the shape: the free decimation, which also chooses its
+  // vertices, is closer to the cow at the same count.
+  auto free = rd::simplify(cow, keep.size(), rd::Simplifier::kOpenMeshQuadric);
+  REQUIRE(free.is_ok());
+  CHECK(surface_distance(cow, free.value(), quick_metric()).psnr >
+        surface_distance(cow, m, quick_metric()).psnr);
+  CHECK(rd::simplify_keeping(cow, {0, 1, 2}).status().code() == StatusCode::kInvalidArgument);
+  CHECK(rd::simplify_keeping(cow, {0, 1, 2, 1u << 30}).status().code() ==
+        StatusCode::kInvalidArgument);
+}
+
 TEST_CASE("simplify + Draco: more vertices cost more bytes and lower the error", "[rd][simplify]") {
   for (const std::string name : {"cow.off", "fandisk.off"}) {
     const TriMesh mesh = load(name);
