@@ -66,12 +66,11 @@ LaneRule rule_of(WaveletTransform t) {
   return r;
 }
 
-// Stencil terms of one new vertex on the general path, in emission order. Its capacity is
-// reserved up front (the largest stencil the base's valences allow), so worker threads
-// never allocate.
-struct TermList {
-  std::vector<std::pair<uint32_t, double>> terms;
-  void add(uint32_t v, double w) { terms.emplace_back(v, w); }
+// A stencil summed term by term as it is emitted: the spec's order, with no list.
+struct StencilSum {
+  const Vec3* coarse;
+  Vec3 p;
+  void add(uint32_t v, double w) { p += w * coarse[v]; }
 };
 
 // The new vertices of a range of base faces at one level. One per thread, each on its own
@@ -107,10 +106,6 @@ class alignas(64) FaceSynthesizer {
           0, dir, left, right, dir + left, step_[(d + 2) % 6], step_[(d + 4) % 6], dir + right};
       std::copy(offsets, offsets + kLanePoints, stencil_[d]);
     }
-    uint32_t max_valence = 6;
-    for (uint32_t v = 0; v < layout.base_vertex_count(); ++v)
-      max_valence = std::max(max_valence, layout.base_valence(v));
-    fallback_.terms.reserve(2 * (size_t{max_valence} + 1) + 16);
   }
 
   void run(uint32_t first_face, uint32_t last_face) {
@@ -180,6 +175,7 @@ class alignas(64) FaceSynthesizer {
   struct Row {
     uint32_t first;
     int index_step, xi, xk, di, dk, d, count;
+    bool on_boundary;  // a boundary side's edges
   };
 
   void run_face(uint32_t f) {
@@ -189,9 +185,9 @@ class alignas(64) FaceSynthesizer {
     for (uint32_t s = 0; s < 3; ++s) {
       if (!layout_.is_canonical(3 * f + s)) continue;
       const uint32_t first = coarse_count_ + layout_.base_edge(3 * f + s) * n_;
-      if (s == 0) run_row(f, {first, 1, 0, 0, 1, 0, 0, n});
-      if (s == 1) run_row(f, {first, 1, n, 0, -1, 1, 2, n});
-      if (s == 2) run_row(f, {first, 1, 0, n, 0, -1, 4, n});
+      if (s == 0) run_row(f, {first, 1, 0, 0, 1, 0, 0, n, boundary_side_[0]});
+      if (s == 1) run_row(f, {first, 1, n, 0, -1, 1, 2, n, boundary_side_[1]});
+      if (s == 2) run_row(f, {first, 1, 0, n, 0, -1, 4, n, boundary_side_[2]});
     }
     // Interior vertices in the spec's row-major order: fine row 2K holds the edges along
     // coarse row K (direction 0); fine row 2K + 1 alternates the diagonal edges
@@ -201,20 +197,22 @@ class alignas(64) FaceSynthesizer {
     for (int k = 1; k + 1 < fine_n; ++k) {
       if (k % 2 == 0) {
         const int count = (fine_n - k) / 2;
-        run_row(f, {index, 1, 0, k / 2, 1, 0, 0, count});
+        run_row(f, {index, 1, 0, k / 2, 1, 0, 0, count, false});
         index += count;
       } else {
         const int count = (fine_n - k - 1) / 2;
-        run_row(f, {index, 2, 1, (k - 1) / 2, 1, 0, 2, count});
-        run_row(f, {index + 1, 2, 1, (k - 1) / 2, 1, 0, 1, count});
+        run_row(f, {index, 2, 1, (k - 1) / 2, 1, 0, 2, count, false});
+        run_row(f, {index + 1, 2, 1, (k - 1) / 2, 1, 0, 1, count, false});
         index += 2 * count;
       }
     }
   }
 
-  // A row in lanes of at most LaneOutput::kCapacity; a lane whose edge ends at a base
-  // vertex or on the boundary is redone by the scalar rule over the implicit halfedges, one
-  // finish_run flags by finish_vertex.
+  // A row in lanes of at most LaneOutput::kCapacity. A lane whose edge ends at a base vertex
+  // or on a boundary side point takes its stencil from special_prediction and its frame
+  // from the lanes (both faces are in the grid), unless the edge is on the boundary: that
+  // one is redone by the scalar rule over the implicit halfedges, as is any lane
+  // finish_run flags.
   void run_row(uint32_t f, const Row& row) {
     const int d = row.d, dir = step_[d];
     const int cell_step = row.dk * static_cast<int>(stride_) + row.di;
@@ -235,19 +233,36 @@ class alignas(64) FaceSynthesizer {
         }
       }
       const int first_cell = offset(row.xi + start * row.di, row.xk + start * row.dk);
+      int given = 0;
+      if (!row.on_boundary) {
+        for (int lane = 0; lane < count; ++lane) {
+          const int at = first_cell + lane * cell_step;
+          if ((special_[at] | special_[at + dir]) == 0) continue;
+          const int m = start + lane;
+          const Vec3 p = special_prediction(f, row.xi + m * row.di, row.xk + m * row.dk, d, at);
+          lanes_.p[0][lane] = p.x;
+          lanes_.p[1][lane] = p.y;
+          lanes_.p[2][lane] = p.z;
+          lanes_.given[lane] = 1.0;
+          given_lanes_[given++] = lane;
+        }
+      }
       run.first = first_cell;
       run.count = (count + kVectorLanes - 1) / kVectorLanes * kVectorLanes;
+      run.given = given != 0;
       finish_run(rule_, run, &lanes_);
+      for (int k = 0; k < given; ++k) lanes_.given[given_lanes_[k]] = 0.0;
       for (int lane = 0; lane < count; ++lane) {
         const uint32_t index = first + static_cast<uint32_t>(lane * row.index_step);
         const int at = first_cell + lane * cell_step;
         const bool flat = (special_[at] | special_[at + dir]) == 0;
-        if (flat & (lanes_.ok[lane] != 0.0)) {  // ok lanes are finite
+        // Off the boundary every lane's frame is the lanes' (ok lanes are finite).
+        if ((flat | !row.on_boundary) & (lanes_.ok[lane] != 0.0)) {
           fine_[index] = LaneOutput::get(lanes_.out, lane);
           continue;
         }
         const Vec3 local = LaneOutput::get(lanes_.local, lane);
-        if (!flat) {
+        if (!flat & row.on_boundary) {
           const int m = start + lane;
           general_vertex(f, index, row.xi + m * row.di, row.xk + m * row.dk, d, local);
         } else {
@@ -276,18 +291,28 @@ class alignas(64) FaceSynthesizer {
     }
   }
 
-  // New vertex `index` on the coarse edge from lattice point (xi, xk) of face f in
-  // direction d, next to a base vertex or the boundary.
+  // New vertex `index` on the boundary edge from lattice point (xi, xk) of face f in
+  // direction d: the rule over the implicit halfedges.
   void general_vertex(uint32_t f, uint32_t index, int xi, int xk, int d, const Vec3& local) {
-    if (corner_vertex(index, offset(xi, xk), d, local)) return;
     const LatticeHalfedge h = adjacency_.leaving(f, xi, xk, d);
     const LatticeHalfedge t = adjacency_.twin(h);
     const uint32_t x = adjacency_.from_vertex(h), y = adjacency_.to_vertex(h);
     const uint32_t c = butterfly::opposite(adjacency_, h);
     const uint32_t e = LatticeAdjacency::is_valid(t) ? butterfly::opposite(adjacency_, t) : kNone;
-    const Vec3 p = general_prediction(f, xi, xk, d, x, y, c, e);
+    StencilSum sum{coarse_, {}};
+    if (rule_.stencil == Stencil::kLinear || (rule_.stencil == Stencil::kLoop && e == kNone)) {
+      sum.add(x, 0.5);
+      sum.add(y, 0.5);
+    } else if (rule_.stencil == Stencil::kLoop) {
+      sum.add(x, 0.375);
+      sum.add(y, 0.375);
+      sum.add(c, 0.125);
+      sum.add(e, 0.125);
+    } else {
+      butterfly::add_butterfly(adjacency_, h, &sum);
+    }
     store(index, finish_vertex(rule_, coarse_[x], coarse_[y], coarse_[c],
-                               e == kNone ? nullptr : &coarse_[e], p, local));
+                               e == kNone ? nullptr : &coarse_[e], sum.p, local));
   }
 
   void store(uint32_t index, const Vec3& out) {
@@ -295,58 +320,47 @@ class alignas(64) FaceSynthesizer {
     fine_[index] = out;
   }
 
-  // The butterfly at an irregular inner base vertex of a face without boundary sides: the
-  // edge's points from the grid (the sides' ghosts included), the irregular stencil from the
-  // level's rings. The same terms in the same order as butterfly::add_butterfly (every point
-  // involved is inner). False: not such an edge.
-  bool corner_vertex(uint32_t index, int at_x, int d, const Vec3& local) {
-    if (rule_.stencil != Stencil::kButterfly ||
-        (boundary_side_[0] | boundary_side_[1] | boundary_side_[2])) {
-      return false;
+  // The prediction of the inner edge from lattice point (xi, xk) of face f in direction d
+  // (grid cell `at`) that ends at a base vertex or on a boundary side point: x, y, c and d
+  // are the grid's; the butterfly's irregular stencil comes from the level's rings, its
+  // other cases (a valence-6 base vertex, a boundary near) from the implicit halfedges.
+  Vec3 special_prediction(uint32_t f, int xi, int xk, int d, int at) {
+    const uint32_t* g = grid_.data() + at;
+    StencilSum sum{coarse_, {}};
+    if (rule_.stencil == Stencil::kLinear) {
+      sum.add(g[0], 0.5);
+      sum.add(g[step_[d]], 0.5);
+    } else if (rule_.stencil == Stencil::kLoop) {
+      sum.add(g[0], 0.375);
+      sum.add(g[step_[d]], 0.375);
+      sum.add(g[stencil_[d][kLaneC]], 0.125);
+      sum.add(g[stencil_[d][kLaneD]], 0.125);
+    } else if (!irregular_corner(g[0], g[step_[d]], &sum)) {
+      butterfly::add_butterfly(adjacency_, adjacency_.leaving(f, xi, xk, d), &sum);
     }
-    const uint32_t* g = grid_.data() + at_x;
-    const uint32_t x = g[0], y = g[step_[d]];
+    return sum.p;
+  }
+
+  // The butterfly at an irregular inner base vertex x or y of a face without boundary
+  // sides, into sum: the same terms in the same order as butterfly::add_butterfly (every
+  // point involved is inner). False (nothing added): not such an edge.
+  bool irregular_corner(uint32_t x, uint32_t y, StencilSum* sum) const {
+    if (boundary_side_[0] | boundary_side_[1] | boundary_side_[2]) return false;
     const uint32_t bases = layout_.base_vertex_count();
     const bool x_base = x < bases, y_base = y < bases;
     if ((x_base && !rings_.has_ring(x)) || (y_base && !rings_.has_ring(y))) return false;
     const uint32_t ka = x_base ? layout_.base_valence(x) : 6;
     const uint32_t kb = y_base ? layout_.base_valence(y) : 6;
     if (ka == 6 && kb == 6) return false;  // the regular stencil: its wings leave the grid
-    fallback_.terms.clear();
     if (ka != 6 && kb != 6) {
-      butterfly::add_irregular(rings_, rings_.leaving(x, y), ka, 0.5, &fallback_);
-      butterfly::add_irregular(rings_, rings_.leaving(y, x), kb, 0.5, &fallback_);
+      butterfly::add_irregular(rings_, rings_.leaving(x, y), ka, 0.5, sum);
+      butterfly::add_irregular(rings_, rings_.leaving(y, x), kb, 0.5, sum);
     } else if (ka != 6) {
-      butterfly::add_irregular(rings_, rings_.leaving(x, y), ka, 1.0, &fallback_);
+      butterfly::add_irregular(rings_, rings_.leaving(x, y), ka, 1.0, sum);
     } else {
-      butterfly::add_irregular(rings_, rings_.leaving(y, x), kb, 1.0, &fallback_);
+      butterfly::add_irregular(rings_, rings_.leaving(y, x), kb, 1.0, sum);
     }
-    Vec3 p;
-    for (const auto& [v, w] : fallback_.terms) p += w * coarse_[v];
-    const uint32_t c = g[stencil_[d][kLaneC]], e = g[stencil_[d][kLaneD]];
-    store(index, finish_vertex(rule_, coarse_[x], coarse_[y], coarse_[c], &coarse_[e], p, local));
     return true;
-  }
-
-  // Near a base vertex or the boundary: the rule over the implicit halfedges.
-  Vec3 general_prediction(uint32_t f, int xi, int xk, int d, uint32_t x, uint32_t y, uint32_t c,
-                          uint32_t e) {
-    std::vector<std::pair<uint32_t, double>>& terms = fallback_.terms;
-    terms.clear();
-    if (rule_.stencil == Stencil::kLinear || (rule_.stencil == Stencil::kLoop && e == kNone)) {
-      fallback_.add(x, 0.5);
-      fallback_.add(y, 0.5);
-    } else if (rule_.stencil == Stencil::kLoop) {
-      fallback_.add(x, 0.375);
-      fallback_.add(y, 0.375);
-      fallback_.add(c, 0.125);
-      fallback_.add(e, 0.125);
-    } else {
-      butterfly::add_butterfly(adjacency_, adjacency_.leaving(f, xi, xk, d), &fallback_);
-    }
-    Vec3 p;
-    for (const auto& [v, w] : terms) p += w * coarse_[v];
-    return p;
   }
 
   const SemiRegularLayout& layout_;
@@ -364,12 +378,12 @@ class alignas(64) FaceSynthesizer {
   int step_[6] = {0, 0, 0, 0, 0, 0};  // cell offset of each lattice direction
   bool boundary_side_[3] = {false, false, false};
   int special_sides_ = -1;  // the boundary_side_ bits special_ was computed for
-  TermList fallback_;
   // grid_'s positions: the x of every cell, then y, then z, each plane padded by pad_ cells.
   std::vector<double> positions_;
   size_t pad_ = 0, plane_ = 0;
   int stencil_[6][kLanePoints] = {};  // cell offsets of a lane's points, per direction
   LaneOutput lanes_;
+  int given_lanes_[LaneOutput::kCapacity] = {};  // the lanes of a run with LaneOutput::given
   bool finite_ = true;
 };
 

@@ -95,7 +95,7 @@ inline __attribute__((always_inline)) void unit_normal(const double (&a)[3], con
 }
 
 // One loop body for unit and other steps: `kUnit` lets the compiler see contiguous loads.
-template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kUnit>
+template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kUnit, bool kGiven>
 inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int count, int step,
                                                         LaneOutput* __restrict o) {
   SEMIWAVE_INDEPENDENT_ITERATIONS
@@ -132,6 +132,12 @@ inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int co
     // The base point: the prediction, its normal part, or the midpoint on a crease.
     double p0 = predict<kStencil>(s, 0, i), p1 = predict<kStencil>(s, 1, i),
            p2 = predict<kStencil>(s, 2, i);
+    if (kGiven) {
+      const bool given = o->given[lane] != 0.0;
+      p0 = select(given, o->p[0][lane], p0);
+      p1 = select(given, o->p[1][lane], p1);
+      p2 = select(given, o->p[2][lane], p2);
+    }
     o->p[0][lane] = p0;
     o->p[1][lane] = p1;
     o->p[2][lane] = p2;
@@ -168,10 +174,13 @@ inline __attribute__((always_inline)) void finish_any(const LaneRun& run, LaneOu
   for (int k = 0; k < kLanePoints; ++k)
     for (int j = 0; j < 3; ++j)
       s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
-  if (run.step == 1) {
-    finish_lanes<kStencil, kNormalPart, kCrease, true>(s, run.count, 1, o);
+  // Given predictions come only near base vertices and boundaries: a few rows of a face.
+  if (run.given) {
+    finish_lanes<kStencil, kNormalPart, kCrease, false, true>(s, run.count, run.step, o);
+  } else if (run.step == 1) {
+    finish_lanes<kStencil, kNormalPart, kCrease, true, false>(s, run.count, 1, o);
   } else {
-    finish_lanes<kStencil, kNormalPart, kCrease, false>(s, run.count, run.step, o);
+    finish_lanes<kStencil, kNormalPart, kCrease, false, false>(s, run.count, run.step, o);
   }
 }
 

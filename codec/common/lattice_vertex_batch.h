@@ -38,13 +38,17 @@ struct LaneRun {
   int first = 0, step = 1;
   int offset[kLanePoints] = {};
   int count = 0;  // at most LaneOutput::kCapacity
+  bool given = false;  // some lanes take their prediction from LaneOutput::p (LaneOutput::given)
 };
 
 struct LaneOutput {
   static constexpr int kCapacity = 64;
-  // In: the local detail of each lane. Out: the summed stencil, the finished position, and
-  // 1 where that position holds and is finite (0: redo the lane with finish_vertex).
+  // In: the local detail of each lane; with LaneRun::given, 1 in `given` where p already
+  // holds the lane's prediction (a stencil the flat lattice does not have: the lane still
+  // gets its frame from the run's points). Out: the prediction used, the finished position,
+  // and 1 where that position holds and is finite (0: redo the lane with finish_vertex).
   alignas(64) double local[3][kCapacity] = {};
+  alignas(64) double given[kCapacity] = {};
   alignas(64) double p[3][kCapacity] = {};
   alignas(64) double out[3][kCapacity] = {};
   alignas(64) double ok[kCapacity] = {};

@@ -108,8 +108,9 @@ Awkward awkward(std::mt19937& rng) {
 
 // Runs `cases` as lanes of runs with the given cell step and checks every ok lane.
 // Returns which lanes were ok.
+// With `given`, every third lane takes a prediction of its own (LaneOutput::given).
 std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& cases,
-                              const std::vector<Vec3>& locals, int step) {
+                              const std::vector<Vec3>& locals, int step, bool given = false) {
   const int lanes = LaneOutput::kCapacity;
   std::vector<bool> ok(cases.size(), false);
   for (size_t first = 0; first < cases.size(); first += lanes) {
@@ -124,8 +125,13 @@ std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& 
     run.first = 0;
     run.step = step;
     run.count = count;
+    run.given = given;
     for (int k = 0; k < kLanePoints; ++k) run.offset[k] = k * span;
     LaneOutput out;
+    const auto given_p = [&](int i) {
+      return scalar_prediction(rule.stencil, cases[first + i]) + Vec3{0.25, -0.125, 1.0 / 3};
+    };
+    const auto is_given = [&](int i) { return given && (first + i) % 3 == 0; };
     for (int i = 0; i < count; ++i) {
       const Stencil& s = cases[first + i];
       for (int k = 0; k < kLanePoints; ++k) {
@@ -138,11 +144,18 @@ std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& 
       out.local[0][i] = l.x;
       out.local[1][i] = l.y;
       out.local[2][i] = l.z;
+      if (is_given(i)) {
+        const Vec3 p = given_p(i);
+        out.p[0][i] = p.x;
+        out.p[1][i] = p.y;
+        out.p[2][i] = p.z;
+        out.given[i] = 1.0;
+      }
     }
     finish_run(rule, run, &out);
     for (int i = 0; i < count; ++i) {
       const Stencil& s = cases[first + i];
-      const Vec3 p = scalar_prediction(rule.stencil, s);
+      const Vec3 p = is_given(i) ? given_p(i) : scalar_prediction(rule.stencil, s);
       INFO("lane " << first + i << " step " << step);
       CHECK(same_bits(LaneOutput::get(out.p, i), p));
       if (out.ok[i] == 0.0) continue;
@@ -173,9 +186,12 @@ TEST_CASE("lanes: ok lanes hold finish_vertex's bits on ordinary geometry", "[la
   for (int i = 0; i < 40; ++i) locals.push_back({q(rng) * 0.004, q(rng) * 0.008, q(rng) * 0.008});
   for (const LaneRule& rule : every_rule()) {
     for (int step : {1, 3}) {
-      // Ordinary geometry takes the fast path: nearly every lane is ok.
-      const std::vector<bool> ok = check_lanes(rule, cases, locals, step);
-      CHECK(static_cast<size_t>(std::count(ok.begin(), ok.end(), true)) >= cases.size() * 95 / 100);
+      for (bool given : {false, true}) {
+        // Ordinary geometry takes the fast path: nearly every lane is ok.
+        const std::vector<bool> ok = check_lanes(rule, cases, locals, step, given);
+        CHECK(static_cast<size_t>(std::count(ok.begin(), ok.end(), true)) >=
+              cases.size() * 95 / 100);
+      }
     }
   }
 }
@@ -185,10 +201,12 @@ TEST_CASE("lanes: where local_frame branches, a lane is redone or exact", "[latt
   const Awkward a = awkward(rng);
   const std::vector<Vec3> locals = {{0.01, -0.02, 0.03}, {0, 0, 0}, {1e300, 1e300, 0}};
   for (const LaneRule& rule : every_rule()) {
-    const std::vector<bool> ok = check_lanes(rule, a.cases, locals, 1);
-    for (size_t i = 0; i < a.cases.size(); ++i) {
-      INFO("case " << i);
-      if (a.must_redo[i]) CHECK(!ok[i]);
+    for (bool given : {false, true}) {
+      const std::vector<bool> ok = check_lanes(rule, a.cases, locals, 1, given);
+      for (size_t i = 0; i < a.cases.size(); ++i) {
+        INFO("case " << i << (given ? ", given predictions" : ""));
+        if (a.must_redo[i]) CHECK(!ok[i]);
+      }
     }
   }
 }
