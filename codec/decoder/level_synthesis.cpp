@@ -13,16 +13,21 @@ namespace semiwave::decoder {
 
 Status StreamDecoder::synthesize(int level, const std::vector<Vec3>& coarse,
                                  const QuantizedLevel* quantized, std::vector<Vec3>* fine) const {
+  LevelCoefficients c;
+  if (quantized != nullptr) {
+    c.normal = quantized->normal.data();
+    c.tangent = quantized->tangent.data();
+    c.bitangent = quantized->bitangent.data();
+    c.steps = quantized->steps;
+  }
+  return synthesize(level, coarse, c, fine);
+}
+
+Status StreamDecoder::synthesize(int level, const std::vector<Vec3>& coarse,
+                                 const LevelCoefficients& c, std::vector<Vec3>* fine) const {
   const auto transform = static_cast<WaveletTransform>(header_.transform);
   const auto update = static_cast<WaveletUpdate>(header_.update);
   if (lattice_synthesis_supports(transform, update)) {
-    LevelCoefficients c;
-    if (quantized != nullptr) {
-      c.normal = quantized->normal.data();
-      c.tangent = quantized->tangent.data();
-      c.bitangent = quantized->bitangent.data();
-      c.steps = quantized->steps;
-    }
     return synthesize_lattice_level(*layout_, transform, level, coarse, c, fine, threads_);
   }
   if (!hierarchy_) {
@@ -33,8 +38,16 @@ Status StreamDecoder::synthesize(int level, const std::vector<Vec3>& coarse,
   }
   Result<LevelStencil> stencil = build_level_stencil(transform, *hierarchy_, level, update);
   if (!stencil.is_ok()) return stencil.status();
-  std::vector<Vec3> local(stencil.value().new_count());
-  if (quantized != nullptr) SEMIWAVE_RETURN_IF_ERROR(dequantize_level(*quantized, &local));
+  const size_t n = stencil.value().new_count();
+  std::vector<Vec3> local(n);
+  if (c.normal != nullptr) {
+    QuantizedLevel q;
+    q.normal.assign(c.normal, c.normal + n);
+    q.tangent.assign(c.tangent, c.tangent + n);
+    q.bitangent.assign(c.bitangent, c.bitangent + n);
+    q.steps = c.steps;
+    SEMIWAVE_RETURN_IF_ERROR(dequantize_level(q, &local));
+  }
   SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencil.value(), update, coarse, local, fine));
   for (const Vec3& p : *fine) {
     if (!is_finite(p)) {

@@ -315,9 +315,8 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
   if (next_part_ == 0) {
     part_count_ = h.part_count;
     next_vertex_ = 0;
-    quantized_.normal.assign(new_count, 0);
-    quantized_.tangent.assign(new_count, 0);
-    quantized_.bitangent.assign(new_count, 0);
+    coefficients_.reset(new int32_t[3 * size_t{new_count}]);
+    coefficients_level_size_ = new_count;
   }
   if (h.part_count != part_count_ || h.part != next_part_) {
     return fail(SWV_ERROR_MALFORMED, label + ": part " + std::to_string(h.part) + " of " +
@@ -338,9 +337,9 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
     zstd_ = ZSTD_createDCtx();
     if (zstd_ == nullptr) return fail(SWV_ERROR_OUT_OF_MEMORY, "cannot create a zstd context");
   }
-  int32_t* const out[3] = {quantized_.normal.data() + h.first_vertex,
-                           quantized_.tangent.data() + h.first_vertex,
-                           quantized_.bitangent.data() + h.first_vertex};
+  int32_t* const plane = coefficients_.get();
+  int32_t* const out[3] = {plane + h.first_vertex, plane + new_count + h.first_vertex,
+                           plane + 2 * size_t{new_count} + h.first_vertex};
   const Status s = decode_coefficient_frame(
       zstd_, header_.coefficient_coding, chunk.payload + format::kLevelChunkHeaderSize,
       chunk.length - format::kLevelChunkHeaderSize, h.vertex_count, &scratch_, out);
@@ -355,18 +354,24 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
 swv_status StreamDecoder::refine() {
   const int level = levels_ready();
   const std::string label = chunk_label(format::kChunkLevel);
-  quantized_.steps = {header_.steps[level - 1][0], header_.steps[level - 1][1]};
-  Status s = validate_steps(quantized_.steps);
+  LevelCoefficients c;
+  c.steps = {header_.steps[level - 1][0], header_.steps[level - 1][1]};
+  Status s = validate_steps(c.steps);
   if (!s.is_ok()) return fail(SWV_ERROR_MALFORMED, label + ": " + s.message());
+  const size_t n = coefficients_level_size_;
+  c.normal = coefficients_.get();
+  c.tangent = c.normal + n;
+  c.bitangent = c.normal + 2 * n;
   std::vector<Vec3> fine;
-  s = synthesize(level, positions_.back(), &quantized_, &fine);
+  s = synthesize(level, positions_.back(), c, &fine);
   if (s.code() == StatusCode::kMalformedInput) {
     return fail(SWV_ERROR_MALFORMED, label + ": coefficients give non-finite positions");
   }
   if (!s.is_ok()) return fail(SWV_ERROR_INTERNAL, label + ": " + s.message());
   positions_.push_back(std::move(fine));
   // The next level is larger: give the memory back rather than keep this level's size.
-  quantized_ = QuantizedLevel{};
+  coefficients_.reset();
+  coefficients_level_size_ = 0;
   return SWV_OK;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/common/lattice_synthesis.h"
 #include "codec/common/quantization.h"
 #include "codec/common/semi_regular.h"
 #include "codec/common/semi_regular_layout.h"
@@ -118,6 +119,9 @@ class StreamDecoder {
   // Level `level` from `coarse` (the stream's transform and update; coefficients null: zero).
   Status synthesize(int level, const std::vector<Vec3>& coarse, const QuantizedLevel* quantized,
                     std::vector<Vec3>* fine) const;
+  // The same from the coefficients of LevelCoefficients (normal null: zero).
+  Status synthesize(int level, const std::vector<Vec3>& coarse, const LevelCoefficients& c,
+                    std::vector<Vec3>* fine) const;
   swv_status fail(swv_status code, const std::string& what);
   std::string chunk_label(uint32_t type) const;
 
@@ -142,8 +146,11 @@ class StreamDecoder {
   int threads_ = 1;
   std::vector<std::vector<Vec3>> positions_;  // one per ready level
 
-  // The level being assembled from its parts.
-  QuantizedLevel quantized_;
+  // The level being assembled from its parts: its normal, tangent and bitangent planes of
+  // coefficients_level_size_ each. Not zero-filled: every part's decoding writes all of its
+  // range, and a level is synthesized only once every part is in.
+  std::unique_ptr<int32_t[]> coefficients_;
+  size_t coefficients_level_size_ = 0;
   uint16_t part_count_ = 0;
   uint16_t next_part_ = 0;
   uint32_t next_vertex_ = 0;
