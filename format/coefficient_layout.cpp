@@ -16,6 +16,10 @@ void put_varint(uint32_t u, std::vector<uint8_t>* out) {
 // Reads one canonical varint of at most 32 bits at data[*pos, size); false if it is cut off,
 // has a redundant zero group, or does not fit in 32 bits.
 bool get_varint(const uint8_t* data, size_t size, size_t* pos, uint32_t* out) {
+  if (*pos < size && data[*pos] < 0x80u) {  // one byte: most runs and values
+    *out = data[(*pos)++];
+    return true;
+  }
   uint32_t u = 0;
   for (size_t b = 0;; ++b) {
     if (*pos == size || b == kMaxVarintBytes) return false;

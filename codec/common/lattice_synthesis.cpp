@@ -252,6 +252,15 @@ class alignas(64) FaceSynthesizer {
       run.given = given != 0;
       finish_run(rule_, run, &lanes_);
       for (int k = 0; k < given; ++k) lanes_.given[given_lanes_[k]] = 0.0;
+      // Nearly always: an inner row whose lanes all hold (ok lanes are finite).
+      if (!row.on_boundary && all_ok(count)) {
+        if (row.index_step == 1) {
+          store_lanes<1>(first, count);
+        } else {
+          store_lanes<2>(first, count);
+        }
+        continue;
+      }
       for (int lane = 0; lane < count; ++lane) {
         const uint32_t index = first + static_cast<uint32_t>(lane * row.index_step);
         const int at = first_cell + lane * cell_step;
@@ -274,6 +283,17 @@ class alignas(64) FaceSynthesizer {
         }
       }
     }
+  }
+
+  bool all_ok(int count) const {
+    double all = 1.0;
+    for (int lane = 0; lane < count; ++lane) all = std::min(all, lanes_.ok[lane]);
+    return all != 0.0;
+  }
+  template <int kStep>
+  void store_lanes(uint32_t first, int count) {
+    Vec3* to = fine_ + first;
+    for (int lane = 0; lane < count; ++lane) to[lane * kStep] = LaneOutput::get(lanes_.out, lane);
   }
 
   // The local details of `count` lanes from new vertex o on, every kStep-th (a constant,
