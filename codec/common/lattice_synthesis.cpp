@@ -162,7 +162,10 @@ class alignas(64) FaceSynthesizer {
         const auto q = static_cast<uint32_t>(n - 1 - p);
         const uint32_t gi = t == 0 ? q : (t == 1 ? n_ - 1 - q : 1);
         const uint32_t gk = t == 0 ? 1 : (t == 1 ? q : n_ - 1 - q);
-        const uint32_t ghost = layout_.vertex(g, gi, gk, coarse_level_);
+        // Inside g (not its side ends), the row next to side t is all new at this level.
+        const uint32_t ghost = p > 0 && p + 1 < n
+                                   ? layout_.new_interior_vertex(g, gi, gk, coarse_level_)
+                                   : layout_.vertex(g, gi, gk, coarse_level_);
         if (s == 0) set_cell(offset(p + 1, -1), ghost);
         if (s == 1) set_cell(offset(n - p, p + 1), ghost);
         if (s == 2) set_cell(offset(-1, n - p), ghost);

@@ -51,6 +51,12 @@ class SemiRegularLayout {
   // Index of the first vertex new at `level` inside base face f (its row-major order
   // follows).
   uint32_t first_interior_vertex(int level, uint32_t f) const;
+  // vertex(f, i, k, level) for a point inside the face (i, k > 0, i + k < 2^level) that is
+  // new at `level` (i or k odd), without vertex()'s tests.
+  uint32_t new_interior_vertex(uint32_t f, uint32_t i, uint32_t k, int level) const {
+    return first_interior_vertex(level, f) + row_start_[level][k] +
+           ((k % 2 == 1) ? i - 1 : (i - 1) / 2);
+  }
 
   // Lattice points of face f at `level`, row k at offset k (n + 1) - k (k - 1) / 2 (n =
   // 2^level), into grid[0, (n + 1)(n + 2) / 2).
