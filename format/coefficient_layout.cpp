@@ -84,8 +84,10 @@ void pack_zero_runs(const int32_t* const components[3], size_t vertex_count,
 bool unpack_zero_runs(const uint8_t* data, size_t size, size_t vertex_count,
                       int32_t* const components[3], std::string* why) {
   size_t pos = 0;
-  // RUNS: zeros, and a placeholder 1 where a nonzero value goes (VALUES fills it in).
+  // RUNS: the zeros written, each plane's runs checked and where they start remembered.
+  size_t runs_at[3];
   for (int k = 0; k < 3; ++k) {
+    runs_at[k] = pos;
     size_t filled = 0;
     for (;;) {
       uint32_t run = 0;
@@ -96,18 +98,24 @@ bool unpack_zero_runs(const uint8_t* data, size_t size, size_t vertex_count,
       for (size_t i = 0; i < run; ++i) components[k][filled + i] = 0;
       filled += run;
       if (filled == vertex_count) break;
-      components[k][filled++] = 1;
+      ++filled;  // a nonzero value's place
     }
   }
+  // VALUES, in the same order: the runs read again say where each goes (no scan of the
+  // planes for their nonzero places).
   for (int k = 0; k < 3; ++k) {
-    for (size_t i = 0; i < vertex_count; ++i) {
-      if (components[k][i] == 0) continue;
+    size_t at = runs_at[k], filled = 0;
+    for (;;) {
+      uint32_t run = 0;
+      get_varint(data, size, &at, &run);  // checked above
+      filled += run;
+      if (filled == vertex_count) break;
       uint32_t u = 0;
       if (!get_varint(data, size, &pos, &u)) {
         return fail(why, "nonzero value missing, non-canonical or over 32 bits");
       }
       if (u == 0xFFFFFFFFu) return fail(why, "nonzero value outside int32");
-      components[k][i] = zigzag_decode(u + 1u);
+      components[k][filled++] = zigzag_decode(u + 1u);
     }
   }
   if (pos != size) return fail(why, "bytes after the last nonzero value");

@@ -175,10 +175,14 @@ inline __attribute__((always_inline)) void finish_any(const LaneRun& run, LaneOu
     for (int j = 0; j < 3; ++j)
       s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
   // Given predictions come only near base vertices and boundaries: a few rows of a face.
-  if (run.given) {
+  if (run.step == 1) {
+    if (run.given) {
+      finish_lanes<kStencil, kNormalPart, kCrease, true, true>(s, run.count, 1, o);
+    } else {
+      finish_lanes<kStencil, kNormalPart, kCrease, true, false>(s, run.count, 1, o);
+    }
+  } else if (run.given) {
     finish_lanes<kStencil, kNormalPart, kCrease, false, true>(s, run.count, run.step, o);
-  } else if (run.step == 1) {
-    finish_lanes<kStencil, kNormalPart, kCrease, true, false>(s, run.count, 1, o);
   } else {
     finish_lanes<kStencil, kNormalPart, kCrease, false, false>(s, run.count, run.step, o);
   }
