@@ -19,6 +19,8 @@
 // iterations (GCC would otherwise give up on the butterfly's 24 input streams).
 #if defined(__GNUC__) && !defined(__clang__)
 #define SEMIWAVE_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#elif defined(__clang__)  // the wasm build (simd128)
+#define SEMIWAVE_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
 #else
 #define SEMIWAVE_INDEPENDENT_ITERATIONS
 #endif
