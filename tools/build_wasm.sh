@@ -4,7 +4,8 @@
 #   - installs Debian's clang 14 wasm32-wasi toolchain and binaryen (wasm-opt);
 #   - fetches Debian's zstd 1.5.4 and Draco 1.5.5 source packages (the native build's
 #     versions) through a private deb-src list into ~/.cache/semiwave/src (never committed);
-#   - builds codec/decoder/wasm (the decoder's own CMake sources, encoder off);
+#   - builds codec/decoder/wasm (the decoder's own CMake sources, encoder off), with
+#     WebAssembly SIMD when SEMIWAVE_WASM_SIMD=ON (default OFF);
 #   - writes BUILD_DIR/npm/semiwave-decoder/: the JS module, its types and the .wasm.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,7 +48,8 @@ mkdir -p "$build"
 cmake -S "$root/codec/decoder/wasm" -B "$build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_TOOLCHAIN_FILE="$root/codec/decoder/wasm/wasi_toolchain.cmake" \
   -DSEMIWAVE_ZSTD_SOURCE="$cache/src/zstd-1.5.4" -DSEMIWAVE_DRACO_SOURCE="$cache/src/draco-1.5.5" \
-  -DSEMIWAVE_WERROR=ON > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+  -DSEMIWAVE_WERROR=ON -DSEMIWAVE_WASM_SIMD="${SEMIWAVE_WASM_SIMD:-OFF}" \
+  > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 nice cmake --build "$build" -j "${SEMIWAVE_JOBS:-2}"
 
 package="$build/npm/semiwave-decoder"

@@ -28,6 +28,14 @@
 namespace semiwave {
 namespace {
 
+// Without SIMD (the default wasm32 build) the lanes run one at a time: one loop per rule
+// instead of four keeps the module small.
+#if defined(__wasm__) && !defined(__wasm_simd128__)
+constexpr bool kLoopVariants = false;
+#else
+constexpr bool kLoopVariants = true;
+#endif
+
 // Lower bound on |t|^2 / |edge|^2 above which local_frame's test
 // norm(t) > 1e-12 * norm(edge) holds whatever the roundings of both square roots and the
 // product (1.01 > (1 + 2^-52)^3); below it, or with |edge|^2 under kMinEdge2 (where
@@ -177,7 +185,9 @@ inline __attribute__((always_inline)) void finish_any(const LaneRun& run, LaneOu
     for (int j = 0; j < 3; ++j)
       s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
   // Given predictions come only near base vertices and boundaries: a few rows of a face.
-  if (run.step == 1) {
+  if constexpr (!kLoopVariants) {
+    finish_lanes<kStencil, kNormalPart, kCrease, false, true>(s, run.count, run.step, o);
+  } else if (run.step == 1) {
     if (run.given) {
       finish_lanes<kStencil, kNormalPart, kCrease, true, true>(s, run.count, 1, o);
     } else {

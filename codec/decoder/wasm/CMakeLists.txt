@@ -23,6 +23,12 @@ get_filename_component(SEMIWAVE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../../.." ABSO
 include(${SEMIWAVE_ROOT}/cmake/SemiwaveModule.cmake)
 # Same arithmetic as the native build (bit-identical output); no threads, no exceptions.
 add_compile_options(-ffp-contract=off -fno-exceptions)
+# simd128 runs the decoder's lanes two at a time (IEEE f64x2, the same bits); engines
+# without WebAssembly SIMD (Safari before 16.4) cannot load such a module, so it is opt-in.
+option(SEMIWAVE_WASM_SIMD "Build the module with WebAssembly SIMD (-msimd128)" OFF)
+if(SEMIWAVE_WASM_SIMD)
+  add_compile_options(-msimd128)
+endif()
 include_directories(${SEMIWAVE_ROOT})
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/third_party.cmake)  # draco::draco, zstd::libzstd_shared
