@@ -37,7 +37,7 @@ struct LaneRun {
   size_t cells = 0;
   int first = 0, step = 1;
   int offset[kLanePoints] = {};
-  int count = 0;  // at most LaneOutput::kCapacity
+  int count = 0;       // at most LaneOutput::kCapacity
   bool given = false;  // some lanes take their prediction from LaneOutput::p (LaneOutput::given)
 };
 

@@ -337,9 +337,8 @@ swv_status StreamDecoder::handle_level(const format::ChunkView& chunk) {
     zstd_ = ZSTD_createDCtx();
     if (zstd_ == nullptr) return fail(SWV_ERROR_OUT_OF_MEMORY, "cannot create a zstd context");
   }
-  int32_t* const plane = coefficients_.get();
-  int32_t* const out[3] = {plane + h.first_vertex, plane + new_count + h.first_vertex,
-                           plane + 2 * size_t{new_count} + h.first_vertex};
+  int32_t* const normal = coefficients_.get() + h.first_vertex;
+  int32_t* const out[3] = {normal, normal + new_count, normal + 2 * static_cast<size_t>(new_count)};
   const Status s = decode_coefficient_frame(
       zstd_, header_.coefficient_coding, chunk.payload + format::kLevelChunkHeaderSize,
       chunk.length - format::kLevelChunkHeaderSize, h.vertex_count, &scratch_, out);
