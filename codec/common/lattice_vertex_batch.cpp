@@ -19,7 +19,8 @@
 // iterations (GCC would otherwise give up on the butterfly's 24 input streams).
 #if defined(__GNUC__) && !defined(__clang__)
 #define SEMIWAVE_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
-#elif defined(__clang__)  // the wasm build (simd128)
+#elif defined(__clang__) && (!defined(__wasm__) || defined(__wasm_simd128__))
+// (wasm32 without simd128 has no vectors: clang would warn that the loop stays scalar)
 #define SEMIWAVE_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
 #else
 #define SEMIWAVE_INDEPENDENT_ITERATIONS
