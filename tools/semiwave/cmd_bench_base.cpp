@@ -20,6 +20,7 @@
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_repair.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/dev_meshes.h"
 
 namespace semiwave::cli {
 namespace {
@@ -28,19 +29,6 @@ struct BenchBaseArgs {
   std::vector<std::string> meshes;
   int repetitions = 1;
 };
-
-std::vector<std::string> default_meshes() {
-  const char* dir = std::getenv("SEMIWAVE_DATA_DIR");
-  const char* home = std::getenv("HOME");
-  const std::string base =
-      dir && *dir ? std::string(dir) : std::string(home ? home : ".") + "/.cache/semiwave/meshes";
-  std::vector<std::string> result;
-  for (const char* m : {"bunny00", "fandisk", "elephant", "knot1", "mushroom", "ChineseDragon-10kv",
-                        "bones", "camel", "cow"}) {
-    result.push_back(base + "/" + m + ".off");
-  }
-  return result;
-}
 
 struct Row {
   BaseDomain::Seconds seconds;
@@ -101,7 +89,7 @@ Result<Row> run_once(const TriMesh& mesh, param::Weights weights, int repetition
 }
 
 int run_bench_base(BenchBaseArgs args) {
-  if (args.meshes.empty()) args.meshes = default_meshes();
+  if (args.meshes.empty()) args.meshes = dev_mesh_paths();
   std::printf("%-20s %7s %6s %-16s %7s %7s %7s %7s %7s %7s %8s %5s %6s %7s\n", "mesh", "faces",
               "base", "weights", "tiling", "curves", "straig", "param", "total", "cpu", "cut_vert",
               "fallb", "loc_s", "Meval/s");

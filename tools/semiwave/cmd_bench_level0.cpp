@@ -19,6 +19,7 @@
 #include "codec/encoder/rd/simplify.h"
 #include "codec/encoder/stream/encode_mesh.h"
 #include "tools/semiwave/command.h"
+#include "tools/semiwave/dev_meshes.h"
 
 namespace semiwave::cli {
 namespace {
@@ -28,19 +29,6 @@ struct BenchLevel0Args {
   size_t samples = 50000;
   bool json = false;
 };
-
-std::vector<std::string> dev_meshes() {
-  const char* dir = std::getenv("SEMIWAVE_DATA_DIR");
-  const char* home = std::getenv("HOME");
-  const std::string base =
-      dir && *dir ? std::string(dir) : std::string(home ? home : ".") + "/.cache/semiwave/meshes";
-  std::vector<std::string> result;
-  for (const char* m : {"bunny00", "fandisk", "camel", "elephant", "ChineseDragon-10kv", "knot1",
-                        "mushroom", "bones", "cow"}) {
-    result.push_back(base + "/" + m + ".off");
-  }
-  return result;
-}
 
 struct Level0Row {
   std::string mesh;
@@ -83,7 +71,7 @@ int run_bench_level0(const BenchLevel0Args& a) {
     std::printf("%-24s %6s %6s %9s %14s %10s %7s\n", "mesh", "verts", "faces", "level 0",
                 "same vertices", "decimated", "gap");
   }
-  for (const std::string& path : a.meshes.empty() ? dev_meshes() : a.meshes) {
+  for (const std::string& path : a.meshes.empty() ? dev_mesh_paths() : a.meshes) {
     Result<Level0Row> r = measure(path, metric);
     if (!r.is_ok()) return report_error(r.status());
     const Level0Row& row = r.value();
