@@ -113,6 +113,20 @@ size_t framed_size(const std::vector<uint8_t>& payload) {
   return payload.size() + format::kChunkOverhead;
 }
 
+// The preamble, HEAD and BASE every 2.0 stream starts with; their sizes into `st`.
+format::ByteWriter write_head_and_base(const format::LayeredHeader& header,
+                                       const std::vector<uint8_t>& draco_bytes,
+                                       LayeredStatistics& st) {
+  format::ByteWriter out;
+  format::write_preamble(out, format::kLayeredMajorVersion);
+  const std::vector<uint8_t> head = format::serialize_layered_header(header);
+  format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
+  st.header_bytes = out.size();
+  format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
+  st.base_bytes = out.size() - st.header_bytes;
+  return out;
+}
+
 // A region stream (spec/FORMAT-2.md 4.3): units in the greedy order, each group's pending
 // units closing into a chunk of that group alone once they pass the group's share of the
 // chunk size; then the index of the chunks kept under max_bytes, and the chunks.
@@ -159,13 +173,7 @@ Result<std::vector<uint8_t>> write_region_stream(
   }
   for (uint32_t g = 0; g < group_count; ++g) flush(g);
 
-  format::ByteWriter out;
-  format::write_preamble(out, format::kLayeredMajorVersion);
-  const std::vector<uint8_t> head = format::serialize_layered_header(header);
-  format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
-  st.header_bytes = out.size();
-  format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
-  st.base_bytes = out.size() - st.header_bytes;
+  format::ByteWriter out = write_head_and_base(header, draco_bytes, st);
   // Stream size with the first n chunks: the index shrinks with n, so the largest n within
   // max_bytes is found by counting down.
   auto size_with = [&](size_t n) {
@@ -328,13 +336,7 @@ Result<std::vector<uint8_t>> write_layered_stream(
   }
 
   // Chunks: consecutive units until the chunk reaches its share; then code and frame them.
-  format::ByteWriter out;
-  format::write_preamble(out, format::kLayeredMajorVersion);
-  const std::vector<uint8_t> head = format::serialize_layered_header(header);
-  format::write_chunk(out, format::kChunkHeader, head.data(), head.size());
-  st.header_bytes = out.size();
-  format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
-  st.base_bytes = out.size() - st.header_bytes;
+  format::ByteWriter out = write_head_and_base(header, draco_bytes, st);
   if (options.max_bytes && out.size() + format::kChunkOverhead > options.max_bytes) {
     return Status(StatusCode::kInvalidArgument,
                   "layered writer: " + std::to_string(options.max_bytes) +
