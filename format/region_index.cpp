@@ -10,7 +10,7 @@ namespace {
 
 // Bytes of the shortest encoding of one group and of one chunk entry (one-byte varints).
 constexpr size_t kMinGroupBytes = 1 + 24;
-constexpr size_t kMinChunkBytes = 2;
+constexpr size_t kMinChunkBytes = 3;
 
 FormatStatus malformed(std::string* why, const std::string& text) {
   if (why) *why = "region index: " + text;
@@ -31,12 +31,19 @@ std::vector<uint8_t> serialize_region_index(const RegionIndex& index) {
   for (const IndexedChunk& c : index.chunks) {
     put_varint(w, c.size);
     put_varint(w, c.group);
+    put_varint(w, c.levels);
   }
   return std::move(w.bytes());
 }
 
+uint32_t levels_of_units(const std::vector<LayerUnit>& units) {
+  uint32_t levels = 0;
+  for (const LayerUnit& u : units) levels |= uint32_t{1} << (u.level & 31);
+  return levels;
+}
+
 FormatStatus parse_region_index(const uint8_t* payload, size_t length, uint32_t base_faces,
-                                RegionIndex* out, std::string* why) {
+                                int levels, RegionIndex* out, std::string* why) {
   ByteReader r(payload, length);
   uint32_t group_count = 0;
   if (!get_varint(r, &group_count)) return malformed(why, "group count unreadable");
@@ -83,8 +90,14 @@ FormatStatus parse_region_index(const uint8_t* payload, size_t length, uint32_t 
   index.chunks.resize(chunk_count);
   for (uint32_t i = 0; i < chunk_count; ++i) {
     IndexedChunk& c = index.chunks[i];
-    if (!get_varint(r, &c.size) || !get_varint(r, &c.group)) {
+    if (!get_varint(r, &c.size) || !get_varint(r, &c.group) || !get_varint(r, &c.levels)) {
       return malformed(why, "chunk list cut short");
+    }
+    const uint32_t any_level = levels >= 1 && levels <= 30 ? (uint32_t{2} << levels) - 2 : 0;
+    if (c.levels == 0 || (c.levels & ~any_level) != 0) {
+      return malformed(why, "chunk " + std::to_string(i) + " refines levels " +
+                                std::to_string(c.levels) + " (a bit set within levels 1.." +
+                                std::to_string(levels) + ")");
     }
     if (c.size < kMinLayerChunkSize || c.group >= group_count) {
       return malformed(why, "chunk " + std::to_string(i) + " of " + std::to_string(c.size) +

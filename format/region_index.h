@@ -1,7 +1,8 @@
 // The region index of format 2.0 (spec/FORMAT-2.md section 4.3, ancillary chunk `rIDX`): the
 // face groups of a region stream, a bounding box per group, and the size and group of every
-// LAYR chunk that follows, so that a client can fetch the chunks of the groups it sees by
-// byte range. The parser checks every count against the payload before allocating.
+// LAYR chunk that follows, with the levels it refines, so that a client can fetch the chunks of
+// the groups it sees by byte range (and of their neighbours the coarser levels only). The parser
+// checks every count against the payload before allocating.
 #pragma once
 
 #include <array>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "format/container.h"
+#include "format/layered_chunks.h"
 
 namespace semiwave::format {
 
@@ -19,9 +21,13 @@ struct RegionGroup {
 };
 
 struct IndexedChunk {
-  uint32_t size = 0;   // the whole chunk: 12 bytes of framing + payload
-  uint32_t group = 0;  // the one group whose faces its units cover
+  uint32_t size = 0;    // the whole chunk: 12 bytes of framing + payload
+  uint32_t group = 0;   // the one group whose faces its units cover
+  uint32_t levels = 0;  // bit j set: some unit of it refines level j (1..J), no other bit
 };
+
+// The `levels` bit set of a chunk holding `units`.
+uint32_t levels_of_units(const std::vector<LayerUnit>& units);
 
 struct RegionIndex {
   std::vector<RegionGroup> groups;   // consecutive, covering base faces [0, F0)
@@ -33,10 +39,10 @@ inline constexpr uint32_t kMinLayerChunkSize = kChunkOverhead + 5;
 
 std::vector<uint8_t> serialize_region_index(const RegionIndex& index);
 // kMalformed for anything but an exact, consistent payload for a base of `base_faces` faces
-// (group counts, face counts summing to F0, finite ordered boxes, chunk sizes at least
-// kMinLayerChunkSize, groups in range). The decoder's chunk-size limit applies when each
-// chunk's framing arrives, as for any chunk.
+// and J = `levels` (group counts, face counts summing to F0, finite ordered boxes, chunk sizes
+// at least kMinLayerChunkSize, groups in range, level sets non-empty within 1..J). The
+// decoder's chunk-size limit applies when each chunk's framing arrives, as for any chunk.
 FormatStatus parse_region_index(const uint8_t* payload, size_t length, uint32_t base_faces,
-                                RegionIndex* out, std::string* why);
+                                int levels, RegionIndex* out, std::string* why);
 
 }  // namespace semiwave::format

@@ -310,6 +310,7 @@ swv_status swv_decoder_indexed_chunk(const swv_decoder* decoder, uint32_t chunk,
   info->offset = decoder->impl.indexed_chunk_offset(chunk);
   info->size = index->chunks[chunk].size;
   info->region = index->chunks[chunk].group;
+  info->levels = index->chunks[chunk].levels;
   return SWV_OK;
 }
 

@@ -46,7 +46,14 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
   }
   // A region stream's chunk serves the one group the index names.
   if (have_index_) {
-    const uint32_t g = region_index_.chunks[next_indexed_].group;
+    const format::IndexedChunk& indexed = region_index_.chunks[next_indexed_];
+    if (format::levels_of_units(units) != indexed.levels) {
+      return fail(SWV_ERROR_MALFORMED, label + ": units refine levels " +
+                                           std::to_string(format::levels_of_units(units)) +
+                                           ", the region index says " +
+                                           std::to_string(indexed.levels));
+    }
+    const uint32_t g = indexed.group;
     const format::RegionGroup& group = region_index_.groups[g];
     for (const format::LayerUnit& u : units) {
       if (u.first_face < group.first_face ||

@@ -16,8 +16,8 @@ swv_status StreamDecoder::handle_region_index(const format::ChunkView& chunk) {
   }
   std::string why;
   format::RegionIndex index;
-  if (format::parse_region_index(chunk.payload, chunk.length, header_.base_face_count, &index,
-                                 &why) != format::FormatStatus::kOk) {
+  if (format::parse_region_index(chunk.payload, chunk.length, header_.base_face_count,
+                                 header_.levels, &index, &why) != format::FormatStatus::kOk) {
     return fail(SWV_ERROR_MALFORMED, label + ": " + why);
   }
   // Offsets from the sizes: the indexed chunks follow the index back to back.

@@ -159,6 +159,8 @@ typedef struct swv_indexed_chunk {
   uint64_t offset; /* stream offset of the chunk's first byte */
   uint32_t size;   /* bytes to fetch, framing included */
   uint32_t region; /* the region whose coefficients it refines */
+  uint32_t levels; /* bit j set: it refines level j (a viewer fetches a neighbour's coarser
+                      levels only) */
 } swv_indexed_chunk;
 
 /* SWV_OK and *info filled once the index chunk is in; SWV_ERROR_LEVEL_NOT_READY before it or

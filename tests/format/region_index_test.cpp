@@ -14,21 +14,21 @@ namespace {
 RegionIndex two_groups() {
   RegionIndex index;
   index.groups = {{0, 3, {-1, -1, -1}, {0, 1, 1}}, {3, 2, {0, -1, -1}, {1, 1, 1}}};
-  index.chunks = {{40, 0}, {300, 1}, {17, 0}};
+  index.chunks = {{40, 0, 0b10}, {300, 1, 0b110}, {17, 0, 0b1000}};
   return index;
 }
 
 FormatStatus parse(const std::vector<uint8_t>& bytes, uint32_t faces, RegionIndex* out,
                    std::string* why) {
-  return parse_region_index(bytes.data(), bytes.size(), faces, out, why);
+  return parse_region_index(bytes.data(), bytes.size(), faces, 3, out, why);
 }
 
 }  // namespace
 
 TEST_CASE("region index: round trip, first faces from the counts", "[region_index]") {
   const std::vector<uint8_t> bytes = serialize_region_index(two_groups());
-  // 1 + 2 x (1 + 24) + 1 + (1 + 1) + (2 + 1) + (1 + 1) bytes.
-  CHECK(bytes.size() == 59);
+  // 1 + 2 x (1 + 24) + 1 + (1 + 1 + 1) + (2 + 1 + 1) + (1 + 1 + 1) bytes.
+  CHECK(bytes.size() == 62);
   RegionIndex back;
   std::string why;
   REQUIRE(parse(bytes, 5, &back, &why) == FormatStatus::kOk);
@@ -39,6 +39,8 @@ TEST_CASE("region index: round trip, first faces from the counts", "[region_inde
   REQUIRE(back.chunks.size() == 3);
   CHECK(back.chunks[1].size == 300);
   CHECK(back.chunks[1].group == 1);
+  CHECK(back.chunks[1].levels == 0b110);
+  CHECK(back.chunks[2].levels == 0b1000);
 }
 
 TEST_CASE("region index: every inconsistency is malformed, named", "[region_index]") {
@@ -51,7 +53,7 @@ TEST_CASE("region index: every inconsistency is malformed, named", "[region_inde
   CHECK(parse(good, 4, &out, &why) == FormatStatus::kMalformed);
   // Cut anywhere, or a byte added: malformed, never read past the payload.
   for (size_t n = 0; n < good.size(); ++n) {
-    CHECK(parse_region_index(good.data(), n, 5, &out, &why) == FormatStatus::kMalformed);
+    CHECK(parse_region_index(good.data(), n, 5, 3, &out, &why) == FormatStatus::kMalformed);
   }
   auto longer = good;
   longer.push_back(0);
@@ -64,6 +66,13 @@ TEST_CASE("region index: every inconsistency is malformed, named", "[region_inde
   bad = two_groups();
   bad.chunks[2].size = kMinLayerChunkSize - 1;  // smaller than any LAYR chunk
   CHECK(parse(serialize_region_index(bad), 5, &out, &why) == FormatStatus::kMalformed);
+  // Level sets: empty, level 0 (the base has no coefficients) or beyond J = 3.
+  for (uint32_t levels : {0u, 0b1u, 0b11u, 0b10000u, 0x80000000u}) {
+    bad = two_groups();
+    bad.chunks[1].levels = levels;
+    CHECK(parse(serialize_region_index(bad), 5, &out, &why) == FormatStatus::kMalformed);
+    CHECK(why.find("chunk 1 refines levels") != std::string::npos);
+  }
   bad = two_groups();
   bad.groups[0].bbox_min[2] = 2;  // inverted
   CHECK(parse(serialize_region_index(bad), 5, &out, &why) == FormatStatus::kMalformed);

@@ -112,16 +112,32 @@ TEST_CASE("decode --region fetches some regions and reads none of the bytes it s
   CHECK(adaptive["adaptive"] == true);
   CHECK(adaptive["triangles"].get<size_t>() > 20 * 64 + 60);
   CHECK(adaptive["triangles"].get<size_t>() < 2 * 20 * 64);
-  // --halo: region 0 and the regions sharing a base vertex with it; region 0's faces then have
-  // the full stream's vertices exactly (the lines of the .off files, same writer).
+  // --halo-all-levels: region 0 and the regions sharing a base vertex with it; region 0's
+  // faces then have the full stream's vertices exactly (the lines of the .off files, same
+  // writer). --halo: the same regions without their finest level, fewer bytes, and region 0's
+  // vertices closer to the full stream's than alone (they differ only where a neighbour owns a
+  // boundary vertex or its finest details reach across).
+  const nlohmann::json exact = run_json(
+      {"decode", stream, dir + "/exact.off", "--region", corners, "--halo-all-levels", "--json"});
+  CHECK(exact["halo_regions"].get<size_t>() + 1 == exact["regions_fetched"].size());
+  CHECK(exact["halo_regions"].get<size_t>() >= 1);
+  REQUIRE(run_cli({"decode", stream, dir + "/full.off"}).exit_code == 0);
+  const std::vector<std::string> full = off_region_vertices(dir + "/full.off", 20 * 64);
+  const std::vector<std::string> alone = off_region_vertices(dir + "/region.off", 20 * 64);
+  CHECK(off_region_vertices(dir + "/exact.off", 20 * 64) == full);
+  CHECK(alone != full);
   const nlohmann::json halo =
       run_json({"decode", stream, dir + "/halo.off", "--region", corners, "--halo", "--json"});
-  CHECK(halo["halo_regions"].get<size_t>() + 1 == halo["regions_fetched"].size());
-  CHECK(halo["halo_regions"].get<size_t>() >= 1);
-  REQUIRE(run_cli({"decode", stream, dir + "/full.off"}).exit_code == 0);
-  const std::vector<std::string> with_halo = off_region_vertices(dir + "/halo.off", 20 * 64);
-  CHECK(with_halo == off_region_vertices(dir + "/full.off", 20 * 64));
-  CHECK(with_halo != off_region_vertices(dir + "/region.off", 20 * 64));
+  CHECK(halo["regions_fetched"] == exact["regions_fetched"]);
+  CHECK(halo["bytes_fetched"].get<size_t>() < exact["bytes_fetched"].get<size_t>());
+  CHECK(halo["bytes_fetched"].get<size_t>() > j["bytes_fetched"].get<size_t>());
+  const std::vector<std::string> coarser = off_region_vertices(dir + "/halo.off", 20 * 64);
+  auto differing = [&](const std::vector<std::string>& v) {
+    size_t n = 0;
+    for (size_t i = 0; i < v.size() && i < full.size(); ++i) n += v[i] != full[i] ? 1 : 0;
+    return n;
+  };
+  CHECK(differing(coarser) < differing(alone));
   // A box meeting no region: header, base and index only, the base's prediction.
   const nlohmann::json far = run_json(
       {"decode", stream, dir + "/far.off", "--region", "100,100,100,101,101,101", "--json"});

@@ -6,9 +6,11 @@
 // (region_fetch.h: preamble, HEAD, BASE, region index, the region's chunks, DONE) is compared
 // with the whole stream on the input vertices whose nearest point on the fully decoded mesh
 // lies in the region: RMS distance to each decoded mesh, as PSNR against the input's bbox
-// diagonal; fetched alone, and with its halo (every group sharing a base vertex with it). The
-// goal: the region's full local quality (within 0.1 dB) from at most 20 % of the stream's
-// bytes beyond the fixed part (preamble, header, base, index, end chunk).
+// diagonal; fetched alone, with its halo (every group sharing a base vertex with it), and
+// with the halo's levels but the finest one (what `decode --halo` fetches) or two. The goal:
+// the region's full local quality (within 0.1 dB) from at most 20 % of the stream's bytes
+// beyond the fixed part (preamble, header, base, index, end chunk); its verdict in --json is
+// the one of the halo without its finest level.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -76,6 +78,10 @@ struct RegionRow {
   size_t groups_taken = 0, region_vertices = 0;
   size_t halo_groups = 0, halo_bytes = 0;
   double area_fraction = 0, full_psnr = 0, region_psnr = 0, base_psnr = 0, halo_psnr = 0;
+  // The halo without its finest level, and without its two finest (`decode --halo` fetches
+  // the first: region_fetch.h).
+  size_t lean_halo_bytes[2] = {0, 0};
+  double lean_halo_psnr[2] = {0, 0};
 };
 
 Result<RegionRow> measure(const stream::StreamInput& prepared, unsigned regions, double area,
@@ -181,8 +187,10 @@ Result<RegionRow> measure(const stream::StreamInput& prepared, unsigned regions,
   row.base_psnr = psnr(rms(point_distances(base.value().mesh, input.positions), inside), diagonal);
 
   // Fetches the groups in `wanted`; their bytes and the local PSNR they give.
-  auto fetch_groups = [&](const std::vector<bool>& wanted, size_t* bytes_out,
-                          double* psnr_out) -> Status {
+  // With halo_levels_left_out >= 0, the halo too (region_fetch.h), without its chunks of the
+  // finest halo_levels_left_out levels.
+  auto fetch_groups = [&](const std::vector<bool>& wanted, size_t* bytes_out, double* psnr_out,
+                          int halo_levels_left_out = -1) -> Status {
     Decoder d;
     RegionFetch fetched;
     Status f = fetch_regions(
@@ -193,7 +201,7 @@ Result<RegionRow> measure(const stream::StreamInput& prepared, unsigned regions,
           }
           return false;
         },
-        &d, &fetched);
+        &d, &fetched, halo_levels_left_out >= 0, std::max(0, halo_levels_left_out));
     if (!f.is_ok()) return f;
     Result<Decoded> m = finest_mesh(d);
     if (!m.is_ok()) return m.status();
@@ -206,15 +214,22 @@ Result<RegionRow> measure(const stream::StreamInput& prepared, unsigned regions,
   for (bool h : halo) row.halo_groups += h ? 1 : 0;
   s = fetch_groups(halo, &row.halo_bytes, &row.halo_psnr);
   if (!s.is_ok()) return s;
+  for (int left_out = 1; left_out <= 2; ++left_out) {
+    s = fetch_groups(taken, &row.lean_halo_bytes[left_out - 1], &row.lean_halo_psnr[left_out - 1],
+                     left_out);
+    if (!s.is_ok()) return s;
+  }
   return row;
 }
 
 int run_bench_regions(const BenchRegionsArgs& a) {
   nlohmann::json out = nlohmann::json::array();
   if (!a.json) {
-    std::printf("%-20s %3s %7s %7s %6s %7s %6s %6s %6s | %6s %6s %-7s | %3s %6s %6s %s\n", "mesh",
-                "R", "stream", "unsplit", "fixed", "groups", "area", "baseDB", "fullDB", "share",
-                "dB", "goal", "halo", "share", "dB", "goal");
+    std::printf(
+        "%-20s %3s %7s %7s %6s %7s %6s %6s %6s | %6s %6s %-7s | %3s %6s %6s %-7s | %6s %6s %-7s | "
+        "%6s %6s %s\n",
+        "mesh", "R", "stream", "unsplit", "fixed", "groups", "area", "baseDB", "fullDB", "share",
+        "dB", "goal", "halo", "share", "dB", "goal", "J-1", "dB", "goal", "J-2", "dB", "goal");
   }
   for (const std::string& path : a.meshes) {
     Result<TriMesh> input = read_mesh_for_codec(path);
@@ -262,16 +277,26 @@ int run_bench_regions(const BenchRegionsArgs& a) {
                        {"halo_bytes", w.halo_bytes},
                        {"halo_share", share(w.halo_bytes)},
                        {"halo_psnr", w.halo_psnr},
-                       {"goal", verdict(w.halo_bytes, w.halo_psnr)}});
+                       {"halo_goal", verdict(w.halo_bytes, w.halo_psnr)},
+                       {"coarser_halo_bytes", w.lean_halo_bytes[0]},
+                       {"coarser_halo_share", share(w.lean_halo_bytes[0])},
+                       {"coarser_halo_psnr", w.lean_halo_psnr[0]},
+                       {"coarser2_halo_bytes", w.lean_halo_bytes[1]},
+                       {"coarser2_halo_share", share(w.lean_halo_bytes[1])},
+                       {"coarser2_halo_psnr", w.lean_halo_psnr[1]},
+                       {"goal", verdict(w.lean_halo_bytes[0], w.lean_halo_psnr[0])}});
       } else {
         std::printf(
             "%-20s %3u %7zu %7zu %6zu %3zu/%-3zu %5.1f%% %6.2f %6.2f | %5.1f%% %6.2f %-7s | %3zu "
-            "%5.1f%% %6.2f %s\n",
+            "%5.1f%% %6.2f %-7s | %5.1f%% %6.2f %-7s | %5.1f%% %6.2f %s\n",
             name.c_str(), w.regions, w.stream_bytes, unsplit, w.fixed_bytes, w.groups_taken,
             static_cast<size_t>(w.regions), 100 * w.area_fraction, w.base_psnr, w.full_psnr,
             100 * share(w.region_bytes), w.region_psnr, verdict(w.region_bytes, w.region_psnr),
             w.halo_groups, 100 * share(w.halo_bytes), w.halo_psnr,
-            verdict(w.halo_bytes, w.halo_psnr));
+            verdict(w.halo_bytes, w.halo_psnr), 100 * share(w.lean_halo_bytes[0]),
+            w.lean_halo_psnr[0], verdict(w.lean_halo_bytes[0], w.lean_halo_psnr[0]),
+            100 * share(w.lean_halo_bytes[1]), w.lean_halo_psnr[1],
+            verdict(w.lean_halo_bytes[1], w.lean_halo_psnr[1]));
         std::fflush(stdout);
       }
     }

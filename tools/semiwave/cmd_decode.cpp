@@ -25,8 +25,9 @@ struct DecodeArgs {
   bool best_effort = false;
   bool predict = false;  // levels beyond the ready ones: predicted, missing coefficients = 0
   bool json = false;
-  std::vector<double> region;  // x0 y0 z0 x1 y1 z1, or empty
-  bool halo = false;           // --region: also the regions sharing a base vertex with them
+  std::vector<double> region;    // x0 y0 z0 x1 y1 z1, or empty
+  bool halo = false;             // --region: also the regions sharing a base vertex with them
+  bool halo_all_levels = false;  // their finest level too (the full stream's quality exactly)
   bool adaptive = false;  // every base face at its own finest level (swv_decoder_adaptive_mesh)
 };
 
@@ -47,7 +48,7 @@ int run_decode(const DecodeArgs& a) {
     const double hi[3] = {a.region[3], a.region[4], a.region[5]};
     const Status f = fetch_regions(
         bytes, [&](const swv_region_info& r) { return region_box_meets(r, lo, hi); }, &d, &fetched,
-        a.halo);
+        a.halo || a.halo_all_levels, a.halo_all_levels ? 0 : 1);
     if (!f.is_ok()) return report_error(Status(f.code(), a.in + ": " + f.message()));
   } else {
     s = d.feed(bytes);
@@ -174,8 +175,13 @@ void setup_decode(CLI::App& app) {
                 "levels not yet complete are predicted from the finest complete one (missing "
                 "coefficients taken as zero); the default level becomes the stream's finest");
   cmd->add_flag("--halo", a->halo,
-                "with --region: also fetch the regions sharing a base vertex with those, which "
-                "the full stream's quality inside the box needs (README, Regions)")
+                "with --region: also fetch the regions sharing a base vertex with those, all "
+                "their levels but the finest, which the stencils inside the box read (within "
+                "0.1 dB of the full stream there: README, Regions)")
+      ->needs(region);
+  cmd->add_flag("--halo-all-levels", a->halo_all_levels,
+                "with --region: the halo with its finest level too (the full stream's "
+                "positions inside the box exactly)")
       ->needs(region);
   cmd->add_flag("--adaptive", a->adaptive,
                 "write the adaptive mesh: every base face at the finest level it has "

@@ -1,5 +1,6 @@
 #include "tools/semiwave/region_fetch.h"
 
+#include <algorithm>
 #include <string>
 
 #include "format/byte_io.h"
@@ -16,7 +17,7 @@ bool region_box_meets(const swv_region_info& r, const double lo[3], const double
 
 Status fetch_regions(const std::vector<uint8_t>& stream,
                      const std::function<bool(const swv_region_info&)>& select, Decoder* d,
-                     RegionFetch* out, bool halo) {
+                     RegionFetch* out, bool halo, int halo_levels_left_out) {
   *out = RegionFetch{};
   auto refused = [&](const std::string& what) {
     return Status(StatusCode::kMalformedInput, what + ": " + d->error_message());
@@ -46,7 +47,8 @@ Status fetch_regions(const std::vector<uint8_t>& stream,
     pos = end;
   }
   out->region_count = index.region_count;
-  std::vector<bool> wanted(index.region_count);
+  std::vector<bool> wanted(index.region_count), in_halo(index.region_count, false);
+  std::vector<uint32_t> stopped(index.region_count, 0);  // per halo region: levels left out
   std::vector<swv_region_info> infos(index.region_count);
   for (uint32_t r = 0; r < index.region_count; ++r) {
     if (d->region(r, &infos[r]) != SWV_OK) return refused("region " + std::to_string(r));
@@ -66,18 +68,29 @@ Status fetch_regions(const std::vector<uint8_t>& stream,
     for (uint32_t r = 0; r < index.region_count; ++r) {
       for (size_t i = 3 * size_t{infos[r].first_face};
            !wanted[r] && i < 3 * size_t{infos[r].first_face + infos[r].face_count}; ++i) {
-        if (near[base[i]]) wanted[r] = true, ++out->halo_regions;
+        if (near[base[i]]) wanted[r] = true, in_halo[r] = true, ++out->halo_regions;
       }
     }
   }
   for (uint32_t r = 0; r < index.region_count; ++r) {
     if (wanted[r]) out->selected.push_back(r);
   }
+  // Levels 1 .. J - halo_levels_left_out, as a bit set.
+  const int halo_finest = d->level_count() - 1 - std::max(0, halo_levels_left_out);
+  const uint32_t halo_levels = halo_finest >= 1 ? (uint32_t{2} << halo_finest) - 2 : 0;
   for (uint32_t i = 0; i < index.chunk_count; ++i) {
     swv_indexed_chunk c;
     if (d->indexed_chunk(i, &c) != SWV_OK) return refused("indexed chunk " + std::to_string(i));
     if (!wanted[c.region]) continue;
     if (c.offset + c.size > stream.size()) break;  // a cut file: keep what arrived
+    if (in_halo[c.region] && halo_levels_left_out > 0) {
+      // A level's planes go in order: once a chunk of a halo region is left out, so are the
+      // later chunks of that region refining any of its levels.
+      if ((c.levels & ~halo_levels) != 0 || (c.levels & stopped[c.region]) != 0) {
+        stopped[c.region] |= c.levels;
+        continue;
+      }
+    }
     if (d->skip_to(c.offset) != SWV_OK || fetch(c.offset, c.offset + c.size) != SWV_OK) {
       return refused("indexed chunk " + std::to_string(i));
     }

@@ -27,9 +27,15 @@ struct RegionFetch {
 // the selected regions' boundary vertices and stencils need for the full stream's quality
 // there). Fails with kUnsupportedFormat for a stream without a region index, kMalformedInput
 // when the decoder refuses a byte (its message included).
+//
+// `halo_levels_left_out` (with `halo`): a halo region's chunks that refine any of the finest
+// `halo_levels_left_out` levels are not fetched (the region's own finest level reads its
+// neighbours' coarser levels through the stencils; only its boundary vertices owned by a neighbour
+// miss their finest details). 0: all of them, the full stream's quality in the selected regions
+// exactly.
 Status fetch_regions(const std::vector<uint8_t>& stream,
                      const std::function<bool(const swv_region_info&)>& select, Decoder* d,
-                     RegionFetch* out, bool halo = false);
+                     RegionFetch* out, bool halo = false, int halo_levels_left_out = 0);
 
 // Whether region r's box meets the box [lo, hi] (closed boxes).
 bool region_box_meets(const swv_region_info& r, const double lo[3], const double hi[3]);

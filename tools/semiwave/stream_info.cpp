@@ -95,8 +95,8 @@ void describe_layered_chunk(const format::ChunkView& c, nlohmann::json* j, nlohm
   }
   format::RegionIndex index;
   if (c.type == format::kChunkRegionIndex &&
-      format::parse_region_index(c.payload, c.length, header.base_face_count, &index, &why) ==
-          format::FormatStatus::kOk) {
+      format::parse_region_index(c.payload, c.length, header.base_face_count, header.levels, &index,
+                                 &why) == format::FormatStatus::kOk) {
     nlohmann::json groups = nlohmann::json::array();
     for (const format::RegionGroup& g : index.groups) {
       groups.push_back({{"first_face", g.first_face},
@@ -104,12 +104,17 @@ void describe_layered_chunk(const format::ChunkView& c, nlohmann::json* j, nlohm
                         {"bbox_min", g.bbox_min},
                         {"bbox_max", g.bbox_max}});
     }
-    nlohmann::json sizes = nlohmann::json::array(), served = nlohmann::json::array();
+    nlohmann::json sizes = nlohmann::json::array(), served = nlohmann::json::array(),
+                   levels = nlohmann::json::array();
     for (const format::IndexedChunk& ic : index.chunks) {
       sizes.push_back(ic.size);
       served.push_back(ic.group);
+      levels.push_back(ic.levels);
     }
-    (*cj)["region_index"] = {{"groups", groups}, {"chunk_bytes", sizes}, {"chunk_groups", served}};
+    (*cj)["region_index"] = {{"groups", groups},
+                             {"chunk_bytes", sizes},
+                             {"chunk_groups", served},
+                             {"chunk_levels", levels}};
   }
 }
 

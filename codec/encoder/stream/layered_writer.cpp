@@ -151,7 +151,8 @@ Result<std::vector<uint8_t>> write_region_stream(
     payload.raw(coded);
     st.coded_bytes += coded.size();
     payloads.push_back(std::move(payload.bytes()));
-    index.chunks.push_back({static_cast<uint32_t>(framed_size(payloads.back())), g});
+    index.chunks.push_back({static_cast<uint32_t>(framed_size(payloads.back())), g,
+                            format::levels_of_units(pending[g])});
     closed += pending_bytes[g];
     pending[g].clear();
     pending_bytes[g] = 0;

@@ -237,8 +237,8 @@ TEST_CASE("region index: misplaced, repeated or inconsistent indexes are malform
   const auto golden = chunks_of(golden_stream("ico_regions_j3"));
   format::RegionIndex index;
   std::string why;
-  REQUIRE(format::parse_region_index(golden[2].payload.data(), golden[2].payload.size(), 80, &index,
-                                     &why) == format::FormatStatus::kOk);
+  REQUIRE(format::parse_region_index(golden[2].payload.data(), golden[2].payload.size(), 80, 3,
+                                     &index, &why) == format::FormatStatus::kOk);
   auto with_index = [&](const format::RegionIndex& changed) {
     auto c = golden;
     c[2].payload = format::serialize_region_index(changed);
@@ -248,6 +248,11 @@ TEST_CASE("region index: misplaced, repeated or inconsistent indexes are malform
   format::RegionIndex bad = index;
   bad.chunks[0].group = (bad.chunks[0].group + 1) % 4;
   CHECK(refusal(with_index(bad), SWV_ERROR_MALFORMED).find("outside group") != std::string::npos);
+  // A chunk's level set changed: its units refine other levels than the index says.
+  bad = index;
+  bad.chunks[0].levels ^= bad.chunks[0].levels == 0b10 ? 0b110 : 0b10;
+  CHECK(refusal(with_index(bad), SWV_ERROR_MALFORMED).find("the region index says") !=
+        std::string::npos);
   // A size changed: the chunk at that position is not the one indexed.
   bad = index;
   bad.chunks[1].size += 1;
