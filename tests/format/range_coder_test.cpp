@@ -30,6 +30,31 @@ TEST_CASE("range coder: round trip of skewed and even bits, exact byte count", "
   }
 }
 
+TEST_CASE("range coder: a model adapts by 1/2, 1/4, ... 1/64 as it sees symbols (spec 5.1)",
+          "[range_coder]") {
+  RangeEncoder e;
+  BitModel m;
+  // p0 after each 0: shifts 1, 1, 2, 2, 2, 2, 3.
+  const uint16_t expected[] = {49152, 57344, 59392, 60928, 62080, 62944, 63268};
+  for (uint16_t p : expected) {
+    e.encode(m, 0);
+    CHECK(m.p0 == p);
+  }
+  // Past 62 symbols the rate is 1/64: one 1 then takes p0 down by p0 >> 6.
+  for (int i = 7; i < 62; ++i) e.encode(m, 0);
+  CHECK(m.seen == kBitModelSeenCap);
+  const uint16_t before = m.p0;
+  e.encode(m, 1);
+  CHECK(m.p0 == before - (before >> 6));
+  // Long runs of either symbol keep both intervals non-empty: p0 stays in [1, 65535].
+  BitModel low, high;
+  for (int i = 0; i < 100000; ++i) e.encode(low, 1), e.encode(high, 0);
+  CHECK(low.p0 >= 1);
+  CHECK(high.p0 <= 65535);
+  CHECK(high.p0 > 65000);
+  CHECK(low.p0 < 500);
+}
+
 TEST_CASE("range coder: any bytes decode safely, reads past the end are counted", "[range_coder]") {
   const std::vector<uint8_t> junk = {0xFF, 0xFF, 0xFF};
   RangeDecoder d(junk.data(), junk.size());
