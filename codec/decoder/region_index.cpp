@@ -1,6 +1,6 @@
 // StreamDecoder's region index (spec/FORMAT-2.md 4.3 and 7): the rIDX chunk, the position
 // rule for the chunks after it, and skip_to, which lets a client feed only the indexed
-// chunks of the groups it fetched.
+// chunks of the groups it fetched, in the order it fetched them.
 #include <algorithm>
 #include <string>
 
@@ -26,6 +26,7 @@ swv_status StreamDecoder::handle_region_index(const format::ChunkView& chunk) {
   for (size_t i = 0; i < index.chunks.size(); ++i) {
     offsets[i + 1] = offsets[i] + index.chunks[i].size;
   }
+  indexed_fed_.assign(index.chunks.size(), 0);
   region_index_ = std::move(index);
   chunk_offsets_ = std::move(offsets);
   next_indexed_ = 0;
@@ -37,6 +38,11 @@ swv_status StreamDecoder::handle_region_index(const format::ChunkView& chunk) {
 swv_status StreamDecoder::check_indexed_position(const format::ChunkView& chunk) {
   if (next_indexed_ < region_index_.chunks.size()) {
     const format::IndexedChunk& c = region_index_.chunks[next_indexed_];
+    if (indexed_fed_[next_indexed_]) {
+      return fail(SWV_ERROR_MALFORMED,
+                  chunk_label(chunk.type) + " at the offset of indexed chunk " +
+                      std::to_string(next_indexed_) + ", which was fed already");
+    }
     if (chunk.type != format::kChunkLayer || chunk.total_size != c.size) {
       return fail(SWV_ERROR_MALFORMED,
                   chunk_label(chunk.type) + " of " + std::to_string(chunk.total_size) +
@@ -56,16 +62,19 @@ swv_status StreamDecoder::check_indexed_position(const format::ChunkView& chunk)
 swv_status StreamDecoder::skip_to(uint64_t offset) {
   if (error_ != SWV_OK) return error_;
   // A caller's bug, not the stream's: not sticky.
-  if (!have_index_ || !pending_.empty() || offset < bytes_fed_) return SWV_ERROR_INVALID_ARGUMENT;
-  const auto first = chunk_offsets_.begin() + static_cast<std::ptrdiff_t>(next_indexed_);
-  const auto it = std::lower_bound(first, chunk_offsets_.end(), offset);
+  if (!have_index_ || !pending_.empty() || stage_ == Stage::kDone) {
+    return SWV_ERROR_INVALID_ARGUMENT;
+  }
+  const auto it = std::lower_bound(chunk_offsets_.begin(), chunk_offsets_.end(), offset);
   if (it == chunk_offsets_.end() || *it != offset) return SWV_ERROR_INVALID_ARGUMENT;
+  const auto target = static_cast<size_t>(it - chunk_offsets_.begin());
+  if (target < indexed_fed_.size() && indexed_fed_[target]) return SWV_ERROR_INVALID_ARGUMENT;
   if (offset > limits_.max_stream_bytes) {
     return fail(SWV_ERROR_LIMIT_EXCEEDED, "skip to byte " + std::to_string(offset) +
                                               " beyond max_stream_bytes (" +
                                               std::to_string(limits_.max_stream_bytes) + ")");
   }
-  next_indexed_ = static_cast<size_t>(it - chunk_offsets_.begin());
+  next_indexed_ = target;
   chunk_index_ = index_chunk_number_ + 1 + static_cast<uint32_t>(next_indexed_);
   bytes_fed_ = offset;
   unit_offset_ = offset;

@@ -141,7 +141,8 @@ swv_status swv_decoder_predicted_mesh_double(const swv_decoder* decoder, int lev
  * size and region of every coefficient chunk after it, which follow the index back to back.
  * A viewer fetches the stream up to the end of the index, then, by byte range, only the
  * chunks of the regions it sees, each fed after swv_decoder_skip_to(its offset); those
- * regions are refined, the others keep zero details (no cracks: every level is one mesh). */
+ * regions are refined, the others keep zero details (no cracks: every level is one mesh).
+ * Other regions' chunks may follow later, in any order: nothing is decoded twice. */
 typedef struct swv_region_index_info {
   uint32_t region_count;  /* groups of base faces, >= 1 */
   uint32_t chunk_count;   /* coefficient chunks after the index */
@@ -173,12 +174,15 @@ swv_status swv_decoder_region(const swv_decoder* decoder, uint32_t region, swv_r
 swv_status swv_decoder_indexed_chunk(const swv_decoder* decoder, uint32_t chunk,
                                      swv_indexed_chunk* info);
 /* Declares that the next byte fed is stream byte `offset`, which must be the offset of an
- * indexed chunk not yet reached, or end_offset (to feed 'DONE'); the bytes in between are
- * never asked for. Allowed only after the index and between chunks (no partial chunk fed).
- * Misuse returns SWV_ERROR_INVALID_ARGUMENT and changes nothing (not sticky); an offset past
- * max_stream_bytes is SWV_ERROR_LIMIT_EXCEEDED (sticky). Every chunk fed after the index is
- * still checked against it: the indexed size, and units inside the indexed region only
- * (SWV_ERROR_MALFORMED). O(log chunk_count). */
+ * indexed chunk not yet fed (before or after the last one fed: regions in any order, e.g. the
+ * ones on screen first), or end_offset (to feed 'DONE', after which nothing more); the bytes
+ * skipped are never asked for. Allowed only after the index and between chunks (no partial
+ * chunk fed). Misuse returns SWV_ERROR_INVALID_ARGUMENT and changes nothing (not sticky); an
+ * offset past max_stream_bytes is SWV_ERROR_LIMIT_EXCEEDED (sticky). Every chunk fed after the
+ * index is still checked against it: the indexed size, levels and region, and the plane order
+ * of each region's levels (SWV_ERROR_MALFORMED): feed one region's chunks in stream order,
+ * leaving out only, per level, all those after the first left out (swv_indexed_chunk.levels
+ * says which levels a chunk refines). O(log chunk_count). */
 swv_status swv_decoder_skip_to(swv_decoder* decoder, uint64_t offset);
 
 /* The adaptive mesh a region client draws (spec/FORMAT-2.md 7): every base face at the finest

@@ -202,7 +202,7 @@ swv_status StreamDecoder::handle_chunk(const format::ChunkView& chunk) {
   if (chunk.type == format::kChunkLevel) return handle_level(chunk);
   if (chunk.type == format::kChunkLayer) {
     const swv_status s = handle_layer(chunk);
-    if (s == SWV_OK && have_index_) ++next_indexed_;
+    if (s == SWV_OK && have_index_) indexed_fed_[next_indexed_++] = 1;
     return s;
   }
   if (layered_) {  // any prefix of the layers is a complete 2.0 stream

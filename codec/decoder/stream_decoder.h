@@ -72,7 +72,7 @@ class StreamDecoder {
 
   // Format 2.0 region streams (region_index.cpp): the index once its chunk is in (else null),
   // the stream offset of indexed chunk i (i = chunk count: the end of the last one), and a
-  // jump over indexed chunks the caller does not fetch (swv_decoder_skip_to's contract).
+  // jump to any indexed chunk not yet fed, in any order (swv_decoder_skip_to's contract).
   const format::RegionIndex* region_index() const { return have_index_ ? &region_index_ : nullptr; }
   uint64_t indexed_chunk_offset(size_t i) const { return chunk_offsets_[i]; }
   swv_status skip_to(uint64_t offset);
@@ -171,10 +171,12 @@ class StreamDecoder {
   uint64_t units_applied_ = 0;
 
   // Region index: chunk_offsets_[i] is indexed chunk i's stream offset (one more entry: the
-  // end of the last); next_indexed_ the chunk expected next.
+  // end of the last); next_indexed_ the chunk expected next; indexed_fed_[i] whether chunk i
+  // has been applied (a skip may go back to one that has not).
   bool have_index_ = false;
   format::RegionIndex region_index_;
   std::vector<uint64_t> chunk_offsets_;
+  std::vector<uint8_t> indexed_fed_;
   size_t next_indexed_ = 0;
   uint32_t index_chunk_number_ = 0;  // chunk_index_ of the index chunk
 };

@@ -3,8 +3,9 @@
 // paths); bit 6: first rewrite every chunk's CRC to match, so mutations get past the
 // checksum into the header, Draco, zstd and coefficient parsers. Mode 0x20 without bit 7: a
 // range-fetching client, once a region index is in (fed whole, a chunk at a time, up to it):
-// only the indexed chunks of the odd regions, each after skip_to, then the end chunk; the
-// index's offsets, sizes and boxes are read through the C API and checked against the stream.
+// the indexed chunks of the odd regions, each after skip_to, then those of the even regions
+// (skipping back), then the end chunk; the index's offsets, sizes, levels and boxes are read
+// through the C API and checked against the stream.
 // Then finish(), every ready level is read back, the finest level is predicted from them, and
 // the adaptive mesh is read. Any
 // crash, sanitizer report, leak or hang is a bug. Seeds: the golden streams with a few mode bytes
@@ -48,14 +49,22 @@ void feed_regions(swv_decoder* d, const std::vector<uint8_t>& s) {
   for (uint32_t i = 0; i < info.chunk_count; ++i) {
     swv_indexed_chunk c;
     if (swv_decoder_indexed_chunk(d, i, &c) != SWV_OK || c.offset != next) __builtin_trap();
+    if (c.levels == 0) __builtin_trap();  // the index promises a non-empty level set
     next += c.size;
     swv_region_info r;
     if (swv_decoder_region(d, c.region, &r) != SWV_OK) __builtin_trap();
-    if (c.region % 2 == 0 || c.offset + c.size > s.size()) continue;
-    if (swv_decoder_skip_to(d, c.offset) != SWV_OK) return;
-    if (swv_decoder_feed(d, s.data() + c.offset, c.size) != SWV_OK) return;
   }
   if (next != info.end_offset) __builtin_trap();
+  // The odd regions, then the even ones (skipping back): any order of regions is allowed.
+  for (uint32_t parity : {1u, 0u}) {
+    for (uint32_t i = 0; i < info.chunk_count; ++i) {
+      swv_indexed_chunk c;
+      if (swv_decoder_indexed_chunk(d, i, &c) != SWV_OK) __builtin_trap();
+      if (c.region % 2 != parity || c.offset + c.size > s.size()) continue;
+      if (swv_decoder_skip_to(d, c.offset) != SWV_OK) return;
+      if (swv_decoder_feed(d, s.data() + c.offset, c.size) != SWV_OK) return;
+    }
+  }
   if (info.end_offset >= s.size() || swv_decoder_skip_to(d, info.end_offset) != SWV_OK) return;
   swv_decoder_feed(d, s.data() + info.end_offset, s.size() - info.end_offset);
 }

@@ -41,12 +41,8 @@ std::vector<uint8_t> stream_of(const std::vector<Chunk>& chunks, uint8_t major =
   return std::move(w.bytes());
 }
 
-// Feeds the stream up to its index, then the indexed chunks of the regions in `wanted`
-// (skipping the others), then DONE: what a client fetching byte ranges does. Returns the
-// byte ranges it fed.
-std::vector<std::pair<size_t, size_t>> fetch(Decoder& d, const std::vector<uint8_t>& s,
-                                             const std::vector<bool>& wanted) {
-  // The framing up to the end of the index (the only chunks read before the index is in).
+// Feeds the stream up to the end of its index; returns that offset.
+size_t fetch_index(Decoder& d, const std::vector<uint8_t>& s) {
   size_t index_end = format::kPreambleSize;
   for (uint32_t type = 0; type != format::kChunkRegionIndex;) {
     format::ChunkView c;
@@ -55,8 +51,18 @@ std::vector<std::pair<size_t, size_t>> fetch(Decoder& d, const std::vector<uint8
     type = c.type;
     index_end += c.total_size;
   }
-  std::vector<std::pair<size_t, size_t>> ranges = {{0, index_end}};
   REQUIRE(d.feed(s.data(), index_end) == SWV_OK);
+  return index_end;
+}
+
+// Feeds the stream up to its index, then the indexed chunks of the regions in `wanted`
+// (skipping the others), then DONE: what a client fetching byte ranges does. Returns the
+// byte ranges it fed.
+std::vector<std::pair<size_t, size_t>> fetch(Decoder& d, const std::vector<uint8_t>& s,
+                                             const std::vector<bool>& wanted) {
+  // The framing up to the end of the index (the only chunks read before the index is in).
+  const size_t index_end = fetch_index(d, s);
+  std::vector<std::pair<size_t, size_t>> ranges = {{0, index_end}};
   swv_region_index_info info;
   REQUIRE(d.region_index(&info) == SWV_OK);
   for (uint32_t i = 0; i < info.chunk_count; ++i) {
@@ -205,6 +211,54 @@ TEST_CASE("region golden: a client fetching two regions reads none of the skippe
   for (int k = 0; k < every.levels_ready(); ++k) CHECK(digest(every, k) == pinned[k]);
 }
 
+TEST_CASE("region golden: regions fed in any order, each chunk once, give the whole stream",
+          "[golden][regions]") {
+  const auto bytes = golden_stream("ico_regions_j3");
+  Decoder d;
+  fetch_index(d, bytes);
+  swv_region_index_info info;
+  REQUIRE(d.region_index(&info) == SWV_OK);
+  std::vector<swv_indexed_chunk> indexed(info.chunk_count);
+  for (uint32_t i = 0; i < info.chunk_count; ++i)
+    REQUIRE(d.indexed_chunk(i, &indexed[i]) == SWV_OK);
+  // Region 2 first (a viewer's region on screen), its chunks in stream order; then the last
+  // region, then 0 and 1: every skip but the first few goes backwards.
+  const std::vector<uint32_t> order = {2, 3, 0, 1};
+  Decoder only_two;
+  fetch(only_two, bytes, {false, false, true, false});
+  for (uint32_t r : order) {
+    for (const swv_indexed_chunk& c : indexed) {
+      if (c.region != r) continue;
+      REQUIRE(d.skip_to(c.offset) == SWV_OK);
+      REQUIRE(d.feed(bytes.data() + c.offset, c.size) == SWV_OK);
+    }
+    // After region 2 alone: the finest level of a client that fetched region 2 only.
+    if (r == 2) CHECK(finest(d) == finest(only_two));
+    // A chunk fed already cannot be skipped to again (not sticky).
+    for (const swv_indexed_chunk& c : indexed) {
+      if (c.region == r) CHECK(d.skip_to(c.offset) == SWV_ERROR_INVALID_ARGUMENT);
+    }
+    CHECK(d.error() == SWV_OK);
+  }
+  REQUIRE(d.skip_to(info.end_offset) == SWV_OK);
+  REQUIRE(d.feed(bytes.data() + info.end_offset, format::kChunkOverhead) == SWV_OK);
+  REQUIRE(d.finish() == SWV_OK);
+  const auto pinned = golden_digests("ico_regions_j3");
+  REQUIRE(d.levels_ready() == static_cast<int>(pinned.size()));
+  for (int k = 0; k < d.levels_ready(); ++k) CHECK(digest(d, k) == pinned[k]);
+  CHECK(d.skip_to(indexed[0].offset) == SWV_ERROR_INVALID_ARGUMENT);  // after DONE
+
+  // Bytes that run on into a chunk fed already are that chunk twice: malformed.
+  Decoder twice;
+  fetch_index(twice, bytes);
+  REQUIRE(twice.skip_to(indexed[1].offset) == SWV_OK);
+  REQUIRE(twice.feed(bytes.data() + indexed[1].offset, indexed[1].size) == SWV_OK);
+  REQUIRE(twice.skip_to(indexed[0].offset) == SWV_OK);
+  CHECK(twice.feed(bytes.data() + indexed[0].offset, indexed[0].size + indexed[1].size) ==
+        SWV_ERROR_MALFORMED);
+  CHECK(twice.error_message().find("fed already") != std::string::npos);
+}
+
 TEST_CASE("skip_to: misuse changes nothing and is not sticky", "[regions]") {
   const auto bytes = golden_stream("ico_regions_j3");
   const auto chunks = chunks_of(bytes);
@@ -218,7 +272,7 @@ TEST_CASE("skip_to: misuse changes nothing and is not sticky", "[regions]") {
   CHECK(d.skip_to(chunks[5].offset) == SWV_ERROR_INVALID_ARGUMENT);
   REQUIRE(d.feed(bytes.data() + chunks[3].offset + 5, chunks[4].offset - chunks[3].offset - 5) ==
           SWV_OK);
-  CHECK(d.skip_to(chunks[3].offset) == SWV_ERROR_INVALID_ARGUMENT);  // backwards
+  CHECK(d.skip_to(chunks[3].offset) == SWV_ERROR_INVALID_ARGUMENT);  // fed already
   CHECK(d.error() == SWV_OK);
   REQUIRE(d.feed(bytes.data() + chunks[4].offset, bytes.size() - chunks[4].offset) == SWV_OK);
   REQUIRE(d.finish() == SWV_OK);
