@@ -416,6 +416,7 @@ void print_row(const nlohmann::json& j) {
 }
 
 int run_bench(const BenchArgs& a) {
+  heap_count_start();  // peak heap is this command's measure (off elsewhere: it costs threads)
   std::vector<std::string> inputs = a.inputs;
   if (inputs.empty()) inputs.push_back("");
   if (!a.mesh.empty() && inputs.size() != 1) {

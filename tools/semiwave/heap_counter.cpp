@@ -3,19 +3,24 @@
 #include <malloc.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
 namespace semiwave::cli {
 namespace {
 
-std::atomic<size_t> live{0}, peak{0};
+// Never written while off, so the threads only share it read-only; the counters on lines of
+// their own. Signed: a block from before the start freed after it lowers `live` below zero.
+alignas(64) std::atomic<bool> counting{false};
+alignas(64) std::atomic<int64_t> live{0};
+alignas(64) std::atomic<int64_t> peak{0};
 
 void* counted(void* p) {
-  if (p == nullptr) return p;
-  const size_t now =
-      live.fetch_add(malloc_usable_size(p), std::memory_order_relaxed) + malloc_usable_size(p);
-  size_t old = peak.load(std::memory_order_relaxed);
+  if (p == nullptr || !counting.load(std::memory_order_relaxed)) return p;
+  const auto size = static_cast<int64_t>(malloc_usable_size(p));
+  const int64_t now = live.fetch_add(size, std::memory_order_relaxed) + size;
+  int64_t old = peak.load(std::memory_order_relaxed);
   while (now > old && !peak.compare_exchange_weak(old, now, std::memory_order_relaxed)) {
   }
   return p;
@@ -37,14 +42,18 @@ void* allocate_aligned(size_t size, std::align_val_t align) {
 
 void release(void* p) {
   if (p == nullptr) return;
-  live.fetch_sub(malloc_usable_size(p), std::memory_order_relaxed);
+  if (counting.load(std::memory_order_relaxed)) {
+    live.fetch_sub(static_cast<int64_t>(malloc_usable_size(p)), std::memory_order_relaxed);
+  }
   std::free(p);
 }
 
 }  // namespace
 
-size_t heap_live_bytes() { return live.load(std::memory_order_relaxed); }
-size_t heap_peak_bytes() { return peak.load(std::memory_order_relaxed); }
+void heap_count_start() { counting.store(true); }
+// Modulo 2^64, so differences of these are right even when `live` went below zero.
+size_t heap_live_bytes() { return static_cast<size_t>(live.load(std::memory_order_relaxed)); }
+size_t heap_peak_bytes() { return static_cast<size_t>(peak.load(std::memory_order_relaxed)); }
 void heap_reset_peak() { peak.store(live.load(std::memory_order_relaxed)); }
 
 }  // namespace semiwave::cli
