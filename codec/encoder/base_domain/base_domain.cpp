@@ -373,16 +373,67 @@ Status cut_initial_curves(Builder& b) {
   return Status::ok();
 }
 
-// The square map of a base edge's diamond computed ahead of its turn, on a copy of the
-// diamond's faces (`patch` and `corners` in the copy's vertex numbering), used when the
-// diamond at its turn is the same up to numbering.
+// The square map of a base edge's diamond computed ahead of its turn, used when the diamond at
+// its turn is the same up to numbering. Either of the cut mesh itself (`direct`: no dividing
+// edges) or of a copy of the diamond's faces split there (`patch` and `corners` in the copy's
+// vertex numbering).
 struct DiamondMap {
   bool computed = false;  // tried (a diamond that could not be mapped ahead maps at its turn)
+  bool direct = false;
   Patch patch;
   std::vector<uint32_t> corners;
   Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
   size_t fallbacks = 0;
+  // direct: what collect_faces and make_patch read of the cut mesh, as it was: the region seeds,
+  // per patch face its region and per halfedge its twin, curve and the twin face's region.
+  std::array<uint32_t, 2> seeds{};
+  std::vector<uint32_t> region, twin, curve, twin_region;
 };
+
+// A direct map's record of the cut mesh around its diamond.
+void record_diamond(const Builder& b, uint32_t t1, uint32_t t2, DiamondMap* d) {
+  d->seeds = {b.region_seed[t1], b.region_seed[t2]};
+  for (uint32_t f : d->patch.faces) {
+    d->region.push_back(b.mesh.region[f]);
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t t = b.mesh.twin[3 * f + k];
+      d->twin.push_back(t);
+      d->curve.push_back(b.mesh.curve[3 * f + k]);
+      d->twin_region.push_back(t == kNone ? kNone : b.mesh.region[t / 3]);
+    }
+  }
+}
+
+// Whether the cut mesh still reads as it did when the direct map `d` was made, so that
+// collect_faces and make_patch would build the same patch from it (every face they reach is
+// reached through the recorded halfedges, and the patch is made of the recorded triangles and
+// positions) and split_dividing_edges would still find no edge to split.
+bool diamond_unchanged(const Builder& b, uint32_t t1, uint32_t t2, const DiamondMap& d) {
+  if (d.seeds[0] != b.region_seed[t1] || d.seeds[1] != b.region_seed[t2]) return false;
+  const Patch& p = d.patch;
+  for (uint32_t s : d.seeds) {  // a seed outside the patch (none expected) is not checked here
+    if (s != kNone && !std::binary_search(p.faces.begin(), p.faces.end(), s)) return false;
+  }
+  for (size_t i = 0; i < p.faces.size(); ++i) {
+    const uint32_t f = p.faces[i];
+    if (f >= b.mesh.face_count() || b.mesh.region[f] != d.region[i]) return false;
+    for (uint32_t k = 0; k < 3; ++k) {
+      const size_t j = 3 * i + k;
+      const uint32_t t = b.mesh.twin[3 * f + k];
+      if (b.mesh.triangles[f][k] != p.vertices[p.triangles[i][k]] || t != d.twin[j] ||
+          b.mesh.curve[3 * f + k] != d.curve[j] ||
+          (t == kNone ? kNone : b.mesh.region[t / 3]) != d.twin_region[j]) {
+        return false;
+      }
+    }
+  }
+  for (size_t v = 0; v < p.vertices.size(); ++v) {
+    const Vec3& a = b.mesh.positions[p.vertices[v]];
+    const Vec3& q = p.positions[v];
+    if (!(a.x == q.x && a.y == q.y && a.z == q.z)) return false;
+  }
+  return true;
+}
 
 const std::vector<Vec2>& diamond_square() {
   static const std::vector<Vec2> square = {{0, 0}, {0.5, -0.5}, {1, 0}, {0.5, 0.5}};
@@ -437,7 +488,8 @@ uint32_t index_in(const std::vector<uint32_t>& values, uint32_t value) {
 }
 
 // What straighten_edge does before inserting the segment (the diamond's patch, its dividing
-// edges split, its square map), on a copy: reads the builder only (safe on several threads).
+// edges split, its square map), splitting on a copy: reads the builder only (safe on several
+// threads).
 DiamondMap map_diamond_ahead(const Builder& b, uint32_t e) {
   DiamondMap out;
   out.computed = true;
@@ -449,13 +501,26 @@ DiamondMap map_diamond_ahead(const Builder& b, uint32_t e) {
       b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
       "a base edge's diamond");
   if (!whole.is_ok()) return out;
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  const std::vector<uint32_t> sites = diamond_sites(b, e);
+  // Most diamonds have no dividing edge: the patch is then the one straighten_edge builds, and
+  // is mapped as it is (without a copy of the diamond to split them in).
+  if (!base_domain::corner_positions(whole.value(), sites).empty() &&
+      base_domain::dividing_edges(b.mesh, whole.value(), sites).empty()) {
+    out.patch = std::move(whole).value();
+    out.uv =
+        base_domain::map_patch(out.patch, sites, diamond_square(), map_options, &out.fallbacks);
+    out.corners = sites;
+    out.direct = true;
+    record_diamond(b, t1, t2, &out);
+    return out;
+  }
   CutMesh sub = patch_mesh(b.mesh, whole.value());
   std::vector<uint32_t> seeds, corners;
   for (uint32_t seed : {b.region_seed[t1], b.region_seed[t2]}) {
     seeds.push_back(index_in(whole.value().faces, seed));
   }
-  for (uint32_t site : diamond_sites(b, e))
-    corners.push_back(index_in(whole.value().vertices, site));
+  for (uint32_t site : sites) corners.push_back(index_in(whole.value().vertices, site));
   for (int attempt = 0; attempt < 2; ++attempt) {
     auto patch = base_domain::make_patch(sub, base_domain::collect_faces(sub, set, seeds, e),
                                          "a base edge's diamond");
@@ -466,7 +531,6 @@ DiamondMap map_diamond_ahead(const Builder& b, uint32_t e) {
     if (base_domain::split_dividing_edges(sub, out.patch, corners) == 0) break;
     if (attempt == 1) return out;
   }
-  base_domain::PatchMapOptions map_options{b.options.weights};
   out.uv =
       base_domain::map_patch(out.patch, corners, diamond_square(), map_options, &out.fallbacks);
   out.corners = std::move(corners);
@@ -503,7 +567,11 @@ bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
   const std::vector<uint32_t> sites = {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
   FaceSet set{&CutMesh::region, t1, t2};
   Patch p;
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  // A direct map ahead of an unchanged diamond: its patch is the one built below.
+  const bool reuse =
+      ahead && ahead->direct && ahead->corners == sites && diamond_unchanged(b, t1, t2, *ahead);
+  if (reuse) p = ahead->patch;
+  for (int attempt = 0; attempt < 2 && !reuse; ++attempt) {
     auto patch = base_domain::make_patch(
         b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
         "a base edge's diamond");
@@ -514,7 +582,7 @@ bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
     if (attempt == 1) return false;
   }
   Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
-  if (ahead && !ahead->corners.empty() && same_diamond(p, sites, *ahead)) {
+  if (reuse || (ahead && !ahead->corners.empty() && same_diamond(p, sites, *ahead))) {
     uv = ahead->uv;
     b.stats.param_fallbacks += ahead->fallbacks;
   } else {
@@ -593,6 +661,11 @@ Status straighten(Builder& b) {
             (previous[e] == kNone || previous[e] < next)) {
           ready.push_back(e);
         }
+      }
+      // The next edge alone: mapping it ahead would only add the copy and the check.
+      if (ready.size() == 1 && ready[0] == next) {
+        ready.clear();
+        maps[next].computed = true;  // no map: straighten_edge maps it at its turn
       }
       SEMIWAVE_RETURN_IF_ERROR(
           parallel::parallel_for(ready.size(), b.options.parallel.threads, [&](size_t i) {

@@ -2,20 +2,33 @@
 
 #include <algorithm>
 #include <string>
-#include <unordered_map>
 
 #include "codec/common/halfedge.h"
 
 namespace semiwave::base_domain {
 
+namespace {
+
+// Per-thread marks over a mesh's faces or vertices, all kNone between uses (each user resets
+// what it set): these functions run once per tile, base edge and base face on meshes of 10^5
+// faces, and hash maps of their ~10^3 elements (an allocation per insert) were most of their
+// cost. Per thread: map_diamond_ahead calls them on the encoder's threads.
+std::vector<uint32_t>& marks(int which, size_t size) {
+  thread_local std::vector<uint32_t> m[2];
+  if (m[which].size() < size) m[which].resize(size, kNone);
+  return m[which];
+}
+
+}  // namespace
+
 std::vector<uint32_t> collect_faces(const CutMesh& mesh, const FaceSet& set,
                                     const std::vector<uint32_t>& seeds, uint32_t crossable) {
   std::vector<uint32_t> faces;
   std::vector<uint32_t> stack;
-  std::unordered_map<uint32_t, bool> seen;
+  std::vector<uint32_t>& seen = marks(0, mesh.face_count());  // kNone: not seen
   for (uint32_t s : seeds) {
-    if (s == kNone || !set.contains(mesh, s) || seen.count(s)) continue;
-    seen[s] = true;
+    if (s == kNone || !set.contains(mesh, s) || seen[s] != kNone) continue;
+    seen[s] = 1;
     stack.push_back(s);
   }
   while (!stack.empty()) {
@@ -28,11 +41,12 @@ std::vector<uint32_t> collect_faces(const CutMesh& mesh, const FaceSet& set,
       if (t == kNone) continue;
       if (mesh.curve[h] != kNone && mesh.curve[h] != crossable) continue;
       const uint32_t g = t / 3;
-      if (!set.contains(mesh, g) || seen.count(g)) continue;
-      seen[g] = true;
+      if (!set.contains(mesh, g) || seen[g] != kNone) continue;
+      seen[g] = 1;
       stack.push_back(g);
     }
   }
+  for (uint32_t f : faces) seen[f] = kNone;
   std::sort(faces.begin(), faces.end());
   return faces;
 }
@@ -40,22 +54,22 @@ std::vector<uint32_t> collect_faces(const CutMesh& mesh, const FaceSet& set,
 Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const char* what) {
   Patch patch;
   patch.faces = std::move(faces);
-  std::unordered_map<uint32_t, uint32_t> local;
-  local.reserve(patch.faces.size());
+  std::vector<uint32_t>& local = marks(1, mesh.vertex_count());  // cut vertex -> local
   patch.triangles.reserve(patch.faces.size());
   for (uint32_t f : patch.faces) {
     Triangle t;
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = mesh.triangles[f][k];
-      auto [it, inserted] = local.emplace(v, static_cast<uint32_t>(patch.vertices.size()));
-      if (inserted) {
+      if (local[v] == kNone) {
+        local[v] = static_cast<uint32_t>(patch.vertices.size());
         patch.vertices.push_back(v);
         patch.positions.push_back(mesh.positions[v]);
       }
-      t[k] = it->second;
+      t[k] = local[v];
     }
     patch.triangles.push_back(t);
   }
+  for (uint32_t v : patch.vertices) local[v] = kNone;
   auto adjacency = HalfedgeConnectivity::build(patch.vertices.size(), patch.triangles);
   if (!adjacency.is_ok()) {
     return Status(StatusCode::kInternal,
@@ -98,32 +112,42 @@ std::vector<size_t> corner_positions(const Patch& patch, const std::vector<uint3
   return at;
 }
 
-size_t split_dividing_edges(CutMesh& mesh, const Patch& patch,
-                            const std::vector<uint32_t>& corner_vertices) {
+std::vector<uint32_t> dividing_edges(const CutMesh& mesh, const Patch& patch,
+                                     const std::vector<uint32_t>& corner_vertices) {
   const size_t n = patch.loop.size();
-  std::unordered_map<uint32_t, uint32_t> side_mask;  // cut vertex -> bit per polygon side
   std::vector<size_t> at = corner_positions(patch, corner_vertices);
-  if (at.empty()) return 0;
+  if (at.empty()) return {};
+  // Cut vertex -> bit per polygon side (kNone: not on the loop); in_patch: 1 on patch faces.
+  std::vector<uint32_t>& side_mask = marks(1, mesh.vertex_count());
+  std::vector<uint32_t>& in_patch = marks(0, mesh.face_count());
   const size_t sides = corner_vertices.size();
   for (size_t s = 0; s < sides; ++s) {
     const size_t begin = at[s], end = at[(s + 1) % sides];
     for (size_t i = begin;; i = (i + 1) % n) {
-      side_mask[patch.vertices[patch.loop[i]]] |= 1u << s;
+      uint32_t& mask = side_mask[patch.vertices[patch.loop[i]]];
+      mask = (mask == kNone ? 0 : mask) | 1u << s;
       if (i == end) break;
     }
   }
-  std::unordered_map<uint32_t, bool> in_patch;
-  for (uint32_t f : patch.faces) in_patch[f] = true;
-  std::vector<uint32_t> to_split;
+  for (uint32_t f : patch.faces) in_patch[f] = 1;
+  std::vector<uint32_t> found;
   for (uint32_t f : patch.faces) {
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t h = 3 * f + k, t = mesh.twin[h];
-      if (t == kNone || t < h || !in_patch.count(t / 3)) continue;
-      auto a = side_mask.find(mesh.from(h)), b = side_mask.find(mesh.to(h));
-      if (a == side_mask.end() || b == side_mask.end()) continue;
-      if ((a->second & b->second) != 0) to_split.push_back(h);
+      if (t == kNone || t < h || in_patch[t / 3] == kNone) continue;
+      const uint32_t a = side_mask[mesh.from(h)], b = side_mask[mesh.to(h)];
+      if (a == kNone || b == kNone) continue;
+      if ((a & b) != 0) found.push_back(h);
     }
   }
+  for (uint32_t f : patch.faces) in_patch[f] = kNone;
+  for (uint32_t l : patch.loop) side_mask[patch.vertices[l]] = kNone;
+  return found;
+}
+
+size_t split_dividing_edges(CutMesh& mesh, const Patch& patch,
+                            const std::vector<uint32_t>& corner_vertices) {
+  const std::vector<uint32_t> to_split = dividing_edges(mesh, patch, corner_vertices);
   // Each split only touches the two faces of its edge, which no other listed edge shares
   // halfedges with except through those faces: re-find each edge by its end vertices.
   std::vector<std::pair<uint32_t, uint32_t>> ends;

@@ -36,6 +36,9 @@ Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const
 // in loop order. Returns the number of splits; the patch must be rebuilt when it is not 0.
 size_t split_dividing_edges(CutMesh& mesh, const Patch& patch,
                             const std::vector<uint32_t>& corner_vertices);
+// The halfedges split_dividing_edges would split (none: the patch can be mapped as it is).
+std::vector<uint32_t> dividing_edges(const CutMesh& mesh, const Patch& patch,
+                                     const std::vector<uint32_t>& corner_vertices);
 
 struct PatchMapOptions {
   param::Weights weights = param::Weights::kShapePreserving;

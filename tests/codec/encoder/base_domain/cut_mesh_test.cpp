@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "codec/common/halfedge.h"
+#include "codec/encoder/base_domain/patch.h"
 #include "codec/encoder/base_domain/segment_insertion.h"
 #include "tests/support/procedural_meshes.h"
 
@@ -228,6 +229,30 @@ TEST_CASE("a fan of nearly collinear segments from one vertex does not cross its
     REQUIRE(std::abs(uv[v].y - 0.5) < 1e-12);
   }
   require_consistent_planar(mesh, uv);
+}
+
+TEST_CASE("dividing edges are found without touching the mesh, then split",
+          "[base_domain][patch]") {
+  std::vector<Vec2> uv;
+  CutMesh mesh = planar_cut_mesh(4, 0.0, &uv);
+  const FaceSet all{&CutMesh::tile, 0, kNone};
+  auto patch = make_patch(mesh, collect_faces(mesh, all, {0}), "the grid");
+  REQUIRE(patch.is_ok());
+  REQUIRE(patch.value().faces.size() == mesh.face_count());
+  REQUIRE(patch.value().vertices.size() == mesh.vertex_count());
+  // Corners at the sides' midpoints: the diagonals cutting off the square's corners (1, 0) and
+  // (0, 1) join two vertices of one side of the polygon.
+  const std::vector<uint32_t> corners = {vertex_at(uv, 0.5, 0), vertex_at(uv, 1, 0.5),
+                                         vertex_at(uv, 0.5, 1), vertex_at(uv, 0, 0.5)};
+  const size_t faces = mesh.face_count();
+  REQUIRE(dividing_edges(mesh, patch.value(), corners).size() == 2);
+  REQUIRE(mesh.face_count() == faces);
+  REQUIRE(split_dividing_edges(mesh, patch.value(), corners) == 2);
+  require_consistent(mesh);
+  auto split = make_patch(mesh, collect_faces(mesh, all, {0}), "the split grid");
+  REQUIRE(split.is_ok());
+  REQUIRE(split.value().faces.size() == mesh.face_count());
+  REQUIRE(dividing_edges(mesh, split.value(), corners).empty());
 }
 
 }  // namespace
