@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -373,18 +378,18 @@ Status cut_initial_curves(Builder& b) {
   return Status::ok();
 }
 
-// The square map of a base edge's diamond computed ahead of its turn, used when the diamond at
-// its turn is the same up to numbering. Either of the cut mesh itself (`direct`: no dividing
-// edges) or of a copy of the diamond's faces split there (`patch` and `corners` in the copy's
-// vertex numbering).
+// The square map of a base edge's diamond made ahead of its turn: the patch built from the cut
+// mesh on the straightening's thread, its map solved by a worker (or by that thread, if it gets
+// there first), used at the edge's turn if the diamond is unchanged by then. Only for diamonds
+// without dividing edges (the others, about one in ten, are mapped at their turn).
 struct DiamondMap {
   bool computed = false;  // tried (a diamond that could not be mapped ahead maps at its turn)
-  bool direct = false;
+  bool direct = false;    // patch, corners and the record below are there; uv once solved
   Patch patch;
   std::vector<uint32_t> corners;
   Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
   size_t fallbacks = 0;
-  // direct: what collect_faces and make_patch read of the cut mesh, as it was: the region seeds,
+  // What collect_faces and make_patch read of the cut mesh, as it was: the region seeds,
   // per patch face its region and per halfedge its twin, curve and the twin face's region.
   std::array<uint32_t, 2> seeds{};
   std::vector<uint32_t> region, twin, curve, twin_region;
@@ -449,109 +454,123 @@ std::vector<uint32_t> diamond_sites(const Builder& b, uint32_t e) {
   return {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
 }
 
-// The faces of `patch` as a cut mesh of their own (vertex i = patch vertex i, face i = patch
-// face i, so orders are kept; twins outside the patch dropped).
-CutMesh patch_mesh(const CutMesh& mesh, const Patch& patch) {
-  CutMesh sub;
-  sub.positions = patch.positions;
-  sub.triangles = patch.triangles;
-  const size_t faces = patch.faces.size();
-  sub.twin.assign(3 * faces, kNone);
-  sub.curve.resize(3 * faces);
-  sub.vertex_halfedge.assign(patch.vertices.size(), kNone);
-  for (size_t f = 0; f < faces; ++f) {
-    const uint32_t g = patch.faces[f];
-    sub.input_face.push_back(mesh.input_face[g]);
-    sub.tile.push_back(mesh.tile[g]);
-    sub.region.push_back(mesh.region[g]);
-    for (uint32_t k = 0; k < 3; ++k) {
-      const auto h = static_cast<uint32_t>(3 * f + k);
-      sub.curve[h] = mesh.curve[3 * g + k];
-      const uint32_t t = mesh.twin[3 * g + k];
-      if (t != kNone) {
-        const auto it = std::lower_bound(patch.faces.begin(), patch.faces.end(), t / 3);
-        if (it != patch.faces.end() && *it == t / 3) {
-          sub.twin[h] = static_cast<uint32_t>(3 * (it - patch.faces.begin()) + t % 3);
-        }
-      }
-      if (sub.vertex_halfedge[sub.triangles[f][k]] == kNone)
-        sub.vertex_halfedge[sub.triangles[f][k]] = h;
-    }
-  }
-  return sub;
-}
-
-// Index of `value` in `values`, or kNone.
-uint32_t index_in(const std::vector<uint32_t>& values, uint32_t value) {
-  const auto it = std::find(values.begin(), values.end(), value);
-  return it == values.end() ? kNone : static_cast<uint32_t>(it - values.begin());
-}
-
-// What straighten_edge does before inserting the segment (the diamond's patch, its dividing
-// edges split, its square map), splitting on a copy: reads the builder only (safe on several
-// threads).
-DiamondMap map_diamond_ahead(const Builder& b, uint32_t e) {
+// What straighten_edge does before inserting the segment (the diamond's patch, checked for
+// dividing edges), ahead of its turn: reads the cut mesh, so on the thread that changes it.
+DiamondMap prepare_diamond(const Builder& b, uint32_t e) {
   DiamondMap out;
   out.computed = true;
   const HalfedgeConnectivity& ba = b.base_adjacency;
   const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
   const uint32_t t1 = h / 3, t2 = ht / 3;
   FaceSet set{&CutMesh::region, t1, t2};
-  auto whole = base_domain::make_patch(
+  auto patch = base_domain::make_patch(
       b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
       "a base edge's diamond");
-  if (!whole.is_ok()) return out;
-  base_domain::PatchMapOptions map_options{b.options.weights};
+  if (!patch.is_ok()) return out;
   const std::vector<uint32_t> sites = diamond_sites(b, e);
-  // Most diamonds have no dividing edge: the patch is then the one straighten_edge builds, and
-  // is mapped as it is (without a copy of the diamond to split them in).
-  if (!base_domain::corner_positions(whole.value(), sites).empty() &&
-      base_domain::dividing_edges(b.mesh, whole.value(), sites).empty()) {
-    out.patch = std::move(whole).value();
-    out.uv =
-        base_domain::map_patch(out.patch, sites, diamond_square(), map_options, &out.fallbacks);
-    out.corners = sites;
-    out.direct = true;
-    record_diamond(b, t1, t2, &out);
+  if (base_domain::corner_positions(patch.value(), sites).empty() ||
+      !base_domain::dividing_edges(b.mesh, patch.value(), sites).empty()) {
     return out;
   }
-  CutMesh sub = patch_mesh(b.mesh, whole.value());
-  std::vector<uint32_t> seeds, corners;
-  for (uint32_t seed : {b.region_seed[t1], b.region_seed[t2]}) {
-    seeds.push_back(index_in(whole.value().faces, seed));
-  }
-  for (uint32_t site : sites) corners.push_back(index_in(whole.value().vertices, site));
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    auto patch = base_domain::make_patch(sub, base_domain::collect_faces(sub, set, seeds, e),
-                                         "a base edge's diamond");
-    if (!patch.is_ok() || base_domain::corner_positions(patch.value(), corners).empty()) {
-      return out;
-    }
-    out.patch = std::move(patch).value();
-    if (base_domain::split_dividing_edges(sub, out.patch, corners) == 0) break;
-    if (attempt == 1) return out;
-  }
-  out.uv =
-      base_domain::map_patch(out.patch, corners, diamond_square(), map_options, &out.fallbacks);
-  out.corners = std::move(corners);
+  out.patch = std::move(patch).value();
+  out.corners = sites;
+  out.direct = true;
+  record_diamond(b, t1, t2, &out);
   return out;
 }
 
-// Whether the diamond `p` with corner sites `sites` is the one mapped ahead, up to numbering.
-bool same_diamond(const Patch& p, const std::vector<uint32_t>& sites, const DiamondMap& ahead) {
-  if (ahead.corners.size() != sites.size() || p.triangles != ahead.patch.triangles ||
-      p.loop != ahead.patch.loop || p.positions.size() != ahead.patch.positions.size()) {
-    return false;
-  }
-  for (size_t c = 0; c < sites.size(); ++c) {
-    if (index_in(p.vertices, sites[c]) != index_in(ahead.patch.vertices, ahead.corners[c])) {
-      return false;
+// The square map of a prepared diamond; reads only the diamond and the builder's options.
+void solve_diamond(const Builder& b, DiamondMap* d) {
+  const base_domain::PatchMapOptions map_options{b.options.weights};
+  d->uv =
+      base_domain::map_patch(d->patch, d->corners, diamond_square(), map_options, &d->fallbacks);
+}
+
+// Solves prepared diamonds on worker threads while the straightening goes on: push(e) after
+// maps[e] is prepared; take(e) at e's turn solves it on the caller's thread unless a worker has
+// started it (then waits for it). Each map is solved once, by whoever claims it, from the
+// prepared diamond alone, so the maps do not depend on the threads.
+class DiamondSolver {
+ public:
+  DiamondSolver(const Builder& b, std::vector<DiamondMap>* maps, int workers)
+      : b_(b), maps_(*maps), state_(maps->size()) {
+    for (auto& s : state_) s.store(kIdle, std::memory_order_relaxed);
+    for (int w = 0; w < workers; ++w) {
+      try {
+        pool_.emplace_back([this] { work(); });
+      } catch (...) {  // no thread to be had: the caller solves the rest at their turns
+        break;
+      }
     }
   }
-  return std::equal(
-      p.positions.begin(), p.positions.end(), ahead.patch.positions.begin(),
-      [](const Vec3& a, const Vec3& q) { return a.x == q.x && a.y == q.y && a.z == q.z; });
-}
+  ~DiamondSolver() {
+    {
+      std::lock_guard<std::mutex> guard(lock_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : pool_) t.join();
+  }
+  DiamondSolver(const DiamondSolver&) = delete;
+  DiamondSolver& operator=(const DiamondSolver&) = delete;
+
+  void push(uint32_t e) {
+    state_[e].store(kQueued, std::memory_order_relaxed);
+    if (pool_.empty()) return;
+    {
+      std::lock_guard<std::mutex> guard(lock_);
+      queue_.push_back(e);
+    }
+    wake_.notify_one();
+  }
+
+  void take(uint32_t e) {
+    if (claim(e)) {
+      solve_diamond(b_, &maps_[e]);
+      state_[e].store(kSolved, std::memory_order_release);
+      return;
+    }
+    std::unique_lock<std::mutex> guard(lock_);
+    done_.wait(guard, [&] { return state_[e].load(std::memory_order_acquire) == kSolved; });
+  }
+
+ private:
+  enum : int { kIdle, kQueued, kSolving, kSolved };
+
+  bool claim(uint32_t e) {
+    int queued = kQueued;
+    return state_[e].compare_exchange_strong(queued, kSolving, std::memory_order_acq_rel);
+  }
+
+  void work() {
+    for (;;) {
+      uint32_t e = 0;
+      {
+        std::unique_lock<std::mutex> guard(lock_);
+        wake_.wait(guard, [&] { return stop_ || !queue_.empty(); });
+        if (stop_) return;
+        e = queue_.front();
+        queue_.pop_front();
+      }
+      if (!claim(e)) continue;  // the caller got there first
+      solve_diamond(b_, &maps_[e]);
+      {
+        std::lock_guard<std::mutex> guard(lock_);
+        state_[e].store(kSolved, std::memory_order_release);
+      }
+      done_.notify_all();
+    }
+  }
+
+  const Builder& b_;
+  std::vector<DiamondMap>& maps_;
+  std::vector<std::atomic<int>> state_;
+  std::mutex lock_;
+  std::condition_variable wake_, done_;
+  std::deque<uint32_t> queue_;
+  bool stop_ = false;
+  std::vector<std::thread> pool_;
+};
 
 // Redraws interior base edge e as the diagonal A -> B of its diamond A, D, B, C mapped onto a
 // square. Returns false (leaving the edge as it was) when the diamond is degenerate or the
@@ -582,7 +601,7 @@ bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
     if (attempt == 1) return false;
   }
   Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
-  if (reuse || (ahead && !ahead->corners.empty() && same_diamond(p, sites, *ahead))) {
+  if (reuse) {
     uv = ahead->uv;
     b.stats.param_fallbacks += ahead->fallbacks;
   } else {
@@ -631,9 +650,10 @@ bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
 }
 
 // The edges go one by one in index order (each redraws the curves of its two base faces), but
-// their diamonds' maps, the cost, are computed ahead on the builder's threads: an edge's map is
-// ready once every earlier edge of its two faces has gone (its diamond is then as it will be at
-// its turn; straighten_edge checks that and maps again if not).
+// with more than one thread their diamonds' maps, the cost, are solved ahead by workers: an
+// edge's diamond is prepared once every earlier edge of its two faces has gone (it is then as it
+// will be at its turn; straighten_edge checks that and maps again if not), and its map solved
+// while the edges before it go.
 Status straighten(Builder& b) {
   const parallel::ItemProgress progress = b.options.parallel.progress_for("edges");
   const uint32_t edges = b.base_edge_count();
@@ -649,42 +669,29 @@ Status straighten(Builder& b) {
       last = e;
     }
   }
-  constexpr uint32_t kLookahead = 256;  // edges mapped ahead at most (memory)
-  const bool ahead = parallel::resolve_threads(b.options.parallel.threads, edges) > 1;
+  constexpr uint32_t kLookahead = 256;  // edges prepared ahead at most (memory)
+  const int workers = parallel::resolve_threads(b.options.parallel.threads, edges) - 1;
   for (int pass = 0; pass < b.options.straightening_passes; ++pass) {
     std::vector<DiamondMap> maps(edges);
-    uint32_t next = 0;
-    while (next < edges) {
-      std::vector<uint32_t> ready;  // interior edges whose earlier neighbours have all gone
-      for (uint32_t e = next; ahead && e < edges && e < next + kLookahead; ++e) {
-        if (!ba.is_boundary_edge(e) && !maps[e].computed &&
-            (previous[e] == kNone || previous[e] < next)) {
-          ready.push_back(e);
-        }
+    DiamondSolver solver(b, &maps, workers);  // joined before maps go
+    for (uint32_t e = 0; e < edges; ++e) {
+      if (progress) progress(e + 1, edges);
+      if (ba.is_boundary_edge(e)) continue;
+      // Later diamonds whose earlier neighbours have all gone: prepared now, solved ahead. The
+      // edge itself, if not prepared yet, goes as with one thread (nothing to overlap).
+      for (uint32_t f = e + 1; workers > 0 && f < edges && f < e + kLookahead; ++f) {
+        if (ba.is_boundary_edge(f) || maps[f].computed) continue;
+        if (previous[f] != kNone && previous[f] >= e) continue;
+        maps[f] = prepare_diamond(b, f);
+        if (maps[f].direct) solver.push(f);
       }
-      // The next edge alone: mapping it ahead would only add the copy and the check.
-      if (ready.size() == 1 && ready[0] == next) {
-        ready.clear();
-        maps[next].computed = true;  // no map: straighten_edge maps it at its turn
+      if (maps[e].direct) solver.take(e);
+      if (straighten_edge(b, e, maps[e].direct ? &maps[e] : nullptr)) {
+        ++b.stats.straightened_edges;
+      } else {
+        ++b.stats.straightening_skipped;
       }
-      SEMIWAVE_RETURN_IF_ERROR(
-          parallel::parallel_for(ready.size(), b.options.parallel.threads, [&](size_t i) {
-            maps[ready[i]] = map_diamond_ahead(b, ready[i]);
-            return Status::ok();
-          }));
-      // In order, as long as the next edge's map is there (made from its final diamond: no
-      // edge between previous[e] and e shares a face with e).
-      while (next < edges && (!ahead || ba.is_boundary_edge(next) || maps[next].computed)) {
-        const uint32_t e = next++;
-        if (progress) progress(e + 1, edges);
-        if (ba.is_boundary_edge(e)) continue;
-        if (straighten_edge(b, e, ahead ? &maps[e] : nullptr)) {
-          ++b.stats.straightened_edges;
-        } else {
-          ++b.stats.straightening_skipped;
-        }
-        maps[e] = DiamondMap{};  // free its patch
-      }
+      if (maps[e].direct) maps[e] = DiamondMap{};  // free its patch (solved: no worker has it)
     }
   }
   return Status::ok();

@@ -203,3 +203,59 @@ TEST_CASE("sweep: every mesh, target, seed and pass count builds a valid domain"
 
 }  // namespace
 }  // namespace semiwave
+
+namespace semiwave {
+namespace {
+
+// Bitwise equality of two charts (uv, xyz, triangles).
+bool same_chart(const Chart& a, const Chart& b) {
+  if (a.triangles != b.triangles || a.uv.size() != b.uv.size() || a.xyz.size() != b.xyz.size()) {
+    return false;
+  }
+  for (size_t i = 0; i < a.uv.size(); ++i) {
+    if (!(a.uv[i].x == b.uv[i].x && a.uv[i].y == b.uv[i].y)) return false;
+  }
+  for (size_t i = 0; i < a.xyz.size(); ++i) {
+    if (!(a.xyz[i].x == b.xyz[i].x && a.xyz[i].y == b.xyz[i].y && a.xyz[i].z == b.xyz[i].z)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST_CASE("the same base domain with 1, 2 and 3 threads", "[base_domain][threads]") {
+  // Straightening solves diamonds ahead on workers, tiles and charts map on threads: none of it
+  // may change the domain (bones: fidelity rounds, dividing edges in some diamonds).
+  for (const char* name : {"bones.off", "cow.off"}) {
+    INFO(name);
+    auto mesh = read_mesh(test::real_mesh(name));
+    REQUIRE(mesh.is_ok());
+    std::vector<BaseDomain> domains;
+    for (int threads : {1, 2, 3}) {
+      BaseDomainOptions options;
+      options.fidelity.rounds = 2;
+      options.parallel.threads = threads;
+      auto domain = build_base_domain(mesh.value(), options);
+      REQUIRE(domain.is_ok());
+      domains.push_back(std::move(domain).value());
+    }
+    REQUIRE(domains[0].stats.straightened_edges > 0);
+    for (size_t d = 1; d < domains.size(); ++d) {
+      INFO("threads " << d + 1);
+      CHECK(domains[d].base.triangles == domains[0].base.triangles);
+      CHECK(domains[d].site_vertex == domains[0].site_vertex);
+      CHECK(domains[d].stats.straightened_edges == domains[0].stats.straightened_edges);
+      CHECK(domains[d].stats.param_fallbacks == domains[0].stats.param_fallbacks);
+      CHECK(domains[d].stats.cut_vertices == domains[0].stats.cut_vertices);
+      REQUIRE(domains[d].charts.size() == domains[0].charts.size());
+      size_t same = 0;
+      for (size_t f = 0; f < domains[0].charts.size(); ++f) {
+        same += same_chart(domains[d].charts[f], domains[0].charts[f]);
+      }
+      CHECK(same == domains[0].charts.size());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace semiwave
