@@ -56,7 +56,12 @@ open(sys.argv[3], 'wb').write(data[:len(data) * 3 // 5])
 data[len(data) // 5] ^= 0x5A
 open(sys.argv[2], 'wb').write(data)
 EOF
-for s in bunny bunny_corrupt bunny_cut; do "$native_decode" "$site/$s.swv" > "$out/native_$s.txt"; done
+# A region stream (16 regions, the same fine step) for the viewer's range-fetching mode.
+"$semiwave" encode "${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}/bunny00.off" \
+  "$site/bunny_regions.swv" --step 0.00003 --format 2 --regions 16 >> "$out/encode.log"
+for s in bunny bunny_corrupt bunny_cut bunny_regions; do
+  "$native_decode" "$site/$s.swv" > "$out/native_$s.txt"
+done
 
 echo "viewer_test: Node tests (tests/wasm)"
 node_log="$out/node_test.log"
@@ -98,7 +103,8 @@ base="$(grep -o 'http://[^ ]*' "$out/serve.log" | head -1)"
 set +e
 node "$root/tests/viewer/browser_test.mjs" --base "$base" --stream bunny.swv \
   --native "$out/native_bunny.txt" --out "$out" \
-  --bad "bunny_corrupt.swv=$out/native_bunny_corrupt.txt,bunny_cut.swv=$out/native_bunny_cut.txt" |
+  --bad "bunny_corrupt.swv=$out/native_bunny_corrupt.txt,bunny_cut.swv=$out/native_bunny_cut.txt" \
+  --regions "bunny_regions.swv=$out/native_bunny_regions.txt" |
   tee "$out/browser_test.log"
 set -e
 browser_pass=$(sed -n 's/^browser: \([0-9]*\) passed, \([0-9]*\) failed$/\1/p' "$out/browser_test.log")

@@ -175,6 +175,48 @@ try {
       `${v.levels.length} of ${want.levels.length}`);
     await page.close();
   }
+
+  // 6. A region stream (--regions NAME=NATIVE_REPORT) fetched by range, close up: the regions
+  //    in view are refined first, from part of the bytes, then the rest, to the native
+  //    decoder's finest level.
+  if (args.regions) {
+    const [name, report] = args.regions.split('=');
+    const want = nativeReport(report);
+    const errors = [];
+    const page = await openPage(`?url=${name}&regions=1&zoom=3&focus=0.5,0.95,0.05&throttle=2048&step=1`, errors);
+    const shots = {};
+    const resume = () => page.evaluate(() => window.semiwaveViewer.resume());
+    await waitFor(page, () => window.semiwaveViewer.phases.length >= 1);
+    shots.base = await screenshot(page, 'viewer_regions_base.png');
+    await resume();
+    await waitFor(page, () => window.semiwaveViewer.phases.length >= 2 || window.semiwaveViewer.error);
+    shots.visible = await screenshot(page, 'viewer_regions_visible.png');
+    await resume();
+    await waitFor(page, () => window.semiwaveViewer.phases.length >= 3 || window.semiwaveViewer.error);
+    await resume();
+    await waitFor(page, () => window.semiwaveViewer.done);
+    const v = await viewer(page);
+    check(!v.error, 'regions: no error', v.error ?? '');
+    const phases = v.phases.map((p) => p.phase).join(',');
+    check(phases === 'base,visible,all', 'regions: base, then the regions in view, then all', phases);
+    const seen = [...v.visibleRegions].sort((a, b) => a - b);
+    const all = v.phases.at(-1)?.regions ?? [];
+    check(seen.length > 0 && seen.length < all.length, 'regions: the close-up sees some regions, not all',
+      `${seen.length} of ${all.length}`);
+    const visible = v.phases[1] ?? {};
+    check(JSON.stringify(visible.regions) === JSON.stringify(seen), 'regions: the ones in view refined first',
+      `${visible.regions} vs ${seen}`);
+    check(visible.bytesReceived < 0.9 * visible.bytesTotal, 'regions: in view from part of the stream',
+      `${visible.bytesReceived} of ${visible.bytesTotal} bytes, ${visible.requests} requests`);
+    check(v.phases[0].triangleCount < visible.triangleCount && visible.triangleCount < v.phases[2].triangleCount,
+      'regions: the adaptive mesh grows', v.phases.map((p) => p.triangleCount).join(' < '));
+    check(v.phases[2].bytesReceived === v.phases[2].bytesTotal, 'regions: every byte fetched once in the end',
+      `${v.phases[2].bytesReceived} of ${v.phases[2].bytesTotal}`);
+    check(v.finalHash === want.levels.at(-1).hash32, 'regions: final hash equals native');
+    check(!shots.base.equals(shots.visible), 'regions: base and in-view screenshots differ');
+    check(errors.length === 0, 'regions: no console errors', errors.join(' | '));
+    await page.close();
+  }
 } catch (e) {
   check(false, 'browser test ran to the end', String(e?.stack ?? e));
 } finally {

@@ -28,3 +28,18 @@ export function load(manager: LoadingManager): Promise<BufferGeometry> {
               });
   return loader.loadAsync('bunny.swv');
 }
+
+export async function regions(): Promise<BufferGeometry> {
+  const decoder = await SemiwaveDecoder.create();
+  const index = decoder.regionIndex;
+  if (index) {
+    decoder.skipTo(index.chunks[0].offset);
+    console.log(index.regions[0].bboxMin[2], index.chunks[0].levels, index.endOffset);
+  }
+  console.log(decoder.adaptiveMesh().triangleCount);
+  return new SemiwaveLoader().loadRegions('bunny_regions.swv', {
+    visible: (r) => r.bboxMax[2] > 0 && r.index >= 0,
+    onRefine: (e) => console.log(e.phase, e.regions.length, e.requests, e.geometry.getIndex()?.count),
+    fetchRange: async (begin, end) => new Uint8Array(end - begin),
+  });
+}

@@ -151,6 +151,52 @@ test('predicted meshes: ready levels exact, finest level has the finest counts',
   d.dispose();
 });
 
+test('region stream: the index, regions fed in any order, the adaptive mesh (ico_regions_j3)', async () => {
+  const bytes = golden('ico_regions_j3');
+  const whole = await SemiwaveDecoder.create();
+  whole.feed(bytes);
+  whole.finish();
+  const d = await SemiwaveDecoder.create();
+  assert.equal(d.regionIndex, null);
+  // Up to the index, a chunk at a time by its framing (type u32, length u32, payload, CRC).
+  let pos = 8;
+  d.feed(bytes.subarray(0, pos));
+  while (d.regionIndex === null) {
+    const length = new DataView(bytes.buffer, bytes.byteOffset + pos + 4, 4).getUint32(0, true);
+    d.feed(bytes.subarray(pos, pos + 12 + length));
+    pos += 12 + length;
+  }
+  const index = d.regionIndex;
+  assert.equal(index.regions.length, 4);
+  assert.equal(index.layersOffset, pos);
+  assert.equal(index.regions.reduce((n, r) => n + r.faceCount, 0), 80);
+  assert.equal(index.chunks.reduce((n, c) => n + c.size, pos), index.endOffset);
+  for (const c of index.chunks) assert.ok(c.levels > 0 && c.levels < 16 && (c.levels & 1) === 0);
+  const feedRegion = (r) => {
+    for (const c of index.chunks.filter((c) => c.region === r)) {
+      d.skipTo(c.offset);
+      d.feed(bytes.subarray(c.offset, c.offset + c.size));
+    }
+  };
+  const base = d.adaptiveMesh();
+  assert.equal(base.triangleCount, 80);
+  feedRegion(2);  // the region on screen first
+  const first = d.adaptiveMesh();
+  assert.ok(first.triangleCount > 20 * 64 && first.triangleCount < 2 * 20 * 64);
+  // A chunk fed already: 'invalid argument', not sticky.
+  const fed = index.chunks.find((c) => c.region === 2);
+  assert.throws(() => d.skipTo(fed.offset), (e) => e.statusName === 'invalid argument');
+  for (const r of [3, 0, 1]) feedRegion(r);  // the others, skipping back
+  d.skipTo(index.endOffset);
+  d.feed(bytes.subarray(index.endOffset));
+  d.finish();
+  assert.ok(d.complete);
+  assert.equal(meshHash(d.mesh(3, { double: true })), meshHash(whole.mesh(3, { double: true })));
+  assert.equal(d.adaptiveMesh().triangleCount, 80 * 64);
+  d.dispose();
+  whole.dispose();
+});
+
 test('corrupt bytes throw SemiwaveError with the message naming the chunk; errors are sticky', async () => {
   const bytes = golden('ico_loop_j3').slice();
   bytes[200] ^= 0x40;  // inside the BASE chunk

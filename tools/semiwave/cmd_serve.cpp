@@ -1,14 +1,17 @@
 // `semiwave serve DIR [--port N] [--host H] [--open PATH]`: a static file server for the
 // viewer page (tools/viewer). GET and HEAD of files under DIR, with the MIME types a browser
 // needs to stream a module: application/wasm for compileStreaming, text/javascript for ES
-// modules. One connection at a time, Connection: close, no directory listings, no path
-// outside DIR. For local use only: it binds 127.0.0.1 unless told otherwise.
+// modules; single byte ranges (`Range: bytes=a-b`, `a-`, `-n`: 206 Partial Content), which a
+// region client fetches by. One connection at a time, Connection: close, no directory
+// listings, no path outside DIR. For local use only: it binds 127.0.0.1 unless told otherwise.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +83,62 @@ void send_status(int fd, int code, const char* reason) {
                    std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body);
 }
 
+// The value of header `name` (case-insensitive) in `request`, or empty.
+std::string header_value(const std::string& request, const std::string& name) {
+  std::istringstream lines(request);
+  std::string line;
+  std::getline(lines, line);  // the request line
+  while (std::getline(lines, line) && line != "\r") {
+    const size_t colon = line.find(':');
+    if (colon != name.size()) continue;
+    bool same = true;
+    for (size_t i = 0; i < colon && same; ++i) {
+      same = std::tolower(static_cast<unsigned char>(line[i])) ==
+             std::tolower(static_cast<unsigned char>(name[i]));
+    }
+    if (!same) continue;
+    std::string value = line.substr(colon + 1);
+    const size_t first = value.find_first_not_of(" \t");
+    const size_t last = value.find_last_not_of(" \t\r");
+    return first == std::string::npos ? std::string() : value.substr(first, last - first + 1);
+  }
+  return {};
+}
+
+enum class RangeKind { kWhole, kPart, kUnsatisfiable };
+
+// A single `bytes=` range of a body of `size` bytes as [*begin, *end). Anything but one
+// well-formed range (several, other units) is served whole, as RFC 9110 allows.
+RangeKind byte_range(const std::string& value, size_t size, size_t* begin, size_t* end) {
+  const std::string prefix = "bytes=";
+  if (value.compare(0, prefix.size(), prefix) != 0) return RangeKind::kWhole;
+  const std::string spec = value.substr(prefix.size());
+  const size_t dash = spec.find('-');
+  if (dash == std::string::npos || spec.find(',') != std::string::npos) return RangeKind::kWhole;
+  const std::string a = spec.substr(0, dash), b = spec.substr(dash + 1);
+  auto number = [](const std::string& s, size_t* out) {
+    if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    *out = static_cast<size_t>(std::stoull(s));
+    return true;
+  };
+  size_t first = 0, last = 0;
+  if (a.empty()) {  // the last n bytes
+    if (!number(b, &last)) return RangeKind::kWhole;
+    if (last == 0) return RangeKind::kUnsatisfiable;
+    *begin = size - std::min(size, last);
+    *end = size;
+    return RangeKind::kPart;
+  }
+  if (!number(a, &first)) return RangeKind::kWhole;
+  if (!b.empty() && (!number(b, &last) || last < first)) return RangeKind::kWhole;
+  if (first >= size) return RangeKind::kUnsatisfiable;
+  *begin = first;
+  *end = b.empty() ? size : std::min(size, last + 1);
+  return RangeKind::kPart;
+}
+
 // The file under `root` a request path names, or an empty path if there is none.
 fs::path resolve(const fs::path& root, const std::string& target) {
   std::string path = target.substr(0, target.find_first_of("?#"));
@@ -110,10 +169,23 @@ void handle(int fd, const fs::path& root) {
   std::ifstream in(file, std::ios::binary);
   std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in && !in.eof()) return send_status(fd, 500, "Internal Server Error");
-  send_all(fd, std::string("HTTP/1.1 200 OK\r\nContent-Type: ") + mime_type(file) +
-                   "\r\nContent-Length: " + std::to_string(body.size()) +
-                   "\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n");
-  if (method == "GET") send_all(fd, body);
+  size_t begin = 0, end = body.size();
+  const RangeKind range = byte_range(header_value(request, "Range"), body.size(), &begin, &end);
+  const std::string common = std::string("Content-Type: ") + mime_type(file) +
+                             "\r\nAccept-Ranges: bytes\r\nCache-Control: no-store\r\n"
+                             "Connection: close\r\n";
+  if (range == RangeKind::kUnsatisfiable) {
+    return send_all(fd, "HTTP/1.1 416 Range Not Satisfiable\r\n" + common +
+                            "Content-Range: bytes */" + std::to_string(body.size()) +
+                            "\r\nContent-Length: 0\r\n\r\n");
+  }
+  std::string head = range == RangeKind::kPart
+                         ? "HTTP/1.1 206 Partial Content\r\n" + common + "Content-Range: bytes " +
+                               std::to_string(begin) + "-" + std::to_string(end - 1) + "/" +
+                               std::to_string(body.size()) + "\r\n"
+                         : "HTTP/1.1 200 OK\r\n" + common;
+  send_all(fd, head + "Content-Length: " + std::to_string(end - begin) + "\r\n\r\n");
+  if (method == "GET") send_all(fd, body.substr(begin, end - begin));
 }
 
 int run_serve(const ServeOptions& options) {

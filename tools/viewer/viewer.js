@@ -1,6 +1,10 @@
 // The Semiwave viewer: streams a .swv (?url=, or a dropped file) through SemiwaveLoader and
 // swaps in each level as it completes. ?throttle=KBITS simulates a slow link, ?predict=1
 // shows the finest level predicted from each level, ?step=1 pauses at each level.
+// ?regions=1: a region stream (encode --format 2 --regions R) fetched by HTTP range, the
+// regions in view first (SemiwaveLoader.loadRegions), ?zoom=F bringing the camera F times
+// as close as the default framing, ?focus=u,v,w aiming it at that point of the bounding box
+// (0..1 per axis; default its centre).
 // window.semiwaveViewer holds what a test reads: the levels seen, the final hash, errors.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -31,6 +35,8 @@ const state = {
   finalHash: null,   // FNV-1a 64 of the last level's float32 positions then uint32 indices
   bytesTotal: 0,
   resume: () => {},  // with ?step=1: continues past the current level
+  phases: [],        // ?regions=1: one entry per refinement {phase, regions, triangleCount, ...}
+  visibleRegions: null,  // ?regions=1: the regions whose boxes the camera's frustum meets
 };
 window.semiwaveViewer = state;
 
@@ -47,10 +53,18 @@ renderer.setAnimationLoop(() => {
   renderer.render(scene, camera);
 });
 
+const zoom = Number(params.get('zoom')) > 0 ? Number(params.get('zoom')) : 1;
+const focus = (params.get('focus') ?? '').split(',').map(Number);
 function frame(geometry) {
-  const { center, radius } = geometry.boundingSphere;
+  const { radius } = geometry.boundingSphere;
+  const center = geometry.boundingSphere.center.clone();
+  if (focus.length === 3 && focus.every(Number.isFinite)) {
+    geometry.computeBoundingBox();
+    const { min, max } = geometry.boundingBox;
+    center.set(...[0, 1, 2].map((k) => min.getComponent(k) + focus[k] * (max.getComponent(k) - min.getComponent(k))));
+  }
   controls.target.copy(center);
-  camera.position.copy(center).add(new THREE.Vector3(0.25, 0.35, 1).normalize().multiplyScalar(radius * 3.2));
+  camera.position.copy(center).add(new THREE.Vector3(0.25, 0.35, 1).normalize().multiplyScalar(radius * 3.2 / zoom));
   camera.near = radius / 100;
   camera.far = radius * 100;
   camera.updateProjectionMatrix();
@@ -104,15 +118,7 @@ function onLevel(event) {
   showStatus(`${event.predicted ? 'predicted ' : ''}level ${event.level} of ${event.levelCount - 1}: `
     + `${event.triangleCount.toLocaleString('en')} triangles, ${formatBytes(event.bytesReceived)}`
     + `${event.bytesTotal ? ` of ${formatBytes(event.bytesTotal)}` : ''}${share} in ${event.elapsedMs.toFixed(0)} ms`);
-  if (!$('step').checked) return undefined;
-  $('resume').disabled = false;
-  return new Promise((resolve) => {
-    state.resume = () => {
-      $('resume').disabled = true;
-      state.resume = () => {};
-      resolve();
-    };
-  });
+  return pauseIfStepping();
 }
 
 function onDone(geometry) {
@@ -142,6 +148,59 @@ function newLoader() {
   return new SemiwaveLoader()
     .setThrottle(Number($('throttle').value))
     .setPredict($('predict').checked);
+}
+
+// Whether the camera's view meets a region's box (called once the base mesh framed it).
+function inView(region) {
+  camera.updateMatrixWorld();
+  const frustum = new THREE.Frustum().setFromProjectionMatrix(
+    new THREE.Matrix4().multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse));
+  return frustum.intersectsBox(new THREE.Box3(new THREE.Vector3(...region.bboxMin), new THREE.Vector3(...region.bboxMax)));
+}
+
+function onRefine(event) {
+  mesh.geometry.dispose();
+  mesh.geometry = event.geometry;
+  if (event.phase === 'base') frame(event.geometry);
+  const { geometry, mesh: m, ...numbers } = event;
+  state.phases.push(numbers);
+  if (event.phase === 'all') lastMesh = m;
+  const row = document.createElement('tr');
+  for (const c of [event.phase, event.triangleCount.toLocaleString('en'), formatBytes(event.bytesReceived),
+    event.elapsedMs.toFixed(0), `${event.regions.length} regions`]) {
+    const td = document.createElement('td');
+    td.textContent = c;
+    row.append(td);
+  }
+  $('levels').tBodies[0].append(row);
+  showStatus(`${event.phase}: ${event.regions.length} regions refined, ${event.triangleCount.toLocaleString('en')} triangles, `
+    + `${formatBytes(event.bytesReceived)} of ${formatBytes(event.bytesTotal)} in ${event.requests} requests`);
+  return pauseIfStepping();
+}
+
+// With ?step=1 (the checkbox): a promise resolved by the Resume button (state.resume).
+function pauseIfStepping() {
+  if (!$('step').checked) return undefined;
+  $('resume').disabled = false;
+  return new Promise((resolve) => {
+    state.resume = () => {
+      $('resume').disabled = true;
+      state.resume = () => {};
+      resolve();
+    };
+  });
+}
+
+function startRegions(url) {
+  const loader = newLoader();
+  state.phases = [];
+  state.visibleRegions = [];
+  const visible = (region) => {
+    const seen = inView(region);
+    if (seen) state.visibleRegions.push(region.index);
+    return seen;
+  };
+  loader.loadRegions(url, { visible, onRefine }).then(onDone, onError);
 }
 
 let source = null;  // what restart streams again: {url} or {file}
@@ -189,7 +248,9 @@ window.addEventListener('drop', (e) => {
   }
 });
 
-if (params.get('url')) {
+if (params.get('url') && params.get('regions') === '1') {
+  startRegions(params.get('url'));
+} else if (params.get('url')) {
   source = { url: params.get('url') };
   start();
 }

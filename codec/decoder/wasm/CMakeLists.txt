@@ -43,7 +43,9 @@ set(exports swv_limits_default swv_decoder_create swv_decoder_destroy swv_decode
     swv_decoder_finish swv_decoder_levels_ready swv_decoder_level_count
     swv_decoder_header_info swv_decoder_complete swv_decoder_mesh swv_decoder_mesh_double
     swv_decoder_predicted_mesh swv_decoder_predicted_mesh_double swv_decoder_error
-    swv_decoder_error_message swv_decoder_error_name malloc free)
+    swv_decoder_error_message swv_decoder_error_name swv_decoder_region_index
+    swv_decoder_region swv_decoder_indexed_chunk swv_decoder_skip_to swv_decoder_adaptive_mesh
+    malloc free)
 add_executable(semiwave_decoder_wasm ${CMAKE_CURRENT_SOURCE_DIR}/module.c
                ${CMAKE_CURRENT_SOURCE_DIR}/correctly_rounded_cos.c)
 target_link_libraries(semiwave_decoder_wasm PRIVATE semiwave_decoder)

@@ -49,6 +49,32 @@ export interface SemiwaveMesh<P extends Float32Array | Float64Array = Float32Arr
   triangleCount: number;
 }
 
+export interface SemiwaveRegion {
+  firstFace: number;
+  faceCount: number;
+  /** a box of the region's finest-level positions once the whole stream is in */
+  bboxMin: [number, number, number];
+  bboxMax: [number, number, number];
+}
+
+export interface SemiwaveIndexedChunk {
+  offset: number;
+  /** bytes to fetch, framing included */
+  size: number;
+  region: number;
+  /** bit j set: the chunk refines level j */
+  levels: number;
+}
+
+export interface SemiwaveRegionIndex {
+  regions: SemiwaveRegion[];
+  /** the coefficient chunks after the index, in stream order */
+  chunks: SemiwaveIndexedChunk[];
+  layersOffset: number;
+  /** where 'DONE' is (12 bytes) */
+  endOffset: number;
+}
+
 /** Compiles the module once (default: semiwave_decoder.wasm beside the JS file). */
 export function initSemiwave(source?: WasmSource): Promise<WebAssembly.Module>;
 
@@ -68,5 +94,12 @@ export class SemiwaveDecoder {
   /** Any level 0..J from the ready levels, missing coefficients taken as zero. */
   predictedMesh(level: number, options?: { double?: false }): SemiwaveMesh<Float32Array>;
   predictedMesh(level: number, options: { double: true }): SemiwaveMesh<Float64Array>;
+  /** A region stream's index once it is in, else null (spec/FORMAT-2.md 4.3). */
+  readonly regionIndex: SemiwaveRegionIndex | null;
+  /** The next bytes fed are stream byte `offset`: an indexed chunk not yet fed, in any order,
+   *  or the index's endOffset. Throws SemiwaveError ('invalid argument', not sticky). */
+  skipTo(offset: number): void;
+  /** Every base face at the finest level it has coefficients of, crack-free. */
+  adaptiveMesh(): SemiwaveMesh<Float32Array>;
   dispose(): void;
 }

@@ -149,6 +149,86 @@ export class SemiwaveDecoder {
     return this._copyMesh(level, options, true);
   }
 
+  /** A region stream's index once it is in (else null): {regions: [{firstFace, faceCount,
+   *  bboxMin, bboxMax}], chunks: [{offset, size, region, levels}] in stream order,
+   *  layersOffset, endOffset} (offsets as Numbers; spec/FORMAT-2.md 4.3). */
+  get regionIndex() {
+    return this._call(() => {
+      const x = this._x;
+      const p = x.malloc(32);
+      try {
+        if (x.swv_decoder_region_index(this._d, p) !== 0) return null;
+        let v = new DataView(x.memory.buffer, p, 32);
+        const regionCount = v.getUint32(0, true);
+        const chunkCount = v.getUint32(4, true);
+        const index = {
+          layersOffset: Number(v.getBigUint64(8, true)),
+          endOffset: Number(v.getBigUint64(16, true)),
+          regions: [],
+          chunks: [],
+        };
+        for (let r = 0; r < regionCount; ++r) {
+          this._checkCall(x.swv_decoder_region(this._d, r, p));
+          v = new DataView(x.memory.buffer, p, 32);
+          const f = (i) => v.getFloat32(8 + 4 * i, true);
+          index.regions.push({
+            firstFace: v.getUint32(0, true), faceCount: v.getUint32(4, true),
+            bboxMin: [f(0), f(1), f(2)], bboxMax: [f(3), f(4), f(5)],
+          });
+        }
+        for (let c = 0; c < chunkCount; ++c) {
+          this._checkCall(x.swv_decoder_indexed_chunk(this._d, c, p));
+          v = new DataView(x.memory.buffer, p, 32);
+          index.chunks.push({
+            offset: Number(v.getBigUint64(0, true)), size: v.getUint32(8, true),
+            region: v.getUint32(12, true), levels: v.getUint32(16, true),
+          });
+        }
+        return index;
+      } finally {
+        x.free(p);
+      }
+    });
+  }
+
+  /** The next bytes fed are stream byte `offset`: an indexed chunk not yet fed (any order of
+   *  regions) or the index's endOffset. Throws SemiwaveError ('invalid argument', not sticky)
+   *  otherwise. */
+  skipTo(offset) {
+    if (!Number.isSafeInteger(offset) || offset < 0) throw new TypeError('offset must be an integer');
+    this._call(() => this._checkCall(this._x.swv_decoder_skip_to(this._d, BigInt(offset))));
+  }
+
+  /** Every base face at the finest level it has coefficients of, crack-free (the C API's
+   *  swv_decoder_adaptive_mesh): what a region client draws. Float32 positions. */
+  adaptiveMesh() {
+    return this._call(() => {
+      const x = this._x;
+      const counts = x.malloc(8);
+      let vbuf = 0;
+      let ibuf = 0;
+      try {
+        this._checkCall(x.swv_decoder_adaptive_mesh(this._d, 0, 0, 0, 0, counts, counts + 4));
+        const [vertexCount, triangleCount] = new Uint32Array(x.memory.buffer, counts, 2);
+        vbuf = x.malloc(Math.max(1, 12 * vertexCount));
+        ibuf = x.malloc(Math.max(1, 12 * triangleCount));
+        if (!vbuf || !ibuf) throw new SemiwaveError('out of memory', 14);
+        this._checkCall(x.swv_decoder_adaptive_mesh(this._d, vbuf, vertexCount, ibuf,
+                                                     3 * triangleCount, 0, 0));
+        return {
+          positions: new Float32Array(x.memory.buffer, vbuf, 3 * vertexCount).slice(),
+          indices: new Uint32Array(x.memory.buffer, ibuf, 3 * triangleCount).slice(),
+          vertexCount,
+          triangleCount,
+        };
+      } finally {
+        if (vbuf) x.free(vbuf);
+        if (ibuf) x.free(ibuf);
+        x.free(counts);
+      }
+    });
+  }
+
   /** Frees the decoder's memory; the object is unusable afterwards. */
   dispose() {
     if (this._d && !this._broken) {

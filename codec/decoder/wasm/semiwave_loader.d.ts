@@ -1,6 +1,24 @@
 // Types of semiwave_loader.js: the three.js loader for Semiwave streams.
 import { BufferGeometry, Loader, LoadingManager } from 'three';
-import { SemiwaveMesh, WasmSource } from './semiwave_decoder.js';
+import { SemiwaveMesh, SemiwaveRegion, WasmSource } from './semiwave_decoder.js';
+
+export interface SemiwaveRefineEvent {
+  /** 'base': the base mesh; 'visible': the visible regions (and their halo's coarser levels);
+   *  'all': the whole stream */
+  phase: 'base' | 'visible' | 'all';
+  /** the adaptive mesh (every base face at the finest level it has), the finest level at 'all' */
+  geometry: BufferGeometry;
+  mesh: SemiwaveMesh;
+  /** regions refined so far, ascending */
+  regions: number[];
+  bytesReceived: number;
+  /** the whole stream's size */
+  bytesTotal: number;
+  /** range requests so far */
+  requests: number;
+  triangleCount: number;
+  elapsedMs: number;
+}
 
 export interface SemiwaveLevelEvent {
   /** the level this geometry shows (J for a prediction) */
@@ -38,6 +56,12 @@ export class SemiwaveLoader extends Loader<BufferGeometry> {
        onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>): void;
   loadAsync(url: string, onProgress?: (event: ProgressEvent) => void,
             onLevel?: (event: SemiwaveLevelEvent) => void | Promise<unknown>): Promise<BufferGeometry>;
+  /** A region stream by HTTP range: the visible regions first, then the rest. */
+  loadRegions(url: string, options?: {
+    visible?: (region: SemiwaveRegion & { index: number }) => boolean;
+    onRefine?: (event: SemiwaveRefineEvent) => void | Promise<unknown>;
+    fetchRange?: (begin: number, end: number) => Promise<Uint8Array>;
+  }): Promise<BufferGeometry>;
   loadStream(stream: ReadableStream<Uint8Array>, options?: {
     total?: number;
     onProgress?: (event: ProgressEvent) => void;
