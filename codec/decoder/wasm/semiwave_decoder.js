@@ -202,31 +202,8 @@ export class SemiwaveDecoder {
   /** Every base face at the finest level it has coefficients of, crack-free (the C API's
    *  swv_decoder_adaptive_mesh): what a region client draws. Float32 positions. */
   adaptiveMesh() {
-    return this._call(() => {
-      const x = this._x;
-      const counts = x.malloc(8);
-      let vbuf = 0;
-      let ibuf = 0;
-      try {
-        this._checkCall(x.swv_decoder_adaptive_mesh(this._d, 0, 0, 0, 0, counts, counts + 4));
-        const [vertexCount, triangleCount] = new Uint32Array(x.memory.buffer, counts, 2);
-        vbuf = x.malloc(Math.max(1, 12 * vertexCount));
-        ibuf = x.malloc(Math.max(1, 12 * triangleCount));
-        if (!vbuf || !ibuf) throw new SemiwaveError('out of memory', 14);
-        this._checkCall(x.swv_decoder_adaptive_mesh(this._d, vbuf, vertexCount, ibuf,
-                                                     3 * triangleCount, 0, 0));
-        return {
-          positions: new Float32Array(x.memory.buffer, vbuf, 3 * vertexCount).slice(),
-          indices: new Uint32Array(x.memory.buffer, ibuf, 3 * triangleCount).slice(),
-          vertexCount,
-          triangleCount,
-        };
-      } finally {
-        if (vbuf) x.free(vbuf);
-        if (ibuf) x.free(ibuf);
-        x.free(counts);
-      }
-    });
+    return this._call(() => this._copyOut(
+      (...buffers) => this._x.swv_decoder_adaptive_mesh(this._d, ...buffers), false));
   }
 
   /** Frees the decoder's memory; the object is unusable afterwards. */
@@ -247,30 +224,37 @@ export class SemiwaveDecoder {
       const fn = predicted
         ? (double ? x.swv_decoder_predicted_mesh_double : x.swv_decoder_predicted_mesh)
         : (double ? x.swv_decoder_mesh_double : x.swv_decoder_mesh);
-      const counts = x.malloc(8);
-      let vbuf = 0;
-      let ibuf = 0;
-      try {
-        this._checkCall(fn(this._d, level, 0, 0, 0, 0, counts, counts + 4));
-        const [vertexCount, triangleCount] = new Uint32Array(x.memory.buffer, counts, 2);
-        const bytesPerCoordinate = double ? 8 : 4;
-        vbuf = x.malloc(Math.max(1, 3 * vertexCount * bytesPerCoordinate));
-        ibuf = x.malloc(Math.max(1, 12 * triangleCount));
-        if (!vbuf || !ibuf) throw new SemiwaveError('out of memory', 14);
-        this._checkCall(fn(this._d, level, vbuf, vertexCount, ibuf, 3 * triangleCount, 0, 0));
-        const Positions = double ? Float64Array : Float32Array;
-        return {
-          positions: new Positions(x.memory.buffer, vbuf, 3 * vertexCount).slice(),
-          indices: new Uint32Array(x.memory.buffer, ibuf, 3 * triangleCount).slice(),
-          vertexCount,
-          triangleCount,
-        };
-      } finally {
-        if (vbuf) x.free(vbuf);
-        if (ibuf) x.free(ibuf);
-        x.free(counts);
-      }
+      return this._copyOut((...buffers) => fn(this._d, level, ...buffers), double);
     });
+  }
+
+  // A mesh out of a C call with swv_decoder_mesh's buffer contract, call(vertices,
+  // vertexCapacity, indices, indexCapacity, vertexCountPtr, triangleCountPtr): sizes first.
+  _copyOut(call, double) {
+    const x = this._x;
+    const counts = x.malloc(8);
+    let vbuf = 0;
+    let ibuf = 0;
+    try {
+      this._checkCall(call(0, 0, 0, 0, counts, counts + 4));
+      const [vertexCount, triangleCount] = new Uint32Array(x.memory.buffer, counts, 2);
+      const bytesPerCoordinate = double ? 8 : 4;
+      vbuf = x.malloc(Math.max(1, 3 * vertexCount * bytesPerCoordinate));
+      ibuf = x.malloc(Math.max(1, 12 * triangleCount));
+      if (!vbuf || !ibuf) throw new SemiwaveError('out of memory', 14);
+      this._checkCall(call(vbuf, vertexCount, ibuf, 3 * triangleCount, 0, 0));
+      const Positions = double ? Float64Array : Float32Array;
+      return {
+        positions: new Positions(x.memory.buffer, vbuf, 3 * vertexCount).slice(),
+        indices: new Uint32Array(x.memory.buffer, ibuf, 3 * triangleCount).slice(),
+        vertexCount,
+        triangleCount,
+      };
+    } finally {
+      if (vbuf) x.free(vbuf);
+      if (ibuf) x.free(ibuf);
+      x.free(counts);
+    }
   }
 
   // Runs fn against the instance; a trap marks the decoder broken for good.
