@@ -16,9 +16,12 @@ namespace semiwave::stream {
 
 struct LayeredOptions {
   // A chunk closes once it holds chunk_growth times the bytes before it (fine steps at low
-  // rates, where a byte buys the most), or chunk_cap times the whole stream.
+  // rates, where a byte buys the most), or chunk_cap times the whole stream. 3.5 %: the widest
+  // gap between refinement points at step 1/8192 is then 3.6-4.8 % on the 9 dev meshes (43-50
+  // points), under issue 16's 5 %; 4 % left 5.2 % on fandisk and mushroom; it costs 0.07-0.46 %
+  // of the bytes (chunk framing and unit headers).
   double chunk_growth = 0.15;
-  double chunk_cap = 0.04;
+  double chunk_cap = 0.035;
   // Every unit split into this many groups of base faces (view-dependent streams; 1 = only
   // units above chunk_cap are split).
   uint32_t regions = 1;
