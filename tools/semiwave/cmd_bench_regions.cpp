@@ -80,8 +80,8 @@ struct RegionRow {
   double area_fraction = 0, full_psnr = 0, region_psnr = 0, base_psnr = 0, halo_psnr = 0;
   // The halo without its finest level, and without its two finest (`decode --halo` fetches
   // the first: region_fetch.h).
-  size_t lean_halo_bytes[2] = {0, 0};
-  double lean_halo_psnr[2] = {0, 0};
+  size_t coarser_halo_bytes[2] = {0, 0};
+  double coarser_halo_psnr[2] = {0, 0};
 };
 
 Result<RegionRow> measure(const stream::StreamInput& prepared, unsigned regions, double area,
@@ -215,8 +215,8 @@ Result<RegionRow> measure(const stream::StreamInput& prepared, unsigned regions,
   s = fetch_groups(halo, &row.halo_bytes, &row.halo_psnr);
   if (!s.is_ok()) return s;
   for (int left_out = 1; left_out <= 2; ++left_out) {
-    s = fetch_groups(taken, &row.lean_halo_bytes[left_out - 1], &row.lean_halo_psnr[left_out - 1],
-                     left_out);
+    s = fetch_groups(taken, &row.coarser_halo_bytes[left_out - 1],
+                     &row.coarser_halo_psnr[left_out - 1], left_out);
     if (!s.is_ok()) return s;
   }
   return row;
@@ -278,13 +278,13 @@ int run_bench_regions(const BenchRegionsArgs& a) {
                        {"halo_share", share(w.halo_bytes)},
                        {"halo_psnr", w.halo_psnr},
                        {"halo_goal", verdict(w.halo_bytes, w.halo_psnr)},
-                       {"coarser_halo_bytes", w.lean_halo_bytes[0]},
-                       {"coarser_halo_share", share(w.lean_halo_bytes[0])},
-                       {"coarser_halo_psnr", w.lean_halo_psnr[0]},
-                       {"coarser2_halo_bytes", w.lean_halo_bytes[1]},
-                       {"coarser2_halo_share", share(w.lean_halo_bytes[1])},
-                       {"coarser2_halo_psnr", w.lean_halo_psnr[1]},
-                       {"goal", verdict(w.lean_halo_bytes[0], w.lean_halo_psnr[0])}});
+                       {"coarser_halo_bytes", w.coarser_halo_bytes[0]},
+                       {"coarser_halo_share", share(w.coarser_halo_bytes[0])},
+                       {"coarser_halo_psnr", w.coarser_halo_psnr[0]},
+                       {"coarser2_halo_bytes", w.coarser_halo_bytes[1]},
+                       {"coarser2_halo_share", share(w.coarser_halo_bytes[1])},
+                       {"coarser2_halo_psnr", w.coarser_halo_psnr[1]},
+                       {"goal", verdict(w.coarser_halo_bytes[0], w.coarser_halo_psnr[0])}});
       } else {
         std::printf(
             "%-20s %3u %7zu %7zu %6zu %3zu/%-3zu %5.1f%% %6.2f %6.2f | %5.1f%% %6.2f %-7s | %3zu "
@@ -293,10 +293,10 @@ int run_bench_regions(const BenchRegionsArgs& a) {
             static_cast<size_t>(w.regions), 100 * w.area_fraction, w.base_psnr, w.full_psnr,
             100 * share(w.region_bytes), w.region_psnr, verdict(w.region_bytes, w.region_psnr),
             w.halo_groups, 100 * share(w.halo_bytes), w.halo_psnr,
-            verdict(w.halo_bytes, w.halo_psnr), 100 * share(w.lean_halo_bytes[0]),
-            w.lean_halo_psnr[0], verdict(w.lean_halo_bytes[0], w.lean_halo_psnr[0]),
-            100 * share(w.lean_halo_bytes[1]), w.lean_halo_psnr[1],
-            verdict(w.lean_halo_bytes[1], w.lean_halo_psnr[1]));
+            verdict(w.halo_bytes, w.halo_psnr), 100 * share(w.coarser_halo_bytes[0]),
+            w.coarser_halo_psnr[0], verdict(w.coarser_halo_bytes[0], w.coarser_halo_psnr[0]),
+            100 * share(w.coarser_halo_bytes[1]), w.coarser_halo_psnr[1],
+            verdict(w.coarser_halo_bytes[1], w.coarser_halo_psnr[1]));
         std::fflush(stdout);
       }
     }

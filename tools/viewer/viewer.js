@@ -91,17 +91,22 @@ function showStatus(text) {
   $('status').textContent = text;
 }
 
-function addRow(event) {
+// One row of the table: `cells` as text, `className` on the row (may be empty).
+function appendRow(cells, className = '') {
   const row = document.createElement('tr');
-  if (event.predicted) row.className = 'predicted';
-  const cells = [event.predicted ? `${event.level}*` : event.level, event.triangleCount.toLocaleString('en'),
-    formatBytes(event.bytesReceived), event.elapsedMs.toFixed(0), event.decodeMs.toFixed(1)];
+  if (className) row.className = className;
   for (const c of cells) {
     const td = document.createElement('td');
     td.textContent = c;
     row.append(td);
   }
   $('levels').tBodies[0].append(row);
+}
+
+function addRow(event) {
+  appendRow([event.predicted ? `${event.level}*` : event.level, event.triangleCount.toLocaleString('en'),
+    formatBytes(event.bytesReceived), event.elapsedMs.toFixed(0), event.decodeMs.toFixed(1)],
+  event.predicted ? 'predicted' : '');
 }
 
 let lastMesh = null;
@@ -165,14 +170,8 @@ function onRefine(event) {
   const { geometry, mesh: m, ...numbers } = event;
   state.phases.push(numbers);
   if (event.phase === 'all') lastMesh = m;
-  const row = document.createElement('tr');
-  for (const c of [event.phase, event.triangleCount.toLocaleString('en'), formatBytes(event.bytesReceived),
-    event.elapsedMs.toFixed(0), `${event.regions.length} regions`]) {
-    const td = document.createElement('td');
-    td.textContent = c;
-    row.append(td);
-  }
-  $('levels').tBodies[0].append(row);
+  appendRow([event.phase, event.triangleCount.toLocaleString('en'), formatBytes(event.bytesReceived),
+    event.elapsedMs.toFixed(0), `${event.regions.length} regions`]);
   showStatus(`${event.phase}: ${event.regions.length} regions refined, ${event.triangleCount.toLocaleString('en')} triangles, `
     + `${formatBytes(event.bytesReceived)} of ${formatBytes(event.bytesTotal)} in ${event.requests} requests`);
   return pauseIfStepping();
