@@ -35,6 +35,15 @@ inline uint32_t plane_magnitude(int32_t v) {
   return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
 }
 
+// The decoder's value of q after its planes down to k (spec/FORMAT-2.md 6), in steps: the
+// received bits plus half the interval they leave, 0 while no bit of |q| was received.
+inline double plane_reconstruction(int32_t q, int k) {
+  const auto m = static_cast<int32_t>(plane_magnitude(q) & ~((1u << k) - 1u));
+  if (m == 0) return 0.0;
+  const double r = m + 0.5 * ((1u << k) - 1u);
+  return q < 0 ? -r : r;
+}
+
 // The plane's scan (spec/FORMAT-2.md 5.2), shared by both sides and the encoder's statistics:
 // `bit(model, kind, c, o)` codes one bit of component c of vertex o and returns it (the
 // encoder derives it from q, the decoder reads it); kind 0 significance, 1 sign, 2 refinement.

@@ -50,7 +50,8 @@ struct EncodeArgs {
   bool json = false;
   int format = 1;          // major version written
   uint64_t max_bytes = 0;  // format 2: cut at the last refinement point within this size
-  unsigned regions = 1;    // format 2: face groups per unit (view-dependent streams)
+  std::string plane_gains = "measured";  // format 2: the units' order (LayeredOptions)
+  unsigned regions = 1;                  // format 2: face groups per unit (view-dependent streams)
 };
 
 int run_encode(const EncodeArgs& a) {
@@ -90,6 +91,7 @@ int run_encode(const EncodeArgs& a) {
   o.stream.writer.coefficient_coding = static_cast<uint8_t>(a.coefficient_coding);
   o.stream.writer.format_major = static_cast<uint8_t>(a.format);
   o.stream.writer.layered.max_bytes = a.max_bytes;
+  o.stream.writer.layered.measured_plane_gains = a.plane_gains == "measured";
   o.stream.writer.layered.regions = a.regions;
   o.stream.writer.layered.region_index = a.regions > 1;  // one group per chunk, rIDX after BASE
   if ((a.max_bytes || a.regions != 1) && a.format != 2) {
@@ -242,6 +244,12 @@ void setup_encode(CLI::App& app) {
   cmd->add_option("--bytes", a->max_bytes,
                   "format 2: end the stream at its last refinement point within N bytes")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--plane-gains", a->plane_gains,
+                  "format 2: order the bit-plane units by each plane's distortion decrease "
+                  "measured by synthesis, or by the linear estimate from the levels' basis "
+                  "energy")
+      ->check(CLI::IsMember({"measured", "linear"}))
+      ->capture_default_str();
   cmd->add_option("--regions", a->regions,
                   "format 2: split every unit into this many groups of base faces, one group "
                   "per chunk, with a region index after the base mesh, so a viewer can fetch "

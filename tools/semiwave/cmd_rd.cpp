@@ -47,8 +47,9 @@ struct RdArgs {
   double tangent_ratio = 0;  // 0: the encoder's recommended ratio
   bool no_predicted = false;
   std::vector<std::string> codecs = {"draco", "simplify", "lod", "semiwave"};
-  std::vector<double> steps;        // empty: SemiwaveRdOptions' default sweep
-  double layers_step = 1.0 / 8192;  // the one format 2.0 stream of "semiwave-layers"
+  std::vector<double> steps;             // empty: SemiwaveRdOptions' default sweep
+  double layers_step = 1.0 / 8192;       // the one format 2.0 stream of "semiwave-layers"
+  std::string plane_gains = "measured";  // its units' order (LayeredOptions)
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   std::vector<int> simplify_bits = {8, 9, 10, 11, 12, 13, 14};
   std::vector<int> fractions = {64, 32, 16, 8, 4, 2, 1};  // denominators
@@ -158,6 +159,7 @@ int run_rd_command(const RdArgs& args) {
     layers.fidelity = args.fidelity;
     layers.tangent_ratio = args.tangent_ratio;
     layers.steps = {args.layers_step};
+    layers.stream.writer.layered.measured_plane_gains = args.plane_gains == "measured";
     if (args.base_bits > 0) layers.base_coder.quantization_bits = args.base_bits;
     owned.push_back(make_semiwave_layers_codec(layers));
   }
@@ -295,6 +297,11 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--layers-step", args->layers_step,
                   "step of the one format 2.0 stream of codec semiwave-layers")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--plane-gains", args->plane_gains,
+                  "semiwave-layers: order units by each plane's distortion decrease measured by "
+                  "synthesis, or by the linear estimate from the levels' basis energy")
+      ->check(CLI::IsMember({"measured", "linear"}))
+      ->capture_default_str();
   cmd->add_option("--steps", args->steps,
                   "Semiwave quantization steps (relative to the bbox diagonal), one stream each")
       ->delimiter(',');

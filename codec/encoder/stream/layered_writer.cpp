@@ -23,14 +23,6 @@ int32_t above(int32_t q, int k) {
   return q < 0 ? -m : m;
 }
 
-// The decoder's reconstruction after plane k (spec/FORMAT-2.md 6), in steps.
-double reconstruction(int32_t q, int k) {
-  const auto m = static_cast<int32_t>(plane_magnitude(q) & ~((1u << k) - 1u));
-  if (m == 0) return 0.0;
-  const double r = m + 0.5 * ((1u << k) - 1u);
-  return q < 0 ? -r : r;
-}
-
 struct Unit {
   format::LayerUnit header;
   uint32_t group = 0;
@@ -215,10 +207,12 @@ Result<std::vector<uint8_t>> write_layered_stream(
     const format::LayeredHeader& header, const std::vector<uint8_t>& draco_bytes,
     const SemiRegularLayout& layout, const std::vector<QuantizedLevel>& levels,
     const std::vector<double>& weights, const std::vector<Vec3>& finest,
-    const LayeredOptions& options, LayeredStatistics* stats) {
+    const std::vector<std::vector<double>>& plane_distortion, const LayeredOptions& options,
+    LayeredStatistics* stats) {
   const int J = header.levels;
   if (levels.size() != static_cast<size_t>(J) + 1 || weights.size() != levels.size() ||
-      layout.levels() != J || options.regions == 0 || finest.size() != layout.vertex_count(J)) {
+      layout.levels() != J || options.regions == 0 || finest.size() != layout.vertex_count(J) ||
+      (!plane_distortion.empty() && plane_distortion.size() != levels.size())) {
     return Status(StatusCode::kInvalidArgument,
                   "layered writer: levels, weights and layout differ");
   }
@@ -268,7 +262,8 @@ Result<std::vector<uint8_t>> write_layered_stream(
             const double s2 = data[j].steps[c] * data[j].steps[c];
             for (uint32_t o = r.begin; o < r.end; ++o) {
               const int32_t v = data[j].q[c][o];
-              const double before = v - reconstruction(v, k + 1), after = v - reconstruction(v, k);
+              const double before = v - format::plane_reconstruction(v, k + 1),
+                           after = v - format::plane_reconstruction(v, k);
               u.gain += weights[j] * s2 * (before * before - after * after);
             }
           }
@@ -277,6 +272,20 @@ Result<std::vector<uint8_t>> write_layered_stream(
             code_units({u.header}, data, layout, edge_starts).size() + unit_header_bytes(u.header);
         total += u.bytes;
         group_units.push_back(u);
+      }
+      if (!plane_distortion.empty()) {
+        const std::vector<double>& d = plane_distortion[j];
+        if (d.size() != static_cast<size_t>(top) + 2) {
+          return Status(StatusCode::kInvalidArgument,
+                        "layered writer: level " + std::to_string(j) + "'s plane distortions");
+        }
+        double estimate = 0;
+        for (const Unit& u : group_units) estimate += u.gain;
+        const double measured = std::max(0.0, d[k + 1] - d[k]);
+        for (Unit& u : group_units) {
+          u.gain = estimate > 0 ? u.gain * (measured / estimate)
+                                : measured / static_cast<double>(group_units.size());
+        }
       }
       planes[j].push_back(std::move(group_units));
     }

@@ -1,5 +1,5 @@
 // The format 2.0 writer (spec/FORMAT-2.md): the closed loop's integers at the finest step, sent
-// as bit-plane units over every level, ordered by estimated distortion decrease per byte and
+// as bit-plane units over every level, ordered by measured distortion decrease per byte and
 // grouped into LAYR chunks whose ends are the stream's refinement points.
 #pragma once
 
@@ -31,6 +31,10 @@ struct LayeredOptions {
   bool region_index = false;
   // > 0: the stream ends (with DONE) at the last refinement point within this many bytes.
   uint64_t max_bytes = 0;
+  // The units' order: each plane's distortion decrease measured by synthesis
+  // (level_plane_distortion), or only the linear estimate from the basis weights.
+  bool measured_plane_gains = true;
+  int threads = 0;  // for the measurement (0: all cores; the stream does not depend on it)
 };
 
 struct LayeredStatistics {
@@ -48,13 +52,16 @@ struct LayeredStatistics {
 
 // levels[j] (j = 1..J): the closed loop's integers, all at header's steps; weights[j]: squared
 // finest-level displacement per unit squared coefficient of level j (level_basis_energy);
-// finest: the complete stream's finest-level positions (the region index's boxes).
+// finest: the complete stream's finest-level positions (the region index's boxes);
+// plane_distortion: level_plane_distortion's result, or empty for the linear estimate alone
+// (with it, each plane's units share its measured decrease in proportion to their estimates).
 // Fails (kInvalidArgument) when a |q| reaches 2^30, sizes disagree, or max_bytes cannot hold
 // the base mesh.
 Result<std::vector<uint8_t>> write_layered_stream(
     const format::LayeredHeader& header, const std::vector<uint8_t>& draco_bytes,
     const SemiRegularLayout& layout, const std::vector<QuantizedLevel>& levels,
     const std::vector<double>& weights, const std::vector<Vec3>& finest,
-    const LayeredOptions& options, LayeredStatistics* stats = nullptr);
+    const std::vector<std::vector<double>>& plane_distortion, const LayeredOptions& options,
+    LayeredStatistics* stats = nullptr);
 
 }  // namespace semiwave::stream

@@ -79,9 +79,16 @@ Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
   header.bbox_min = {static_cast<float>(lo.x), static_cast<float>(lo.y), static_cast<float>(lo.z)};
   header.bbox_max = {static_cast<float>(hi.x), static_cast<float>(hi.y), static_cast<float>(hi.z)};
   LayeredStatistics layered;
+  std::vector<std::vector<double>> plane_distortion;
+  if (opt.writer.layered.measured_plane_gains) {
+    auto d = wavelet::level_plane_distortion(hierarchy, opt.transform, opt.update, loop.levels,
+                                             loop.reconstruction, opt.writer.layered.threads);
+    if (!d.is_ok()) return d.status();
+    plane_distortion = std::move(d).value();
+  }
   auto bytes = write_layered_stream(header, input.base.draco_bytes, layout.value(), loop.levels,
-                                    weights.value(), loop.reconstruction.back(), opt.writer.layered,
-                                    &layered);
+                                    weights.value(), loop.reconstruction.back(), plane_distortion,
+                                    opt.writer.layered, &layered);
   if (!bytes.is_ok()) return bytes.status();
   *stats = StreamStatistics{};
   stats->preamble_and_header_bytes = layered.header_bytes;

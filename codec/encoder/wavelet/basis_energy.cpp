@@ -1,6 +1,10 @@
 #include "codec/encoder/wavelet/basis_energy.h"
 
 #include <random>
+#include <utility>
+
+#include "codec/encoder/parallel/parallel_for.h"
+#include "format/bitplane_coding.h"
 
 namespace semiwave::wavelet {
 
@@ -42,6 +46,60 @@ Result<std::vector<double>> level_basis_energy(
     weights[j] = sum / (static_cast<double>(levels[j].size()) * d * d);
   }
   return weights;
+}
+
+Result<std::vector<std::vector<double>>> level_plane_distortion(
+    const SemiRegularHierarchy& hierarchy, WaveletTransform transform, WaveletUpdate update,
+    const std::vector<QuantizedLevel>& levels, const std::vector<std::vector<Vec3>>& reconstruction,
+    int threads) {
+  const int J = hierarchy.levels();
+  if (levels.size() != static_cast<size_t>(J) + 1 || reconstruction.size() != levels.size()) {
+    return Status(StatusCode::kInvalidArgument,
+                  "plane distortion: levels and reconstruction differ");
+  }
+  std::vector<LevelStencil> stencils(1);
+  std::vector<std::vector<Vec3>> complete(J + 1);
+  std::vector<std::vector<double>> distortion(J + 1);
+  std::vector<std::pair<int, int>> items;  // (j, k) with k >= 1
+  for (int j = 1; j <= J; ++j) {
+    auto s = build_level_stencil(transform, hierarchy, j, update);
+    if (!s.is_ok()) return s.status();
+    stencils.push_back(std::move(s).value());
+    SEMIWAVE_RETURN_IF_ERROR(dequantize_level(levels[j], &complete[j]));
+    uint32_t largest = 0;
+    for (const auto* c : {&levels[j].normal, &levels[j].tangent, &levels[j].bitangent}) {
+      for (int32_t q : *c) largest = std::max(largest, format::plane_magnitude(q));
+    }
+    int planes = 0;  // top + 1
+    while (planes < 31 && (largest >> planes) != 0) ++planes;
+    distortion[j].assign(planes + 1, 0.0);
+    for (int k = 1; k <= planes; ++k) items.emplace_back(j, k);
+  }
+  const Status s = parallel::parallel_for(items.size(), threads, [&](size_t item) -> Status {
+    const auto [j, k] = items[item];
+    const QuantizedLevel& q = levels[j];
+    std::vector<Vec3> local(q.size()), coarse, fine;
+    for (size_t o = 0; o < q.size(); ++o) {
+      local[o] = {format::plane_reconstruction(q.normal[o], k) * q.steps.normal,
+                  format::plane_reconstruction(q.tangent[o], k) * q.steps.tangent,
+                  format::plane_reconstruction(q.bitangent[o], k) * q.steps.tangent};
+    }
+    SEMIWAVE_RETURN_IF_ERROR(
+        synthesize_level(stencils[j], update, reconstruction[j - 1], local, &fine));
+    for (int l = j + 1; l <= J; ++l) {
+      coarse.swap(fine);
+      SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencils[l], update, coarse, complete[l], &fine));
+    }
+    double sum = 0;
+    for (size_t v = 0; v < fine.size(); ++v) {
+      const Vec3 e = fine[v] - reconstruction[J][v];
+      sum += e.x * e.x + e.y * e.y + e.z * e.z;
+    }
+    distortion[j][k] = sum;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  return distortion;
 }
 
 }  // namespace semiwave::wavelet

@@ -3,8 +3,10 @@
 // the same state, a cut stream is valid, and a face group's units refine only that group.
 #include <catch2/catch.hpp>
 
+#include "codec/common/semi_regular.h"
 #include "codec/decoder/semiwave_decoder.hpp"
 #include "codec/encoder/stream/procedural.h"
+#include "codec/encoder/wavelet/basis_energy.h"
 #include "codec/encoder/wavelet/quantize.h"
 #include "format/container.h"
 #include "format/layered_chunks.h"
@@ -119,6 +121,44 @@ TEST_CASE("2.0: refinement points decode, in pieces of any size, and converge",
   REQUIRE(cut.feed(bytes.data(), points[5] + 3) == SWV_OK);
   CHECK(squared_error(finest(cut, 3), target) == errors[5]);
   CHECK(cut.finish() == SWV_ERROR_TRUNCATED);
+}
+
+TEST_CASE("2.0: plane gains measured by synthesis order the units, not the content",
+          "[stream][layered]") {
+  const StreamOptions measured = layered_options(3, 1.0 / 4096);
+  auto in = procedural_stream_input(measured, 1);
+  REQUIRE(in.is_ok());
+  auto e = encode_stream(in.value());
+  REQUIRE(e.is_ok());
+  const TriMesh& base = in.value().base.decoded;
+  auto hierarchy =
+      SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()), base.triangles, 3);
+  REQUIRE(hierarchy.is_ok());
+  for (int threads : {1, 2}) {
+    auto d = wavelet::level_plane_distortion(hierarchy.value(), measured.transform, measured.update,
+                                             e.value().levels, e.value().reconstruction, threads);
+    REQUIRE(d.is_ok());
+    REQUIRE(d.value().size() == 4);
+    for (int j = 1; j <= 3; ++j) {
+      const std::vector<double>& dj = d.value()[j];
+      REQUIRE(dj.size() >= 3);
+      CHECK(dj[0] == 0.0);  // every plane: the complete reconstruction, exactly
+      for (double x : dj) CHECK(x <= dj.back());
+      CHECK(dj.back() > dj[1]);  // the level zeroed moves the finest level more than its last bit
+    }
+  }
+  // The linear estimate orders the same units differently; the complete stream is the same.
+  StreamInput linear = in.value();
+  linear.options.writer.layered.measured_plane_gains = false;
+  auto l = encode_stream(linear);
+  REQUIRE(l.is_ok());
+  CHECK(l.value().bytes != e.value().bytes);
+  Decoder a, b;
+  REQUIRE(a.feed(e.value().bytes) == SWV_OK);
+  REQUIRE(b.feed(l.value().bytes) == SWV_OK);
+  REQUIRE(a.finish() == SWV_OK);
+  REQUIRE(b.finish() == SWV_OK);
+  CHECK(finest(a, 3) == finest(b, 3));
 }
 
 TEST_CASE("2.0: --bytes cuts at a refinement point into a complete stream", "[stream][layered]") {
