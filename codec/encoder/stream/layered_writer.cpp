@@ -321,19 +321,22 @@ Result<std::vector<uint8_t>> write_layered_stream(
     }
   }
 
-  // Greedy order: each level's planes in order; among the levels' next planes, the one with
-  // the largest gain per byte (a plane's groups go together).
+  // Greedy order: each level's planes in order; next, the level whose run of next planes has
+  // the largest gain per byte (a plane's groups go together). A run, not the next plane alone:
+  // a level's top plane is mostly significance bits and gains little, but opens the planes
+  // under it (bunny00's level 3 came 1.2 KB late at 0.6 bpv, 1.5 dB under separate encodes).
   std::vector<Unit> order;
   std::vector<size_t> next(J + 1, 0);
   for (;;) {
     int best = -1;
     double best_slope = -1;
     for (int j = 1; j <= J; ++j) {
-      if (next[j] >= planes[j].size()) continue;
       double gain = 0, bytes = 0;
-      for (const Unit& u : planes[j][next[j]]) gain += u.gain, bytes += u.bytes;
-      const double slope = gain / std::max(1.0, bytes);
-      if (slope > best_slope) best = j, best_slope = slope;
+      for (size_t t = next[j]; t < planes[j].size(); ++t) {
+        for (const Unit& u : planes[j][t]) gain += u.gain, bytes += u.bytes;
+        const double slope = gain / std::max(1.0, bytes);
+        if (slope > best_slope) best = j, best_slope = slope;
+      }
     }
     if (best < 0) break;
     for (const Unit& u : planes[best][next[best]]) order.push_back(u);

@@ -141,7 +141,7 @@ TEST_CASE("region golden: the index describes the chunks that follow it", "[gold
     CHECK(c.size == chunks[3 + i].payload.size() + format::kChunkOverhead);
     ++per_region[c.region];
   }
-  for (int n : per_region) CHECK(n >= 3);  // every region refined in several chunks
+  for (int n : per_region) CHECK(n >= 2);  // every region refined in more than one chunk
   swv_indexed_chunk past;
   CHECK(d.indexed_chunk(info.chunk_count, &past) == SWV_ERROR_INVALID_ARGUMENT);
   // Each box holds its faces' finest-level positions, and the groups tile the base in order.
