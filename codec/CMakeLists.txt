@@ -29,7 +29,7 @@ semiwave_module(semiwave_metric encoder/metric DEPS semiwave_common PRIVATE_DEPS
 semiwave_module(semiwave_wavelet encoder/wavelet DEPS semiwave_common semiwave_decoder)
 semiwave_module(semiwave_stream encoder/stream
   DEPS semiwave_common semiwave_format semiwave_decoder semiwave_wavelet semiwave_mesh
-       semiwave_base_domain semiwave_remesh draco::draco zstd::libzstd_shared)
+       semiwave_base_domain semiwave_remesh semiwave_metric draco::draco zstd::libzstd_shared)
 
 # Rate-distortion suite and its baselines (Draco, simplify + Draco, Draco LOD chain).
 find_package(meshoptimizer CONFIG REQUIRED)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <random>
 
 #include "codec/common/semi_regular.h"
 #include "codec/encoder/base_domain/base_domain.h"
@@ -13,6 +14,7 @@
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_repair.h"
+#include "codec/encoder/metric/surface_distance.h"
 #include "codec/encoder/remesh/base_correspondence.h"
 #include "codec/encoder/remesh/remesh.h"
 #include "codec/encoder/wavelet/analysis.h"
@@ -60,6 +62,42 @@ int levels_for_mesh(size_t input_faces, size_t base_faces) {
     ++j;
   }
   return j;
+}
+
+double remesh_rms_to_input(const TriMesh& input, const TriMesh& remesh, double diagonal) {
+  std::vector<double> cumulative;
+  cumulative.reserve(input.triangles.size());
+  double total = 0;
+  for (const Triangle& t : input.triangles) {
+    const Vec3& a = input.positions[t[0]];
+    total += 0.5 * norm(cross(input.positions[t[1]] - a, input.positions[t[2]] - a));
+    cumulative.push_back(total);
+  }
+  if (!(total > 0) || !(diagonal > 0)) return 0;
+  // mt19937_64's output is fixed by the standard (the distributions are not): the same points
+  // on every platform.
+  std::mt19937_64 rng(1);
+  auto uniform01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<Vec3> points(kRemeshErrorSamples);
+  for (Vec3& p : points) {
+    const double pick = uniform01() * total;
+    const size_t f = std::min<size_t>(
+        static_cast<size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) -
+                            cumulative.begin()),
+        input.triangles.size() - 1);
+    const Triangle& t = input.triangles[f];
+    double u = uniform01(), v = uniform01();
+    if (u + v > 1) {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const Vec3& a = input.positions[t[0]];
+    p = a + u * (input.positions[t[1]] - a) + v * (input.positions[t[2]] - a);
+  }
+  const std::vector<double> d = point_distances(remesh, points);
+  double sum = 0;
+  for (double x : d) sum += x * x;
+  return std::sqrt(sum / static_cast<double>(d.size())) / diagonal;
 }
 
 int automatic_base_faces(size_t input_faces) {
@@ -162,6 +200,29 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   };
   Result<Remesh> remeshed = remesh_over(coded.value().decoded, face_map.value());
   if (!remeshed.is_ok()) return remeshed.status();
+  if (options.stream.levels == kAutomaticLevels) {
+    // One level more where the remesh, not the quantizer, would bound the distance (encode_mesh.h
+    // kRemeshErrorPerStep).
+    out.rule_levels = stream_options.levels;
+    const uint64_t next_faces = uint64_t{coded.value().decoded.triangles.size()}
+                                << (2 * (stream_options.levels + 1));
+    if (stream_options.levels < kMaxStreamLevels && next_faces <= kMaxStepLevelFinestFaces) {
+      auto hierarchy =
+          SemiRegularHierarchy::build(static_cast<uint32_t>(coded.value().decoded.positions.size()),
+                                      coded.value().decoded.triangles, stream_options.levels);
+      if (!hierarchy.is_ok()) return hierarchy.status();
+      const TriMesh finest =
+          remesh_level(remeshed.value(), hierarchy.value(), stream_options.levels);
+      out.rule_remesh_rms =
+          remesh_rms_to_input(input, finest, bounding_box(input.positions).diagonal());
+      if (out.rule_remesh_rms > kRemeshErrorPerStep * options.stream.quantization.step) {
+        ++stream_options.levels;
+        remesh_options.geometric_levels = std::min(options.geometric_levels, stream_options.levels);
+        remeshed = remesh_over(coded.value().decoded, face_map.value());
+        if (!remeshed.is_ok()) return remeshed.status();
+      }
+    }
+  }
   out.seconds.remesh = seconds_since(t0);
 
   if (stream_options.update == WaveletUpdate::kEdgeEighth) {

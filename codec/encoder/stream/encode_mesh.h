@@ -108,6 +108,24 @@ inline constexpr int kMaxStreamLevels = 12;
 inline constexpr uint64_t kMaxDecodableFinestFaces = uint64_t{1} << 26;
 int levels_for_mesh(size_t input_faces, size_t base_faces);
 
+// One level more than levels_for_mesh where the step asks for it (automatic levels only): when
+// the remesh at J is farther from the input than the normal step (RMS of the one-sided distance
+// input -> remesh over kRemeshErrorSamples area-uniform points of the input, relative to the
+// diagonal, above kRemeshErrorPerStep times the step), the quantizer's error (about step /
+// sqrt(12) along the normal) is a small part of the distance and finer steps buy almost
+// nothing; J + 1 has about a third of the remesh's distance. Taken only while J + 1's finest
+// level has at most kMaxStepLevelFinestFaces faces. At the default step (1/2048) no dev mesh
+// takes it; at 1/32768, where the rd driver's best points are, all but camel do. Measured
+// with `semiwave rd MESH --codecs semiwave --samples 20000` on the 9 dev meshes (README, "What
+// bought what"): ChineseDragon-10kv's best point 79.7 -> 88.x dB (J = 5 remesh: 79.7 dB, RMS
+// 1.0e-4 of the diagonal, 3.4 steps of 1/32768), cow's Hausdorff 0.251 -> 0.1x %.
+inline constexpr double kRemeshErrorPerStep = 1.0;
+inline constexpr uint64_t kMaxStepLevelFinestFaces = uint64_t{1} << 22;
+inline constexpr size_t kRemeshErrorSamples = 20000;
+// RMS of the distance from kRemeshErrorSamples area-uniform points of `input` (fixed seed) to
+// `remesh`, relative to `diagonal`. Deterministic.
+double remesh_rms_to_input(const TriMesh& input, const TriMesh& remesh, double diagonal);
+
 // Automatic base size (EncodeMeshOptions::base_faces 0): the tiling's own (about 250 faces,
 // voronoi_tiling.h) while J <= kMaxLevelsOverAutomaticBase over it reaches the input's faces;
 // beyond, kBaseFacesMargin times the faces that J = kMaxLevelsOverAutomaticBase needs, so the
@@ -184,6 +202,10 @@ struct PreparedMesh {
   size_t fidelity_sites = 0;  // sites the base domain's fidelity rounds added (BaseDomain::stats)
   StageSeconds seconds;       // base_domain, base_coding, remesh
   int base_bits = 0;          // Draco position bits the base was coded with
+  // Automatic levels: levels_for_mesh's J, and the remesh's distance at that J
+  // (remesh_rms_to_input; 0 when not measured) that decided on one level more.
+  int rule_levels = 0;
+  double rule_remesh_rms = 0;
 };
 Result<PreparedMesh> prepare_mesh(const TriMesh& input, const EncodeMeshOptions& options,
                                   const ProgressFunction& progress = {});

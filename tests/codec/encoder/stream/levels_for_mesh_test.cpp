@@ -1,5 +1,6 @@
 // levels_for_mesh: J from the input and base sizes (encode_mesh.h states the rule).
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "codec/encoder/stream/encode_mesh.h"
 
@@ -41,4 +42,21 @@ TEST_CASE("levels_for_mesh: the finest level is at least as fine as the input", 
   CHECK(automatic_base_faces(1206528) == 369);   // 1.25 * 1206528 / 4^6
   CHECK(automatic_base_faces(4826112) == 1473);  // three subdivisions: J = 6 over ~1.5k faces
   CHECK(levels_for_mesh(4826112, 1473) == 6);    // 6.0M faces
+}
+
+TEST_CASE("remesh_rms_to_input: the RMS distance from the input's surface, over the diagonal",
+          "[stream]") {
+  using semiwave::TriMesh;
+  using semiwave::stream::remesh_rms_to_input;
+  // A unit square and the same square 0.01 above it: every input point is 0.01 away.
+  const TriMesh square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
+  TriMesh lifted = square;
+  for (auto& p : lifted.positions) p.z += 0.01;
+  CHECK(remesh_rms_to_input(square, square, 2.0) == Approx(0).margin(1e-12));
+  CHECK(remesh_rms_to_input(square, lifted, 2.0) == Approx(0.005).epsilon(1e-9));
+  // The input's points are area-uniform: a remesh covering half of the square leaves the other
+  // half at distances up to 1 (RMS of the distance to the line x = 0.5 over x in [0.5, 1],
+  // weighted by half the area: sqrt(0.5 * 1/12) = 0.204).
+  const TriMesh half{{{0, 0, 0}, {0.5, 0, 0}, {0.5, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
+  CHECK(remesh_rms_to_input(square, half, 1.0) == Approx(std::sqrt(0.5 / 12)).epsilon(0.03));
 }
