@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "codec/common/semi_regular.h"
@@ -192,11 +193,14 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   remesh_options.parallel = {options.threads, options.step_progress};
   // The remesh over a decoded base (its order is the hierarchy's) that stands for the domain
   // through `map`.
+  std::optional<SemiRegularHierarchy> last_hierarchy;  // remesh_over's, for the level rule
   auto remesh_over = [&](const TriMesh& base, const BaseFaceMap& map) -> Result<Remesh> {
     auto hierarchy = SemiRegularHierarchy::build(static_cast<uint32_t>(base.positions.size()),
                                                  base.triangles, stream_options.levels);
     if (!hierarchy.is_ok()) return hierarchy.status();
-    return remesh(d, locator, hierarchy.value(), map, remesh_options);
+    Result<Remesh> r = remesh(d, locator, hierarchy.value(), map, remesh_options);
+    last_hierarchy = std::move(hierarchy).value();
+    return r;
   };
   Result<Remesh> remeshed = remesh_over(coded.value().decoded, face_map.value());
   if (!remeshed.is_ok()) return remeshed.status();
@@ -207,15 +211,21 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
     const uint64_t next_faces = uint64_t{coded.value().decoded.triangles.size()}
                                 << (2 * (stream_options.levels + 1));
     if (stream_options.levels < kMaxStreamLevels && next_faces <= kMaxStepLevelFinestFaces) {
-      auto hierarchy =
-          SemiRegularHierarchy::build(static_cast<uint32_t>(coded.value().decoded.positions.size()),
-                                      coded.value().decoded.triangles, stream_options.levels);
-      if (!hierarchy.is_ok()) return hierarchy.status();
-      const TriMesh finest =
-          remesh_level(remeshed.value(), hierarchy.value(), stream_options.levels);
-      out.rule_remesh_rms =
-          remesh_rms_to_input(input, finest, bounding_box(input.positions).diagonal());
-      if (out.rule_remesh_rms > kRemeshErrorPerStep * options.stream.quantization.step) {
+      const double diagonal = bounding_box(input.positions).diagonal();
+      const double bound = kRemeshErrorPerStep * options.stream.quantization.step;
+      // Level J - 1 first (a quarter of the faces in the distance's tree): when it is already
+      // within the bound, level J, which refines it on the same surface, is too.
+      const bool coarser_within =
+          stream_options.levels >= 2 &&
+          remesh_rms_to_input(
+              input, remesh_level(remeshed.value(), *last_hierarchy, stream_options.levels - 1),
+              diagonal) <= bound;
+      if (!coarser_within) {
+        out.rule_remesh_rms = remesh_rms_to_input(
+            input, remesh_level(remeshed.value(), *last_hierarchy, stream_options.levels),
+            diagonal);
+      }
+      if (out.rule_remesh_rms > bound) {
         ++stream_options.levels;
         remesh_options.geometric_levels = std::min(options.geometric_levels, stream_options.levels);
         remeshed = remesh_over(coded.value().decoded, face_map.value());

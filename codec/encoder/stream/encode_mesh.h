@@ -117,8 +117,15 @@ int levels_for_mesh(size_t input_faces, size_t base_faces);
 // level has at most kMaxStepLevelFinestFaces faces. At the default step (1/2048) no dev mesh
 // takes it; at 1/32768, where the rd driver's best points are, all but camel do. Measured
 // with `semiwave rd MESH --codecs semiwave --samples 20000` on the 9 dev meshes (README, "What
-// bought what"): ChineseDragon-10kv's best point 79.7 -> 88.x dB (J = 5 remesh: 79.7 dB, RMS
-// 1.0e-4 of the diagonal, 3.4 steps of 1/32768), cow's Hausdorff 0.251 -> 0.1x %.
+// bought what"): best point ChineseDragon-10kv 79.9 -> 88.3 dB (its J = 5 remesh: 79.7 dB, RMS
+// 1.0e-4 of the diagonal, 3.4 steps of 1/32768), cow 85.2 -> 93.5 dB with Hausdorff 0.251 ->
+// 0.100 % of the diagonal, the other six that take it +7.3 to +8.5 dB; the gains over the best
+// alternative at 0.5-16 bpv unchanged to 0.01 dB (a prefix to level J is the J-level stream's
+// plus 16 header bytes). The measurement costs an AABB tree over the finest level; level J - 1
+// is measured first (a quarter of the faces) and, when within the bound, J is not measured: at
+// the default step the streams are byte for byte those without the rule, and `semiwave encode`
+// spends 0.1-0.5 s more in the remesh stage (medians of 3 at load 3: bunny00 2.0 -> 2.5 s,
+// ChineseDragon-10kv 1.3 -> 1.5).
 inline constexpr double kRemeshErrorPerStep = 1.0;
 inline constexpr uint64_t kMaxStepLevelFinestFaces = uint64_t{1} << 22;
 inline constexpr size_t kRemeshErrorSamples = 20000;
@@ -203,7 +210,7 @@ struct PreparedMesh {
   StageSeconds seconds;       // base_domain, base_coding, remesh
   int base_bits = 0;          // Draco position bits the base was coded with
   // Automatic levels: levels_for_mesh's J, and the remesh's distance at that J
-  // (remesh_rms_to_input; 0 when not measured) that decided on one level more.
+  // (remesh_rms_to_input; 0 when not measured: level J - 1 was already within the bound).
   int rule_levels = 0;
   double rule_remesh_rms = 0;
 };
