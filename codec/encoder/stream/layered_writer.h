@@ -54,7 +54,8 @@ struct LayeredStatistics {
 // finest-level displacement per unit squared coefficient of level j (level_basis_energy);
 // finest: the complete stream's finest-level positions (the region index's boxes);
 // plane_distortion: level_plane_distortion's result, or empty for the linear estimate alone
-// (with it, each plane's units share its measured decrease in proportion to their estimates).
+// (with it, each plane's units share its measured decrease in proportion to their estimates,
+// in which weights[j] cancels: any positive weights give the same order).
 // Fails (kInvalidArgument) when a |q| reaches 2^30, sizes disagree, or max_bytes cannot hold
 // the base mesh.
 Result<std::vector<uint8_t>> write_layered_stream(

@@ -58,9 +58,14 @@ Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
     return Status(StatusCode::kInvalidArgument,
                   "format 2.0 has one step for every level (level ratio 1)");
   }
-  auto weights = wavelet::level_basis_energy(hierarchy, opt.transform, opt.update, loop.levels,
-                                             loop.reconstruction);
-  if (!weights.is_ok()) return weights.status();
+  // Measured plane gains are shared among a plane's units in proportion to their estimates, all
+  // of one level, so the level's basis energy cancels: it is needed for the linear order only.
+  Result<std::vector<double>> weights = std::vector<double>(opt.levels + 1, 1.0);
+  if (!opt.writer.layered.measured_plane_gains) {
+    weights = wavelet::level_basis_energy(hierarchy, opt.transform, opt.update, loop.levels,
+                                          loop.reconstruction);
+    if (!weights.is_ok()) return weights.status();
+  }
   auto layout = SemiRegularLayout::build(static_cast<uint32_t>(base.positions.size()),
                                          base.triangles, opt.levels);
   if (!layout.is_ok()) return layout.status();
