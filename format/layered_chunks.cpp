@@ -64,6 +64,7 @@ std::vector<uint8_t> serialize_layered_header(const LayeredHeader& h) {
   w.f64(h.step_tangent);
   for (float v : h.bbox_min) put_f32(w, v);
   for (float v : h.bbox_max) put_f32(w, v);
+  w.f64(h.step_base);
   return std::move(w.bytes());
 }
 
@@ -87,6 +88,7 @@ FormatStatus parse_layered_header(const uint8_t* payload, size_t length, Layered
   r.f64(&h.step_tangent);
   for (float& v : h.bbox_min) get_f32(r, &v);
   for (float& v : h.bbox_max) get_f32(r, &v);
+  r.f64(&h.step_base);
   if (reserved != 0) return fail(FormatStatus::kMalformed, why, "reserved header byte set");
   if (h.transform > kTransformButterflyNormalCrease) {
     return fail(FormatStatus::kUnsupportedFeature, why,
@@ -112,6 +114,9 @@ FormatStatus parse_layered_header(const uint8_t* payload, size_t length, Layered
       !(h.step_tangent > 0)) {
     return fail(FormatStatus::kMalformed, why, "quantization step not finite and positive");
   }
+  if (!std::isfinite(h.step_base) || h.step_base < 0) {
+    return fail(FormatStatus::kMalformed, why, "base step not finite and non-negative");
+  }
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(h.bbox_min[k]) || !std::isfinite(h.bbox_max[k]) ||
         h.bbox_min[k] > h.bbox_max[k]) {
@@ -134,7 +139,7 @@ void write_layer_chunk_header(ByteWriter& out, const std::vector<LayerUnit>& uni
 
 FormatStatus parse_layer_chunk_header(const uint8_t* payload, size_t length, int levels,
                                       uint32_t base_faces, std::vector<LayerUnit>* units,
-                                      size_t* header_size, std::string* why) {
+                                      size_t* header_size, std::string* why, bool base_units) {
   ByteReader r(payload, length);
   uint8_t count = 0;
   if (!r.u8(&count) || count == 0) {
@@ -146,7 +151,14 @@ FormatStatus parse_layer_chunk_header(const uint8_t* payload, size_t length, int
         !get_varint(r, &u.face_count)) {
       return fail(FormatStatus::kMalformed, why, "layer chunk shorter than its unit list");
     }
-    if (u.level < 1 || u.level > levels || u.plane > kMaxPlane || u.face_count == 0 ||
+    if (u.level == 0 && (!base_units || u.first_face != 0 || u.face_count != base_faces)) {
+      return fail(FormatStatus::kMalformed, why,
+                  base_units
+                      ? "base unit (level 0) on faces " + std::to_string(u.first_face) + " +" +
+                            std::to_string(u.face_count) + ", not all " + std::to_string(base_faces)
+                      : std::string("base unit (level 0) in a stream whose base step is 0"));
+    }
+    if (u.level > levels || u.plane > kMaxPlane || u.face_count == 0 ||
         u.first_face >= base_faces || u.face_count > base_faces - u.first_face) {
       return fail(FormatStatus::kMalformed, why,
                   "unit (level " + std::to_string(u.level) + ", plane " + std::to_string(u.plane) +

@@ -31,9 +31,19 @@ struct LayeredHeader {
   // with all its planes is q * step.
   double step_normal = 0, step_tangent = 0;
   std::array<float, 3> bbox_min{}, bbox_max{};  // informative
+  // > 0: level-0 units refine the base vertices' coordinates in steps of this (spec 3.3);
+  // 0: the base is BASE's decoded mesh and a level-0 unit is malformed.
+  double step_base = 0;
 };
 
-inline constexpr size_t kLayeredHeaderSize = 52;
+inline constexpr size_t kLayeredHeaderSize = 60;
+
+// A base coordinate after level-0 planes (spec/FORMAT-2.md 6): BASE's decoded coordinate
+// plus twice_r halves of step_base (twice_r = 2 r, exactly 2 q once plane 0 is in). Shared
+// by the encoder's closed loop and the decoder, so both compute the same bits.
+inline double refined_base_coordinate(double decoded, int32_t twice_r, double step_base) {
+  return decoded + static_cast<double>(twice_r) * (step_base * 0.5);
+}
 
 std::vector<uint8_t> serialize_layered_header(const LayeredHeader& header);
 // kUnsupportedFeature for an unknown transform or update, kMalformed otherwise.
@@ -41,7 +51,8 @@ FormatStatus parse_layered_header(const uint8_t* payload, size_t length, Layered
                                   std::string* why);
 
 // One refinement unit: bit-plane `plane` of level `level` over base faces
-// [first_face, first_face + face_count) (the coefficients those faces own, section 3.2).
+// [first_face, first_face + face_count) (the coefficients those faces own, section 3.2);
+// level 0 (the base vertices' coordinates) always covers every base face.
 struct LayerUnit {
   uint8_t level = 1;
   uint8_t plane = 0;
@@ -51,10 +62,12 @@ struct LayerUnit {
 
 // Writes unit_count (1..255) then the units; the range-coded bytes follow.
 void write_layer_chunk_header(ByteWriter& out, const std::vector<LayerUnit>& units);
-// Parses the units (checked against J, F0 and the plane limit); *header_size receives the
+// Parses the units (checked against J, F0 and the plane limit; level 0 only with
+// base_units, the header's step_base > 0, and over all F0 faces); *header_size receives the
 // offset of the range-coded bytes.
 FormatStatus parse_layer_chunk_header(const uint8_t* payload, size_t length, int levels,
                                       uint32_t base_faces, std::vector<LayerUnit>* units,
-                                      size_t* header_size, std::string* why);
+                                      size_t* header_size, std::string* why,
+                                      bool base_units = false);
 
 }  // namespace semiwave::format

@@ -39,9 +39,9 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
   std::vector<format::LayerUnit> units;
   size_t header_size = 0;
   std::string why;
-  if (format::parse_layer_chunk_header(chunk.payload, chunk.length, header_.levels,
-                                       header_.base_face_count, &units, &header_size,
-                                       &why) != format::FormatStatus::kOk) {
+  if (format::parse_layer_chunk_header(
+          chunk.payload, chunk.length, header_.levels, header_.base_face_count, &units,
+          &header_size, &why, layered_header_.step_base > 0) != format::FormatStatus::kOk) {
     return fail(SWV_ERROR_MALFORMED, label + ": " + why);
   }
   // A region stream's chunk serves the one group the index names.
@@ -100,8 +100,7 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
   for (const format::LayerUnit& u : units) {
     auto& level = received_[u.level];
     if (level[0].empty()) {
-      const size_t n = layout_->vertex_count(u.level) - layout_->vertex_count(u.level - 1);
-      for (auto& component : level) component.assign(n, 0);
+      for (auto& component : level) component.assign(unit_vertex_count(*layout_, u.level), 0);
     }
     const auto ranges = region_vertex_ranges(*layout_, edge_starts_, u.level, u.first_face,
                                              u.first_face + u.face_count);
@@ -135,46 +134,62 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
   return SWV_OK;
 }
 
-swv_status StreamDecoder::resynthesize() {
-  // Levels between the finest one synthesized so far and a finer one just received have no
-  // units yet: they are synthesized too (zero details).
-  const int from = std::min<int>(dirty_from_, static_cast<int>(positions_.size()));
-  const int to = finest_received_;
-  dirty_from_ = 1 << 30;
-  positions_.resize(std::min<size_t>(positions_.size(), from));
-  const double half_n = layered_header_.step_normal * 0.5;
-  const double half_t = layered_header_.step_tangent * 0.5;
-  for (int j = from; j <= to; ++j) {
-    // The reconstruction of section 6 at twice the resolution: sign(a) (2 |a| + 2^k - 1)
-    // halves of a step (exactly q at plane 0), 0 for a coefficient not yet significant.
-    QuantizedLevel q;
-    q.steps = {half_n, half_t};
-    const size_t n = layout_->vertex_count(j) - layout_->vertex_count(j - 1);
-    q.normal.assign(n, 0);
-    q.tangent.assign(n, 0);
-    q.bitangent.assign(n, 0);
-    // The plane table is set only when a chunk applied (a refused one may leave the
-    // coefficient arrays allocated): it says whether level j has data.
-    if (!lowest_plane_[j].empty()) {
-      int32_t* const out[3] = {q.normal.data(), q.tangent.data(), q.bitangent.data()};
-      const std::vector<uint8_t>& lowest = lowest_plane_[j];
-      // Runs of base faces at the same plane share one pair of ranges.
-      for (uint32_t f0 = 0, f1 = 0; f0 < header_.base_face_count; f0 = f1) {
-        while (f1 < header_.base_face_count && lowest[f1] == lowest[f0]) ++f1;
-        const uint8_t k = lowest[f0];
-        if (k == kNoPlane) continue;
-        const int32_t offset = static_cast<int32_t>((1u << k) - 1);
-        for (const format::VertexRange& range :
-             region_vertex_ranges(*layout_, edge_starts_, j, f0, f1)) {
-          for (int c = 0; c < 3; ++c) {
-            const int32_t* a = received_[j][c].data();
-            for (uint32_t o = range.begin; o < range.end; ++o) {
-              out[c][o] = a[o] == 0 ? 0 : a[o] > 0 ? 2 * a[o] + offset : 2 * a[o] - offset;
-            }
-          }
+// The reconstruction of section 6 at twice the resolution: sign(a) (2 |a| + 2^k - 1) halves
+// of a step (exactly 2 q at plane 0), 0 for a coefficient not yet significant.
+void StreamDecoder::twice_reconstruction(int level, QuantizedLevel* q) const {
+  const size_t n = unit_vertex_count(*layout_, level);
+  q->normal.assign(n, 0);
+  q->tangent.assign(n, 0);
+  q->bitangent.assign(n, 0);
+  // The plane table is set only when a chunk applied (a refused one may leave the
+  // coefficient arrays allocated): it says whether the level has data.
+  if (lowest_plane_[level].empty()) return;
+  int32_t* const out[3] = {q->normal.data(), q->tangent.data(), q->bitangent.data()};
+  const std::vector<uint8_t>& lowest = lowest_plane_[level];
+  // Runs of base faces at the same plane share one pair of ranges.
+  for (uint32_t f0 = 0, f1 = 0; f0 < header_.base_face_count; f0 = f1) {
+    while (f1 < header_.base_face_count && lowest[f1] == lowest[f0]) ++f1;
+    const uint8_t k = lowest[f0];
+    if (k == kNoPlane) continue;
+    const int32_t offset = static_cast<int32_t>((1u << k) - 1);
+    for (const format::VertexRange& range :
+         region_vertex_ranges(*layout_, edge_starts_, level, f0, f1)) {
+      for (int c = 0; c < 3; ++c) {
+        const int32_t* a = received_[level][c].data();
+        for (uint32_t o = range.begin; o < range.end; ++o) {
+          out[c][o] = a[o] == 0 ? 0 : a[o] > 0 ? 2 * a[o] + offset : 2 * a[o] - offset;
         }
       }
     }
+  }
+}
+
+swv_status StreamDecoder::resynthesize() {
+  // Levels between the finest one synthesized so far and a finer one just received have no
+  // units yet: they are synthesized too (zero details).
+  int from = std::min<int>(dirty_from_, static_cast<int>(positions_.size()));
+  const int to = finest_received_;
+  dirty_from_ = 1 << 30;
+  positions_.resize(std::min<size_t>(positions_.size(), from));
+  if (from == 0) {  // base units: BASE's coordinates plus their refinement (section 6)
+    QuantizedLevel q;
+    twice_reconstruction(0, &q);
+    std::vector<Vec3> base = base_decoded_;
+    const double step = layered_header_.step_base;
+    for (size_t v = 0; v < base.size(); ++v) {
+      base[v] = {format::refined_base_coordinate(base[v].x, q.normal[v], step),
+                 format::refined_base_coordinate(base[v].y, q.tangent[v], step),
+                 format::refined_base_coordinate(base[v].z, q.bitangent[v], step)};
+    }
+    positions_.push_back(std::move(base));
+    from = 1;
+  }
+  const double half_n = layered_header_.step_normal * 0.5;
+  const double half_t = layered_header_.step_tangent * 0.5;
+  for (int j = from; j <= to; ++j) {
+    QuantizedLevel q;
+    q.steps = {half_n, half_t};
+    twice_reconstruction(j, &q);
     std::vector<Vec3> fine;
     const Status s = synthesize(j, positions_.back(), &q, &fine);
     if (!s.is_ok()) {

@@ -16,6 +16,7 @@ std::vector<uint32_t> first_edge_of_faces(const SemiRegularLayout& layout) {
 std::array<format::VertexRange, 2> region_vertex_ranges(const SemiRegularLayout& layout,
                                                         const std::vector<uint32_t>& edge_starts,
                                                         int level, uint32_t f0, uint32_t f1) {
+  if (level == 0) return {{{0, layout.vertex_count(0)}, {0, 0}}};  // the base's coordinates
   const uint32_t per_edge = 1u << (level - 1);
   const uint32_t coarse = layout.vertex_count(level - 1);
   std::array<format::VertexRange, 2> r;
@@ -26,6 +27,11 @@ std::array<format::VertexRange, 2> region_vertex_ranges(const SemiRegularLayout&
     r[1] = {layout.first_interior_vertex(level, f0) - coarse, end - coarse};
   }
   return r;
+}
+
+uint32_t unit_vertex_count(const SemiRegularLayout& layout, int level) {
+  return level == 0 ? layout.vertex_count(0)
+                    : layout.vertex_count(level) - layout.vertex_count(level - 1);
 }
 
 }  // namespace semiwave::decoder

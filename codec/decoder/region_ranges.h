@@ -18,10 +18,16 @@ namespace semiwave::decoder {
 std::vector<uint32_t> first_edge_of_faces(const SemiRegularLayout& layout);
 
 // The two ranges (edge vertices, then interior vertices; either may be empty) of faces
-// [f0, f1) at `level` among the level's new vertices. Preconditions: 1 <= level <=
-// layout.levels(), f0 <= f1 <= F0, edge_starts from first_edge_of_faces(layout).
+// [f0, f1) at `level` among the level's new vertices; at level 0 (units refining the base
+// vertices, which cover every face) all base vertices, then nothing. Preconditions: 0 <=
+// level <= layout.levels(), f0 <= f1 <= F0 (f0 = 0, f1 = F0 at level 0), edge_starts from
+// first_edge_of_faces(layout).
 std::array<format::VertexRange, 2> region_vertex_ranges(const SemiRegularLayout& layout,
                                                         const std::vector<uint32_t>& edge_starts,
                                                         int level, uint32_t f0, uint32_t f1);
+
+// The coefficients per component a unit of `level` scans among: the level's new vertices,
+// or at level 0 the base vertices.
+uint32_t unit_vertex_count(const SemiRegularLayout& layout, int level);
 
 }  // namespace semiwave::decoder

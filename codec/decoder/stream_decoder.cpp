@@ -280,6 +280,7 @@ swv_status StreamDecoder::handle_base(const format::ChunkView& chunk) {
                     " vertices at level " + std::to_string(header_.levels) + " above max_vertices");
   }
   positions_.reserve(header_.levels + 1);
+  if (layered_ && layered_header_.step_base > 0) base_decoded_ = mesh.positions;
   positions_.push_back(std::move(mesh.positions));
   if (layered_) {
     edge_starts_ = first_edge_of_faces(*layout_);

@@ -112,6 +112,8 @@ class StreamDecoder {
   swv_status handle_layered_header(const format::ChunkView& chunk);
   swv_status handle_layer(const format::ChunkView& chunk);
   swv_status resynthesize();
+  // Level `level`'s current coefficients in halves of a step (section 6), zero where none.
+  void twice_reconstruction(int level, QuantizedLevel* q) const;
   // The region index (only right after BASE), and the rule for every chunk after it: the
   // next indexed LAYR chunk with its indexed size, or DONE after the last one.
   swv_status handle_region_index(const format::ChunkView& chunk);
@@ -166,8 +168,9 @@ class StreamDecoder {
   std::vector<uint32_t> edge_starts_;
   std::vector<std::array<std::vector<int32_t>, 3>> received_;
   std::vector<std::vector<uint8_t>> lowest_plane_;
-  int dirty_from_ = 1 << 30;  // lowest level whose positions are stale
-  int finest_received_ = 0;   // finest level with at least one unit
+  std::vector<Vec3> base_decoded_;  // BASE's coordinates, when level-0 units may refine them
+  int dirty_from_ = 1 << 30;        // lowest level whose positions are stale
+  int finest_received_ = 0;         // finest level with at least one unit
   uint64_t units_applied_ = 0;
 
   // Region index: chunk_offsets_[i] is indexed chunk i's stream offset (one more entry: the

@@ -41,6 +41,39 @@ TEST_CASE("2.0 header: round trip and every field checked", "[layered]") {
   bad[19] = 0xFF;  // step_normal NaN
   bad[18] = 0xFF;
   CHECK(parse_layered_header(bad.data(), bad.size(), &back, &why) == FormatStatus::kMalformed);
+  // step_base: 0 (no base units) or finite and positive.
+  CHECK(back.step_base == 0.0);
+  h.step_base = 0.25;
+  auto with_base = serialize_layered_header(h);
+  REQUIRE(parse_layered_header(with_base.data(), with_base.size(), &back, &why) ==
+          FormatStatus::kOk);
+  CHECK(back.step_base == 0.25);
+  with_base[59] = 0xBF;  // -0.25 (sign bit)
+  CHECK(parse_layered_header(with_base.data(), with_base.size(), &back, &why) ==
+        FormatStatus::kMalformed);
+  with_base[59] = 0x7F;  // the exponent all ones: infinite or NaN
+  with_base[58] = 0xF8;
+  CHECK(parse_layered_header(with_base.data(), with_base.size(), &back, &why) ==
+        FormatStatus::kMalformed);
+}
+
+TEST_CASE("layer chunk header: base units (level 0) cover every face, with a base step only",
+          "[layered]") {
+  std::vector<LayerUnit> back;
+  size_t size = 0;
+  std::string why;
+  ByteWriter whole;
+  write_layer_chunk_header(whole, {{0, 3, 0, 250}, {2, 1, 0, 10}});
+  CHECK(parse_layer_chunk_header(whole.bytes().data(), whole.size(), 3, 250, &back, &size, &why,
+                                 true) == FormatStatus::kOk);
+  CHECK(parse_layer_chunk_header(whole.bytes().data(), whole.size(), 3, 250, &back, &size, &why) ==
+        FormatStatus::kMalformed);
+  CHECK(why.find("base step is 0") != std::string::npos);
+  ByteWriter part;
+  write_layer_chunk_header(part, {{0, 3, 0, 249}});
+  CHECK(parse_layer_chunk_header(part.bytes().data(), part.size(), 3, 250, &back, &size, &why,
+                                 true) == FormatStatus::kMalformed);
+  CHECK(why.find("not all 250") != std::string::npos);
 }
 
 TEST_CASE("layer chunk header: units round trip, ranges and planes checked", "[layered]") {

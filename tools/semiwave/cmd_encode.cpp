@@ -45,6 +45,7 @@ struct EncodeArgs {
   int zstd_level = stream::kDefaultZstdLevel;
   int coefficient_coding = stream::WriterOptions{}.coefficient_coding;
   int base_bits = 0;  // 0: stream::base_bits_for_step
+  int coarse_base_bits = stream::kDefaultCoarseBaseBits;
   std::string base_method = "edgebreaker";
   int threads = 0;  // 0: all cores
   bool json = false;
@@ -100,6 +101,7 @@ int run_encode(const EncodeArgs& a) {
                                "--format 2"));
   }
   o.base_coder.quantization_bits = a.base_bits;
+  o.coarse_base_bits = a.coarse_base_bits;
   o.base_coder.method = a.base_method == "sequential" ? stream::DracoMethod::kSequential
                                                       : stream::DracoMethod::kEdgebreaker;
 
@@ -232,6 +234,11 @@ void setup_encode(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--base-bits", a->base_bits,
                   "Draco position bits of the base mesh (0: from the step, 8..16)")
+      ->check(CLI::Range(0, stream::kMaxBaseQuantizationBits))
+      ->capture_default_str();
+  cmd->add_option("--coarse-base-bits", a->coarse_base_bits,
+                  "format 2 without --regions: Draco codes the base with this many bits and base "
+                  "units refine it to --base-bits' (0: no base units)")
       ->check(CLI::Range(0, stream::kMaxBaseQuantizationBits))
       ->capture_default_str();
   cmd->add_option("--base-method", a->base_method, "Draco connectivity coder of the base mesh")

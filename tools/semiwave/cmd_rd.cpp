@@ -41,6 +41,7 @@ struct RdArgs {
   int levels = stream::kAutomaticLevels;
   int base_faces = 0;  // 0: the encoder's automatic choice
   int base_bits = 0;   // 0: the encoder's default
+  int coarse_base_bits = stream::kDefaultCoarseBaseBits;
   int geometric = stream::kDefaultGeometricLevels;
   int stretch_iterations = stream::kDefaultStretchIterations;
   double stretch_threshold = stream::kDefaultStretchThreshold;
@@ -50,6 +51,7 @@ struct RdArgs {
   std::vector<double> steps;             // empty: SemiwaveRdOptions' default sweep
   double layers_step = 1.0 / 8192;       // the one format 2.0 stream of "semiwave-layers"
   std::string plane_gains = "measured";  // its units' order (LayeredOptions)
+  double chunk_growth = stream::LayeredOptions{}.chunk_growth;
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   std::vector<int> simplify_bits = {8, 9, 10, 11, 12, 13, 14};
   std::vector<int> fractions = {64, 32, 16, 8, 4, 2, 1};  // denominators
@@ -160,7 +162,9 @@ int run_rd_command(const RdArgs& args) {
     layers.tangent_ratio = args.tangent_ratio;
     layers.steps = {args.layers_step};
     layers.stream.writer.layered.measured_plane_gains = args.plane_gains == "measured";
+    layers.stream.writer.layered.chunk_growth = args.chunk_growth;
     if (args.base_bits > 0) layers.base_coder.quantization_bits = args.base_bits;
+    layers.coarse_base_bits = args.coarse_base_bits;
     owned.push_back(make_semiwave_layers_codec(layers));
   }
   std::vector<const rd::RdCodec*> codecs;
@@ -269,6 +273,11 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--base-bits", args->base_bits,
                   "Semiwave: Draco position bits of the base mesh (0: from each step)")
       ->check(CLI::Range(0, stream::kMaxBaseQuantizationBits));
+  cmd->add_option("--coarse-base-bits", args->coarse_base_bits,
+                  "semiwave-layers: Draco bits of the base, refined by base units to the step's "
+                  "(0: no base units)")
+      ->check(CLI::Range(0, stream::kMaxBaseQuantizationBits))
+      ->capture_default_str();
   cmd->add_option("--geometric", args->geometric, "Semiwave: levels sampled geometrically")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -297,6 +306,10 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--layers-step", args->layers_step,
                   "step of the one format 2.0 stream of codec semiwave-layers")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--chunk-growth", args->chunk_growth,
+                  "semiwave-layers: a chunk closes at this fraction of the bytes before it")
+      ->check(CLI::Range(0.001, 1.0))
+      ->capture_default_str();
   cmd->add_option("--plane-gains", args->plane_gains,
                   "semiwave-layers: order units by each plane's distortion decrease measured by "
                   "synthesis, or by the linear estimate from the levels' basis energy")

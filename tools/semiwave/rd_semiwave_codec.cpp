@@ -202,6 +202,7 @@ stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& o) {
   encode.stretch_threshold = o.stretch_threshold;
   encode.stream = o.stream;
   encode.base_coder = o.base_coder;
+  encode.coarse_base_bits = o.coarse_base_bits;
   return encode;
 }
 
@@ -235,6 +236,7 @@ Result<PreparedSemiwave> prepare_semiwave(const TriMesh& input, const BaseDomain
   out.base_bits = p.base_bits;
   out.levels = p.stream_input.options.levels;
   out.base = std::move(p.stream_input.base);
+  out.base_refinement = std::move(p.stream_input.base_refinement);
   out.target = std::move(p.stream_input.target);
   out.bbox = p.stream_input.bbox;
   return out;
@@ -244,6 +246,7 @@ Result<stream::EncodedStream> encode_prepared(const PreparedSemiwave& prepared,
                                               const SemiwaveRdOptions& options, double step) {
   stream::StreamInput stream_input;
   stream_input.base = prepared.base;
+  stream_input.base_refinement = prepared.base_refinement;
   stream_input.target = prepared.target;
   stream_input.bbox = prepared.bbox;
   stream_input.options = options.stream;

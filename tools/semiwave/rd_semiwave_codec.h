@@ -30,6 +30,7 @@ struct SemiwaveRdOptions {
   stream::StreamOptions stream = stream::EncodeMeshOptions::automatic_levels();
   // quantization_bits 0: stream::base_bits_for_step of each step (as `semiwave encode`)
   stream::BaseMeshCoderOptions base_coder = stream::EncodeMeshOptions::automatic_base_bits();
+  int coarse_base_bits = stream::kDefaultCoarseBaseBits;  // format 2.0's base units
   // Also report every prefix short of J as the decoder's prediction of level J from it.
   bool predicted = true;
   double tangent_ratio = 0;  // > 0: overrides recommended_quantization's tangential ratio
@@ -53,8 +54,9 @@ std::unique_ptr<rd::RdCodec> make_semiwave_layers_codec(const SemiwaveRdOptions&
 // for sweeps and benchmarks, with the time of each stage (steady clock).
 struct PreparedSemiwave {
   stream::CodedBaseMesh base;  // Draco bytes and the decoded base the hierarchy is built on
-  std::vector<Vec3> target;    // finest-level remesh positions, hierarchy order
-  BoundingBox bbox;            // of the input
+  stream::BaseRefinement base_refinement;  // format 2.0's base units (step 0: none)
+  std::vector<Vec3> target;                // finest-level remesh positions, hierarchy order
+  BoundingBox bbox;                        // of the input
   size_t base_vertices = 0, base_faces = 0;
   int base_bits = 0;  // Draco position bits of the base
   int levels = 0;     // J, resolved

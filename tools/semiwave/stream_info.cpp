@@ -77,13 +77,15 @@ void describe_layered_chunk(const format::ChunkView& c, nlohmann::json* j, nlohm
         {"finest_faces", format::level_face_count(header.base_face_count, header.levels)},
         {"bbox_min", header.bbox_min},
         {"bbox_max", header.bbox_max},
-        {"steps", {{{"normal", header.step_normal}, {"tangent", header.step_tangent}}}}};
+        {"steps", {{{"normal", header.step_normal}, {"tangent", header.step_tangent}}}},
+        {"step_base", header.step_base}};
   }
   std::vector<format::LayerUnit> units;
   size_t header_size = 0;
   if (c.type == format::kChunkLayer &&
       format::parse_layer_chunk_header(c.payload, c.length, header.levels, header.base_face_count,
-                                       &units, &header_size, &why) == format::FormatStatus::kOk) {
+                                       &units, &header_size, &why,
+                                       header.step_base > 0) == format::FormatStatus::kOk) {
     nlohmann::json list = nlohmann::json::array();
     for (const format::LayerUnit& u : units) {
       list.push_back({{"level", u.level},
@@ -253,6 +255,10 @@ int print_stream_info(const std::string& path, bool json) {
                   << h["coefficient_coding_name"].get<std::string>() << ")\n";
       } else {
         std::cout << "  bit-plane layers (format 2), one step for every level\n";
+        if (h.value("step_base", 0.0) > 0) {
+          std::printf("  base units refine the base in steps of %.6g\n",
+                      h["step_base"].get<double>());
+        }
       }
       std::cout << "  bbox min " << h["bbox_min"].dump() << " max " << h["bbox_max"].dump() << "\n";
       for (size_t k = 0; k < h["steps"].size(); ++k) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "codec/common/quantization.h"
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
 #include "codec/encoder/stream/draco_encode.h"
@@ -36,5 +37,24 @@ struct CodedBaseMesh {
 // the decoded mesh has a different vertex or face count (Draco split or merged vertices).
 Result<CodedBaseMesh> encode_base_mesh(const TriMesh& base,
                                        const BaseMeshCoderOptions& options = {});
+
+// Format 2.0's base units (spec/FORMAT-2.md 3.3): BASE codes the base coarsely, `coarse` is
+// what Draco decodes of it, and q (x, y, z as normal, tangent, bitangent; steps `step`)
+// refines that to the full base (format::refined_base_coordinate). step 0: none.
+struct BaseRefinement {
+  double step = 0;
+  std::vector<Vec3> coarse;
+  QuantizedLevel q;
+};
+
+// Codes `base` again with `coarse_bits` and returns the base units that take that decoding to
+// within half a step of full's decoded positions, the step being the cell of full's own bits
+// (options.quantization_bits over the base's largest extent). `full` (encode_base_mesh(base,
+// options)) becomes what a decoder rebuilds from the coarse bytes and every base unit: its
+// Draco bytes the coarse ones, its positions the refined ones. Draco orders vertices and faces
+// by connectivity alone, so both decodings have one order; kInternal if they do not.
+// Precondition: 1 <= coarse_bits < options.quantization_bits.
+Result<BaseRefinement> code_coarse_base(const TriMesh& base, const BaseMeshCoderOptions& options,
+                                        int coarse_bits, CodedBaseMesh* full);
 
 }  // namespace semiwave::stream

@@ -30,6 +30,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Format 2.0's base units (EncodeMeshOptions::coarse_base_bits): plain streams only, ordered by
+// measured plane gains, without a lifting update (whose closed loop recodes the base).
+bool wants_base_units(const EncodeMeshOptions& options, const StreamOptions& stream,
+                      const BaseMeshCoderOptions& coder) {
+  const LayeredOptions& layered = stream.writer.layered;
+  return stream.writer.format_major == format::kLayeredMajorVersion && !layered.region_index &&
+         layered.measured_plane_gains && stream.update == WaveletUpdate::kNone &&
+         options.coarse_base_bits > 0 && options.coarse_base_bits < coder.quantization_bits;
+}
+
 }  // namespace
 
 int base_bits_for_step(double step) {
@@ -261,6 +271,14 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
     if (!remeshed.is_ok()) return remeshed.status();
     coded = std::move(recoded);
     out.seconds.remesh += seconds_since(t0);
+  }
+  if (wants_base_units(options, stream_options, coder)) {
+    t0 = std::chrono::steady_clock::now();
+    Result<BaseRefinement> refinement =
+        code_coarse_base(d.base, coder, options.coarse_base_bits, &coded.value());
+    if (!refinement.is_ok()) return refinement.status();
+    out.stream_input.base_refinement = std::move(refinement).value();
+    out.seconds.base_coding += seconds_since(t0);
   }
   out.stream_input.base = std::move(coded).value();
   out.stream_input.target = std::move(remeshed.value().positions);

@@ -145,6 +145,12 @@ inline constexpr double kBaseFacesMargin = 1.25;  // the tiling lands near, not 
 inline constexpr size_t kAutomaticBaseFaces = 250;
 int automatic_base_faces(size_t input_faces);
 
+// Format 2.0's coarse base: the bits a separate encode at step 1/512 gives its base
+// (base_bits_for_step), so a stream's first refinement point comes as early as that encode's.
+// Measured against 12-bit bases at step 1/8192 on the 9 dev meshes (README, "One stream for
+// every rate").
+inline constexpr int kDefaultCoarseBaseBits = 8;
+
 struct EncodeMeshOptions {
   int base_faces = 0;  // 0: automatic (automatic_base_faces)
   param::Weights weights = param::Weights::kShapePreserving;
@@ -157,6 +163,10 @@ struct EncodeMeshOptions {
   StreamOptions stream = automatic_levels();  // levels kAutomaticLevels: levels_for_mesh
   // quantization_bits 0 (the default here): base_bits_for_step(stream.quantization.step).
   BaseMeshCoderOptions base_coder = automatic_base_bits();
+  // Format 2.0 plain streams (one group, measured plane gains, no lifting update): BASE codes
+  // the base with this many bits, and base units (spec/FORMAT-2.md 3.3) refine it to
+  // base_coder's in the units' order; 0, or not fewer bits than base_coder's: no base units.
+  int coarse_base_bits = kDefaultCoarseBaseBits;
   // Threads for the base domain's tiles and charts and the remesh's regions (0: all cores); the
   // stream is the same for every count. step_progress (may be empty) reports progress within
   // those stages ("tiles", "charts", "level 2 regions", ...), from any of the threads.

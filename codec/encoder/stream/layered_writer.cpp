@@ -45,7 +45,7 @@ std::vector<uint8_t> code_units(const std::vector<format::LayerUnit>& units,
     const auto ranges = decoder::region_vertex_ranges(layout, edge_starts, u.level, u.first_face,
                                                       u.first_face + u.face_count);
     const LevelData& d = data[u.level];
-    const uint32_t n = layout.vertex_count(u.level) - layout.vertex_count(u.level - 1);
+    const uint32_t n = decoder::unit_vertex_count(layout, u.level);
     for (auto& s : state) s.assign(n, 0);
     for (const format::VertexRange& r : ranges) {
       for (int c = 0; c < 3; ++c) {
@@ -65,7 +65,7 @@ double unit_entropy_bits(const format::LayerUnit& u, const LevelData& d,
                          const std::vector<uint32_t>& edge_starts) {
   const auto ranges = decoder::region_vertex_ranges(layout, edge_starts, u.level, u.first_face,
                                                     u.first_face + u.face_count);
-  const uint32_t n = layout.vertex_count(u.level) - layout.vertex_count(u.level - 1);
+  const uint32_t n = decoder::unit_vertex_count(layout, u.level);
   std::vector<int32_t> state[3];
   for (int c = 0; c < 3; ++c) {
     state[c].assign(n, 0);
@@ -222,14 +222,20 @@ Result<std::vector<uint8_t>> write_layered_stream(
   const std::vector<uint32_t> edge_starts = decoder::first_edge_of_faces(layout);
   const uint32_t faces = layout.base_face_count();
   const uint32_t groups = std::min(options.regions, faces);
+  // Level 0: the base vertices' coordinates, refined in units over every face (spec 3.3).
+  const int first_level = header.step_base > 0 ? 0 : 1;
+  if (first_level == 0 && options.region_index && groups > 1) {
+    return Status(StatusCode::kInvalidArgument,
+                  "layered writer: base units cover every face, a region stream has none");
+  }
 
   // Every unit of every level: plane k over each face group, its gain and its own size.
   std::vector<LevelData> data(J + 1);
   std::vector<std::vector<std::vector<Unit>>> planes(J + 1);  // [j][top - k][group]
   size_t total = 0;
-  for (int j = 1; j <= J; ++j) {
+  for (int j = first_level; j <= J; ++j) {
     const QuantizedLevel& q = levels[j];
-    const size_t n = layout.vertex_count(j) - layout.vertex_count(j - 1);
+    const size_t n = decoder::unit_vertex_count(layout, j);
     if (q.size() != n || q.tangent.size() != n || q.bitangent.size() != n) {
       return Status(StatusCode::kInvalidArgument,
                     "layered writer: level " + std::to_string(j) + " has the wrong size");
@@ -250,10 +256,11 @@ Result<std::vector<uint8_t>> write_layered_stream(
     while ((largest >> (top + 1)) != 0) ++top;
     for (int k = top; k >= 0; --k) {
       std::vector<Unit> group_units;
-      for (uint32_t g = 0; g < groups; ++g) {
+      const uint32_t level_groups = j == 0 ? 1 : groups;
+      for (uint32_t g = 0; g < level_groups; ++g) {
         Unit u;
-        const uint32_t f0 = group_first_face(faces, groups, g);
-        const uint32_t f1 = group_first_face(faces, groups, g + 1);
+        const uint32_t f0 = group_first_face(faces, level_groups, g);
+        const uint32_t f1 = group_first_face(faces, level_groups, g + 1);
         u.group = g;
         u.header = {static_cast<uint8_t>(j), static_cast<uint8_t>(k), f0, f1 - f0};
         for (const format::VertexRange& r :
@@ -295,7 +302,7 @@ Result<std::vector<uint8_t>> write_layered_stream(
   const size_t fixed = format::kPreambleSize + 3 * format::kChunkOverhead +
                        format::kLayeredHeaderSize + draco_bytes.size();
   const double cap = std::max(64.0, options.chunk_cap * static_cast<double>(total + fixed));
-  for (int j = 1; j <= J; ++j) {
+  for (int j = 1; j <= J; ++j) {  // level 0's units cover every face
     for (auto& plane : planes[j]) {
       std::vector<Unit> split;
       for (const Unit& u : plane) {
@@ -330,7 +337,7 @@ Result<std::vector<uint8_t>> write_layered_stream(
   for (;;) {
     int best = -1;
     double best_slope = -1;
-    for (int j = 1; j <= J; ++j) {
+    for (int j = first_level; j <= J; ++j) {
       double gain = 0, bytes = 0;
       for (size_t t = next[j]; t < planes[j].size(); ++t) {
         for (const Unit& u : planes[j][t]) gain += u.gain, bytes += u.bytes;

@@ -50,7 +50,10 @@ struct LayeredStatistics {
   size_t coded_bytes = 0;
 };
 
-// levels[j] (j = 1..J): the closed loop's integers, all at header's steps; weights[j]: squared
+// levels[j] (j = 1..J): the closed loop's integers, all at header's steps; with
+// header.step_base > 0, levels[0] the base refinement's integers (x, y, z as normal, tangent,
+// bitangent, steps step_base; one unit per plane over every face; not in a region stream);
+// weights[j]: squared
 // finest-level displacement per unit squared coefficient of level j (level_basis_energy);
 // finest: the complete stream's finest-level positions (the region index's boxes);
 // plane_distortion: level_plane_distortion's result, or empty for the linear estimate alone

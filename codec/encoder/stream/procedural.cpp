@@ -53,12 +53,19 @@ Vec3 procedural_surface_point(const Vec3& p) {
 }
 
 Result<StreamInput> procedural_stream_input(const StreamOptions& options, int base_splits,
-                                            const BaseMeshCoderOptions& base_options) {
+                                            const BaseMeshCoderOptions& base_options,
+                                            int coarse_base_bits) {
   TriMesh surface_base = procedural_base_mesh(base_splits);
   for (Vec3& p : surface_base.positions) p = procedural_surface_point(p);  // base on the surface
   Result<CodedBaseMesh> coded = encode_base_mesh(surface_base, base_options);
   if (!coded.is_ok()) return coded.status();
   StreamInput input;
+  if (coarse_base_bits > 0) {
+    Result<BaseRefinement> r =
+        code_coarse_base(surface_base, base_options, coarse_base_bits, &coded.value());
+    if (!r.is_ok()) return r.status();
+    input.base_refinement = std::move(r).value();
+  }
   input.base = std::move(coded).value();
   input.options = options;
   const TriMesh& base = input.base.decoded;

@@ -18,8 +18,11 @@ Vec3 procedural_surface_point(const Vec3& p);
 // A complete StreamInput: base = procedural_base_mesh(base_splits) moved onto the surface,
 // through Draco; target =
 // procedural_surface_point of every finest-level domain point (barycentric on the decoded
-// base), bbox of the target, `options` as given (options.levels decides J).
+// base), bbox of the target, `options` as given (options.levels decides J). coarse_base_bits
+// > 0: format 2.0's base units, the base coded with those bits and refined to base_options'
+// (code_coarse_base).
 Result<StreamInput> procedural_stream_input(const StreamOptions& options, int base_splits = 0,
-                                            const BaseMeshCoderOptions& base_options = {});
+                                            const BaseMeshCoderOptions& base_options = {},
+                                            int coarse_base_bits = 0);
 
 }  // namespace semiwave::stream

@@ -83,15 +83,26 @@ Result<std::vector<uint8_t>> write_layered(const StreamInput& input,
   const Vec3 lo = input.bbox.min, hi = input.bbox.max;
   header.bbox_min = {static_cast<float>(lo.x), static_cast<float>(lo.y), static_cast<float>(lo.z)};
   header.bbox_max = {static_cast<float>(hi.x), static_cast<float>(hi.y), static_cast<float>(hi.z)};
+  const BaseRefinement& refinement = input.base_refinement;
+  std::vector<QuantizedLevel> levels = loop.levels;
+  if (refinement.step > 0) {
+    if (!opt.writer.layered.measured_plane_gains) {
+      return Status(StatusCode::kInvalidArgument,
+                    "base units are ordered by measured plane gains only");
+    }
+    header.step_base = refinement.step;
+    levels[0] = refinement.q;
+  }
   LayeredStatistics layered;
   std::vector<std::vector<double>> plane_distortion;
   if (opt.writer.layered.measured_plane_gains) {
-    auto d = wavelet::level_plane_distortion(hierarchy, opt.transform, opt.update, loop.levels,
-                                             loop.reconstruction, opt.writer.layered.threads);
+    auto d = wavelet::level_plane_distortion(hierarchy, opt.transform, opt.update, levels,
+                                             loop.reconstruction, opt.writer.layered.threads,
+                                             refinement.coarse);
     if (!d.is_ok()) return d.status();
     plane_distortion = std::move(d).value();
   }
-  auto bytes = write_layered_stream(header, input.base.draco_bytes, layout.value(), loop.levels,
+  auto bytes = write_layered_stream(header, input.base.draco_bytes, layout.value(), levels,
                                     weights.value(), loop.reconstruction.back(), plane_distortion,
                                     opt.writer.layered, &layered);
   if (!bytes.is_ok()) return bytes.status();
@@ -232,6 +243,13 @@ Result<EncodedStream> encode_stream(const StreamInput& input) {
     return Status(StatusCode::kInvalidArgument, "format major version " +
                                                     std::to_string(opt.writer.format_major) +
                                                     ": the writer has 1 and 2");
+  }
+  if (input.base_refinement.step > 0 &&
+      (opt.writer.format_major != format::kLayeredMajorVersion ||
+       input.base_refinement.coarse.size() != base.positions.size() ||
+       input.base_refinement.q.size() != base.positions.size())) {
+    return Status(StatusCode::kInvalidArgument,
+                  "stream: base units are format 2.0's, one per base vertex");
   }
   const auto t0 = std::chrono::steady_clock::now();
   auto loop = wavelet::encode_closed_loop(hierarchy, base.positions, input.target, opt.transform,

@@ -49,6 +49,7 @@ struct StreamOptions {
 
 struct StreamInput {
   CodedBaseMesh base;
+  BaseRefinement base_refinement;  // format 2.0, plain streams only
   // Finest-level positions, V_J of them, in the order of
   // SemiRegularHierarchy::build(V0, base.decoded.triangles, levels).
   std::vector<Vec3> target;

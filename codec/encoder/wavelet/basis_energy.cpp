@@ -51,9 +51,11 @@ Result<std::vector<double>> level_basis_energy(
 Result<std::vector<std::vector<double>>> level_plane_distortion(
     const SemiRegularHierarchy& hierarchy, WaveletTransform transform, WaveletUpdate update,
     const std::vector<QuantizedLevel>& levels, const std::vector<std::vector<Vec3>>& reconstruction,
-    int threads) {
+    int threads, const std::vector<Vec3>& coarse_base) {
   const int J = hierarchy.levels();
-  if (levels.size() != static_cast<size_t>(J) + 1 || reconstruction.size() != levels.size()) {
+  if (levels.size() != static_cast<size_t>(J) + 1 || reconstruction.size() != levels.size() ||
+      (!coarse_base.empty() && (coarse_base.size() != levels[0].size() ||
+                                coarse_base.size() != reconstruction[0].size()))) {
     return Status(StatusCode::kInvalidArgument,
                   "plane distortion: levels and reconstruction differ");
   }
@@ -61,11 +63,13 @@ Result<std::vector<std::vector<double>>> level_plane_distortion(
   std::vector<std::vector<Vec3>> complete(J + 1);
   std::vector<std::vector<double>> distortion(J + 1);
   std::vector<std::pair<int, int>> items;  // (j, k) with k >= 1
-  for (int j = 1; j <= J; ++j) {
-    auto s = build_level_stencil(transform, hierarchy, j, update);
-    if (!s.is_ok()) return s.status();
-    stencils.push_back(std::move(s).value());
-    SEMIWAVE_RETURN_IF_ERROR(dequantize_level(levels[j], &complete[j]));
+  for (int j = coarse_base.empty() ? 1 : 0; j <= J; ++j) {
+    if (j > 0) {
+      auto s = build_level_stencil(transform, hierarchy, j, update);
+      if (!s.is_ok()) return s.status();
+      stencils.push_back(std::move(s).value());
+      SEMIWAVE_RETURN_IF_ERROR(dequantize_level(levels[j], &complete[j]));
+    }
     uint32_t largest = 0;
     for (const auto* c : {&levels[j].normal, &levels[j].tangent, &levels[j].bitangent}) {
       for (int32_t q : *c) largest = std::max(largest, format::plane_magnitude(q));
@@ -75,10 +79,32 @@ Result<std::vector<std::vector<double>>> level_plane_distortion(
     distortion[j].assign(planes + 1, 0.0);
     for (int k = 1; k <= planes; ++k) items.emplace_back(j, k);
   }
+  auto squared_error = [&](const std::vector<Vec3>& fine) {
+    double sum = 0;
+    for (size_t v = 0; v < fine.size(); ++v) {
+      const Vec3 e = fine[v] - reconstruction[J][v];
+      sum += e.x * e.x + e.y * e.y + e.z * e.z;
+    }
+    return sum;
+  };
   const Status s = parallel::parallel_for(items.size(), threads, [&](size_t item) -> Status {
     const auto [j, k] = items[item];
     const QuantizedLevel& q = levels[j];
     std::vector<Vec3> local(q.size()), coarse, fine;
+    if (j == 0) {  // the base at its planes down to k, then every level complete
+      const double h = q.steps.normal;
+      for (size_t v = 0; v < q.size(); ++v) {
+        fine.push_back(coarse_base[v] + Vec3{format::plane_reconstruction(q.normal[v], k) * h,
+                                             format::plane_reconstruction(q.tangent[v], k) * h,
+                                             format::plane_reconstruction(q.bitangent[v], k) * h});
+      }
+      for (int l = 1; l <= J; ++l) {
+        coarse.swap(fine);
+        SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencils[l], update, coarse, complete[l], &fine));
+      }
+      distortion[0][k] = squared_error(fine);
+      return Status::ok();
+    }
     for (size_t o = 0; o < q.size(); ++o) {
       local[o] = {format::plane_reconstruction(q.normal[o], k) * q.steps.normal,
                   format::plane_reconstruction(q.tangent[o], k) * q.steps.tangent,
@@ -90,12 +116,7 @@ Result<std::vector<std::vector<double>>> level_plane_distortion(
       coarse.swap(fine);
       SEMIWAVE_RETURN_IF_ERROR(synthesize_level(stencils[l], update, coarse, complete[l], &fine));
     }
-    double sum = 0;
-    for (size_t v = 0; v < fine.size(); ++v) {
-      const Vec3 e = fine[v] - reconstruction[J][v];
-      sum += e.x * e.x + e.y * e.y + e.z * e.z;
-    }
-    distortion[j][k] = sum;
+    distortion[j][k] = squared_error(fine);
     return Status::ok();
   });
   if (!s.is_ok()) return s;

@@ -24,16 +24,20 @@ Result<std::vector<double>> level_basis_energy(
     const std::vector<QuantizedLevel>& levels,
     const std::vector<std::vector<Vec3>>& reconstruction);
 
-// distortion[j][k] (j = 1..J; [0] empty), k = 0 .. top_j + 1 with top_j level j's highest
+// distortion[j][k] (j = 1..J; [0] empty unless coarse_base is given), k = 0 .. top_j + 1
+// with top_j level j's highest
 // bit-plane (FORMAT-2.md 3.1): the squared finest-level error (summed over the V_J vertices,
 // against reconstruction[J]) when level j's coefficients hold only their planes down to k
 // (format::plane_reconstruction; k = top_j + 1: all 0) and every other level is complete.
 // Not a linearization: the frames that level j's error tilts are in it. distortion[j][0] is 0;
 // an all-zero level gets {0}. One synthesis of levels j..J per (j, k), on `threads` threads
-// (0: all cores; the result does not depend on it).
+// (0: all cores; the result does not depend on it). With coarse_base non-empty (format 2.0's
+// base units), levels[0] holds the base refinement's integers (x, y, z; steps.normal the base
+// step) over those coordinates and distortion[0] is measured the same way: the base at
+// coarse_base + its planes down to k, levels 1..J complete.
 Result<std::vector<std::vector<double>>> level_plane_distortion(
     const SemiRegularHierarchy& hierarchy, WaveletTransform transform, WaveletUpdate update,
     const std::vector<QuantizedLevel>& levels, const std::vector<std::vector<Vec3>>& reconstruction,
-    int threads);
+    int threads, const std::vector<Vec3>& coarse_base = {});
 
 }  // namespace semiwave::wavelet

@@ -185,7 +185,10 @@ TEST_CASE("region golden: a client fetching two regions reads none of the skippe
     std::copy(bytes.begin() + b, bytes.begin() + e, zeroed.begin() + b);
     fetched += e - b;
   }
-  CHECK(fetched < bytes.size() * 3 / 4);
+  // Two of the four groups: about half of the indexed chunks' bytes, after the header, the
+  // base and the index every client reads.
+  const size_t prefix = ranges.front().second;
+  CHECK(fetched - prefix < (bytes.size() - prefix) * 3 / 5);
   refusal(zeroed, SWV_ERROR_CHECKSUM);  // fed whole, the zeros are read
   Decoder from_zeroed;
   fetch(from_zeroed, zeroed, wanted);

@@ -24,6 +24,7 @@ namespace {
 struct Golden {
   const char* name;
   StreamOptions options;
+  int coarse_base_bits = 0;  // format 2.0's base units (procedural_stream_input)
 };
 
 std::vector<Golden> goldens() {
@@ -61,13 +62,14 @@ std::vector<Golden> goldens() {
   crease.writer.coefficient_coding = format::kCodingZigzagVarintPlanarZstd;
   g.push_back({"ico_butterfly_normal_crease_j3", crease});
   // Format 2.0: bit-plane layers of the default transform, every unit split in two groups of
-  // base faces (so units with face ranges occur), on the 80-face base.
+  // base faces (so units with face ranges occur), on the 80-face base, coded with 8 bits and
+  // refined to 14 by base units (spec/FORMAT-2.md 3.3).
   StreamOptions layers;
   layers.levels = 3;
   layers.quantization = wavelet::recommended_quantization(1.0 / 1024);
   layers.writer.format_major = format::kLayeredMajorVersion;
   layers.writer.layered.regions = 2;
-  g.push_back({"ico_layers_j3", layers});
+  g.push_back({"ico_layers_j3", layers, 8});
   // A region stream: four groups of 20 base faces, each LAYR chunk one group's, and the
   // region index after BASE (spec/FORMAT-2.md 4.3).
   StreamOptions regions = layers;
@@ -95,7 +97,7 @@ TEST_CASE("golden streams re-encode byte for byte", "[stream][golden]") {
                      "(written by test_stream)\n";
   for (const Golden& g : goldens()) {
     const bool layered = g.options.writer.format_major == format::kLayeredMajorVersion;
-    auto input = procedural_stream_input(g.options, layered ? 1 : 0);
+    auto input = procedural_stream_input(g.options, layered ? 1 : 0, {}, g.coarse_base_bits);
     REQUIRE(input.is_ok());
     auto e = encode_stream(input.value());
     REQUIRE(e.is_ok());

@@ -282,3 +282,105 @@ TEST_CASE("2.0 region streams: one group per chunk, the unsplit reconstruction, 
   CHECK(info.chunk_count > 0);
   CHECK(info.chunk_count < all_chunks);
 }
+
+TEST_CASE("2.0 base units: a coarse base refined to the reconstruction bit for bit",
+          "[stream][layered]") {
+  const StreamOptions o = layered_options(3, 1.0 / 4096);
+  auto in = procedural_stream_input(o, 1, {}, 6);  // 14-bit base from 6 bits
+  auto full = procedural_stream_input(o, 1);
+  REQUIRE(in.is_ok());
+  REQUIRE(full.is_ok());
+  const StreamInput& input = in.value();
+  const BaseRefinement& r = input.base_refinement;
+  REQUIRE(r.step > 0);
+  const std::vector<Vec3>& refined = input.base.decoded.positions;
+  const std::vector<Vec3>& fine = full.value().base.decoded.positions;
+  REQUIRE(refined.size() == fine.size());
+  REQUIRE(input.base.decoded.triangles == full.value().base.decoded.triangles);
+  double refined_error = 0, coarse_error = 0;
+  for (size_t v = 0; v < fine.size(); ++v) {
+    for (int c = 0; c < 3; ++c) {
+      refined_error = std::max(refined_error, std::abs(refined[v][c] - fine[v][c]));
+      coarse_error = std::max(coarse_error, std::abs(r.coarse[v][c] - fine[v][c]));
+    }
+  }
+  CHECK(refined_error <= 0.5 * r.step * (1 + 1e-9));
+  CHECK(coarse_error > 16 * r.step);
+
+  auto e = encode_stream(input);
+  REQUIRE(e.is_ok());
+  const std::vector<uint8_t>& bytes = e.value().bytes;
+  const size_t base_end =
+      e.value().stats.preamble_and_header_bytes + e.value().stats.level_bytes[0];
+  // Level 0's planes arrive in order, each one unit over every base face.
+  std::vector<int> base_planes;
+  std::vector<size_t> chunk_ends;
+  size_t pos = format::kPreambleSize, head_at = 0;
+  while (pos < bytes.size()) {
+    format::ChunkView c;
+    REQUIRE(format::parse_chunk(bytes.data() + pos, bytes.size() - pos, 1u << 30, &c) ==
+            format::FormatStatus::kOk);
+    if (c.type == format::kChunkHeader) head_at = pos;
+    if (c.type == format::kChunkLayer) {
+      std::vector<format::LayerUnit> list;
+      size_t header = 0;
+      std::string why;
+      REQUIRE(format::parse_layer_chunk_header(c.payload, c.length, 3, 80, &list, &header, &why,
+                                               true) == format::FormatStatus::kOk);
+      for (const auto& u : list) {
+        if (u.level != 0) continue;
+        CHECK(u.first_face == 0);
+        CHECK(u.face_count == 80);
+        base_planes.push_back(u.plane);
+      }
+      chunk_ends.push_back(pos + c.total_size);
+    }
+    pos += c.total_size;
+  }
+  REQUIRE(base_planes.size() >= 6);
+  for (size_t i = 1; i < base_planes.size(); ++i) CHECK(base_planes[i] == base_planes[i - 1] - 1);
+  CHECK(base_planes.back() == 0);
+
+  auto level0 = [](Decoder& d) {
+    std::vector<double> xyz;
+    std::vector<uint32_t> idx;
+    REQUIRE(d.mesh(0, &xyz, &idx) == SWV_OK);
+    return xyz;
+  };
+  auto base_error = [&](const std::vector<double>& xyz) { return squared_error(xyz, refined); };
+  // BASE alone: the coarse base; then every refinement point brings level 0 closer, and the
+  // complete stream is the encoder's reconstruction, level 0 and level 3.
+  Decoder d;
+  REQUIRE(d.feed(bytes.data(), base_end) == SWV_OK);
+  CHECK(squared_error(level0(d), r.coarse) == 0.0);
+  size_t fed = base_end;
+  double previous = base_error(level0(d));
+  for (size_t end : chunk_ends) {
+    REQUIRE(d.feed(bytes.data() + fed, end - fed) == SWV_OK);
+    fed = end;
+    const double now = base_error(level0(d));
+    CHECK(now <= previous);
+    previous = now;
+  }
+  REQUIRE(d.feed(bytes.data() + fed, bytes.size() - fed) == SWV_OK);
+  REQUIRE(d.finish() == SWV_OK);
+  CHECK(base_error(level0(d)) == 0.0);
+  CHECK(squared_error(finest(d, 3), e.value().reconstruction[3]) == 0.0);
+
+  // The same stream with HEAD's step_base set to 0: its base units are malformed.
+  std::vector<uint8_t> zeroed = bytes;
+  const size_t step_at = head_at + 8 + 52;
+  std::fill(zeroed.begin() + step_at, zeroed.begin() + step_at + 8, uint8_t{0});
+  format::ByteWriter fixed;
+  format::write_chunk(fixed, format::kChunkHeader, zeroed.data() + head_at + 8,
+                      format::kLayeredHeaderSize);
+  std::copy(fixed.bytes().begin(), fixed.bytes().end(), zeroed.begin() + head_at);
+  Decoder z;
+  CHECK(z.feed(zeroed) == SWV_ERROR_MALFORMED);
+  CHECK(z.error_message().find("level 0") != std::string::npos);
+  // A region stream has no base units: the writer refuses them.
+  StreamInput regions = input;
+  regions.options.writer.layered.regions = 4;
+  regions.options.writer.layered.region_index = true;
+  CHECK(encode_stream(regions).status().code() == StatusCode::kInvalidArgument);
+}
