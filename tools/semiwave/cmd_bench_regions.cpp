@@ -236,6 +236,9 @@ int run_bench_regions(const BenchRegionsArgs& a) {
     if (!input.is_ok()) return report_error(input.status());
     stream::EncodeMeshOptions o;
     o.stream.writer.format_major = format::kLayeredMajorVersion;
+    // Region streams keep their base whole (no base units, FORMAT-2.md 3.3), and so does the
+    // unsplit stream they are compared with.
+    o.stream.writer.layered.region_index = true;
     o.stream.quantization =
         wavelet::recommended_quantization(a.step > 0 ? a.step : o.stream.quantization.step);
     Result<stream::PreparedMesh> prepared = stream::prepare_mesh(input.value(), o);
