@@ -2,6 +2,7 @@
 // (bit-plane units decoded into the per-level coefficient state) and the re-synthesis of the levels
 // they touched, once per feed().
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -180,6 +181,11 @@ swv_status StreamDecoder::resynthesize() {
       base[v] = {format::refined_base_coordinate(base[v].x, q.normal[v], step),
                  format::refined_base_coordinate(base[v].y, q.tangent[v], step),
                  format::refined_base_coordinate(base[v].z, q.bitangent[v], step)};
+      if (!std::isfinite(base[v].x) || !std::isfinite(base[v].y) || !std::isfinite(base[v].z)) {
+        if (error_ != SWV_OK) return error_;
+        return fail(SWV_ERROR_MALFORMED,
+                    "base units give base vertex " + std::to_string(v) + " a non-finite position");
+      }
     }
     positions_.push_back(std::move(base));
     from = 1;

@@ -1,7 +1,9 @@
 // Format 2.0 (spec/FORMAT-2.md) end to end: the complete stream is the 1.0 reconstruction bit
 // for bit, every refinement point decodes and brings the mesh closer, pieces of any size give
-// the same state, a cut stream is valid, and a face group's units refine only that group.
+// the same state, a cut stream is valid, a face group's units refine only that group, and base
+// units take a coarse base to the encoder's.
 #include <catch2/catch.hpp>
+#include <cstring>
 
 #include "codec/common/semi_regular.h"
 #include "codec/decoder/semiwave_decoder.hpp"
@@ -378,6 +380,17 @@ TEST_CASE("2.0 base units: a coarse base refined to the reconstruction bit for b
   Decoder z;
   CHECK(z.feed(zeroed) == SWV_ERROR_MALFORMED);
   CHECK(z.error_message().find("level 0") != std::string::npos);
+  // A step_base so large that a refined coordinate overflows: refused, not returned.
+  std::vector<uint8_t> huge = bytes;
+  const double big = 1e308;
+  std::memcpy(huge.data() + step_at, &big, 8);
+  format::ByteWriter refixed;
+  format::write_chunk(refixed, format::kChunkHeader, huge.data() + head_at + 8,
+                      format::kLayeredHeaderSize);
+  std::copy(refixed.bytes().begin(), refixed.bytes().end(), huge.begin() + head_at);
+  Decoder h;
+  CHECK(h.feed(huge) == SWV_ERROR_MALFORMED);
+  CHECK(h.error_message().find("non-finite") != std::string::npos);
   // A region stream has no base units: the writer refuses them.
   StreamInput regions = input;
   regions.options.writer.layered.regions = 4;
