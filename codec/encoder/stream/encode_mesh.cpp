@@ -274,10 +274,11 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   }
   if (wants_base_units(options, stream_options, coder)) {
     t0 = std::chrono::steady_clock::now();
+    // Draco may refuse the coarse base (vertices merged) or order it otherwise: then the base
+    // stays whole, as with coarse_base_bits 0.
     Result<BaseRefinement> refinement =
         code_coarse_base(d.base, coder, options.coarse_base_bits, &coded.value());
-    if (!refinement.is_ok()) return refinement.status();
-    out.stream_input.base_refinement = std::move(refinement).value();
+    if (refinement.is_ok()) out.stream_input.base_refinement = std::move(refinement).value();
     out.seconds.base_coding += seconds_since(t0);
   }
   out.stream_input.base = std::move(coded).value();

@@ -165,7 +165,8 @@ struct EncodeMeshOptions {
   BaseMeshCoderOptions base_coder = automatic_base_bits();
   // Format 2.0 plain streams (one group, measured plane gains, no lifting update): BASE codes
   // the base with this many bits, and base units (spec/FORMAT-2.md 3.3) refine it to
-  // base_coder's in the units' order; 0, or not fewer bits than base_coder's: no base units.
+  // base_coder's in the units' order; 0, or not fewer bits than base_coder's: no base units
+  // (nor when Draco cannot code the base with so few bits in the same order).
   int coarse_base_bits = kDefaultCoarseBaseBits;
   // Threads for the base domain's tiles and charts and the remesh's regions (0: all cores); the
   // stream is the same for every count. step_progress (may be empty) reports progress within
