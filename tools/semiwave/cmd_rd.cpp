@@ -52,6 +52,7 @@ struct RdArgs {
   double layers_step = 1.0 / 8192;       // the one format 2.0 stream of "semiwave-layers"
   std::string plane_gains = "measured";  // its units' order (LayeredOptions)
   double chunk_growth = stream::LayeredOptions{}.chunk_growth;
+  double chunk_cap = stream::LayeredOptions{}.chunk_cap;
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   std::vector<int> simplify_bits = {8, 9, 10, 11, 12, 13, 14};
   std::vector<int> fractions = {64, 32, 16, 8, 4, 2, 1};  // denominators
@@ -163,6 +164,7 @@ int run_rd_command(const RdArgs& args) {
     layers.steps = {args.layers_step};
     layers.stream.writer.layered.measured_plane_gains = args.plane_gains == "measured";
     layers.stream.writer.layered.chunk_growth = args.chunk_growth;
+    layers.stream.writer.layered.chunk_cap = args.chunk_cap;
     if (args.base_bits > 0) layers.base_coder.quantization_bits = args.base_bits;
     layers.coarse_base_bits = args.coarse_base_bits;
     owned.push_back(make_semiwave_layers_codec(layers));
@@ -306,6 +308,11 @@ void setup_rd(CLI::App& app) {
   cmd->add_option("--layers-step", args->layers_step,
                   "step of the one format 2.0 stream of codec semiwave-layers")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--chunk-cap", args->chunk_cap,
+                  "semiwave-layers: a chunk closes at this fraction of the whole stream, and "
+                  "larger units split into face ranges")
+      ->check(CLI::Range(0.001, 1.0))
+      ->capture_default_str();
   cmd->add_option("--chunk-growth", args->chunk_growth,
                   "semiwave-layers: a chunk closes at this fraction of the bytes before it")
       ->check(CLI::Range(0.001, 1.0))

@@ -16,12 +16,13 @@ namespace semiwave::stream {
 
 struct LayeredOptions {
   // A chunk closes once it holds chunk_growth times the bytes before it (fine steps at low
-  // rates, where a byte buys the most), or chunk_cap times the whole stream. 3.5 %: the widest
-  // gap between refinement points at step 1/8192 is then 3.6-4.8 % on the 9 dev meshes (43-50
-  // points), under issue 16's 5 %; 4 % left 5.2 % on fandisk and mushroom; it costs 0.07-0.46 %
-  // of the bytes (chunk framing and unit headers).
+  // rates, where a byte buys the most), or chunk_cap times the whole stream. 2.5 %: with base
+  // units at step 1/8192 on the 9 dev meshes, bunny00's worst difference to separate encodes on
+  // the rate grid went from -0.62 to -0.36 dB (a 1 KB unit at 2.8 bpv split), the others' worst
+  // unchanged, for 0.3-1.0 % more bytes (units split above the cap re-learn their models) and
+  // gaps between refinement points of at most 2.7-3.4 % of the stream (3.5 % gave 3.5-4.9 %).
   double chunk_growth = 0.15;
-  double chunk_cap = 0.035;
+  double chunk_cap = 0.025;
   // Every unit split into this many groups of base faces (view-dependent streams; 1 = only
   // units above chunk_cap are split).
   uint32_t regions = 1;
