@@ -48,49 +48,70 @@ struct Surface {
   bool usable() const { return total_area > 0; }
 };
 
-void build_surface(const TriMesh& mesh, size_t sample_count, uint64_t seed, Surface& s) {
-  s.triangles.reserve(mesh.triangles.size());
+// The triangles area sampling and the trees use: every index in range, every corner finite.
+bool usable_triangle(const TriMesh& mesh, const Triangle& t) {
+  const size_t n = mesh.positions.size();
+  return t[0] < n && t[1] < n && t[2] < n && is_finite(mesh.positions[t[0]]) &&
+         is_finite(mesh.positions[t[1]]) && is_finite(mesh.positions[t[2]]);
+}
+
+std::vector<Vec3> area_samples(const TriMesh& mesh, size_t sample_count, uint64_t rng_seed,
+                               double* total_area) {
+  std::vector<const Triangle*> kept;
   std::vector<double> cumulative_area;
+  kept.reserve(mesh.triangles.size());
   cumulative_area.reserve(mesh.triangles.size());
-  std::vector<char> referenced(mesh.positions.size(), 0);
+  double total = 0;
   for (const Triangle& t : mesh.triangles) {
-    if (t[0] >= mesh.positions.size() || t[1] >= mesh.positions.size() ||
-        t[2] >= mesh.positions.size()) {
-      continue;  // a corrupt index names no point: ignore the triangle rather than crash
-    }
+    if (!usable_triangle(mesh, t)) continue;
+    const Vec3& a = mesh.positions[t[0]];
+    total += 0.5 * norm(cross(mesh.positions[t[1]] - a, mesh.positions[t[2]] - a));
+    kept.push_back(&t);
+    cumulative_area.push_back(total);
+  }
+  if (total_area) *total_area = total;
+  std::vector<Vec3> samples;
+  if (!(total > 0)) return samples;
+  // Draw the triangle of every sample first and sort: the same distribution as drawing them
+  // in sequence, and one pass over the cumulative areas instead of a search per sample.
+  std::mt19937_64 rng(rng_seed);
+  std::vector<double> picks(sample_count);
+  for (double& p : picks) p = uniform01(rng) * total;
+  std::sort(picks.begin(), picks.end());
+  samples.reserve(sample_count);
+  size_t triangle = 0;
+  for (double p : picks) {
+    while (triangle + 1 < cumulative_area.size() && cumulative_area[triangle] <= p) ++triangle;
+    const Triangle& t = *kept[triangle];
     const Vec3& a = mesh.positions[t[0]];
     const Vec3& b = mesh.positions[t[1]];
     const Vec3& c = mesh.positions[t[2]];
-    if (!is_finite(a) || !is_finite(b) || !is_finite(c)) continue;
-    s.triangles.emplace_back(to_point(a), to_point(b), to_point(c));
-    s.total_area += 0.5 * norm(cross(b - a, c - a));
-    cumulative_area.push_back(s.total_area);
+    // Uniform point in a triangle (Osada et al. 2002): sqrt on the first coordinate.
+    const double r1 = std::sqrt(uniform01(rng));
+    const double r2 = uniform01(rng);
+    const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
+    samples.push_back({wa * a.x + wb * b.x + wc * c.x, wa * a.y + wb * b.y + wc * c.y,
+                       wa * a.z + wb * b.z + wc * c.z});
+  }
+  return samples;
+}
+
+void build_surface(const TriMesh& mesh, size_t sample_count, uint64_t seed, Surface& s) {
+  s.triangles.reserve(mesh.triangles.size());
+  std::vector<char> referenced(mesh.positions.size(), 0);
+  for (const Triangle& t : mesh.triangles) {
+    if (!usable_triangle(mesh, t)) continue;  // a corrupt index names no point: ignore it
+    s.triangles.emplace_back(to_point(mesh.positions[t[0]]), to_point(mesh.positions[t[1]]),
+                             to_point(mesh.positions[t[2]]));
     for (uint32_t v : t) referenced[v] = 1;
   }
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
     if (referenced[v]) s.vertices.push_back(to_point(mesh.positions[v]));
   }
+  const std::vector<Vec3> samples = area_samples(mesh, sample_count, mix_seed(seed), &s.total_area);
   if (!s.usable()) return;
-
-  // Draw the triangle of every sample first and sort: the same distribution as drawing them
-  // in sequence, and one pass over the cumulative areas instead of a search per sample.
-  std::mt19937_64 rng(mix_seed(seed));
-  std::vector<double> picks(sample_count);
-  for (double& p : picks) p = uniform01(rng) * s.total_area;
-  std::sort(picks.begin(), picks.end());
-  s.samples.reserve(sample_count);
-  size_t triangle = 0;
-  for (double p : picks) {
-    while (triangle + 1 < cumulative_area.size() && cumulative_area[triangle] <= p) ++triangle;
-    const Triangle3& t = s.triangles[triangle];
-    // Uniform point in a triangle (Osada et al. 2002): sqrt on the first coordinate.
-    const double r1 = std::sqrt(uniform01(rng));
-    const double r2 = uniform01(rng);
-    const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
-    s.samples.emplace_back(wa * t[0].x() + wb * t[1].x() + wc * t[2].x(),
-                           wa * t[0].y() + wb * t[1].y() + wc * t[2].y(),
-                           wa * t[0].z() + wb * t[1].z() + wc * t[2].z());
-  }
+  s.samples.reserve(samples.size());
+  for (const Vec3& p : samples) s.samples.push_back(to_point(p));
   s.tree.insert(s.triangles.cbegin(), s.triangles.cend());
   s.tree.build();
   s.tree.accelerate_distance_queries();
@@ -194,6 +215,10 @@ std::vector<double> point_distances(const TriMesh& mesh, const std::vector<Vec3>
     out[i] = std::sqrt(surface.tree.squared_distance(to_point(points[i])));
   }
   return out;
+}
+
+std::vector<Vec3> area_uniform_samples(const TriMesh& mesh, size_t count, uint64_t seed) {
+  return area_samples(mesh, count, mix_seed(seed), nullptr);
 }
 
 }  // namespace semiwave

@@ -74,4 +74,10 @@ class SurfaceDistanceReference {
 // 100k triangles).
 std::vector<double> point_distances(const TriMesh& mesh, const std::vector<Vec3>& points);
 
+// `count` area-uniform random points on `mesh` (the samples surface_distance draws on the
+// reference for the same seed), grouped by triangle; none when the mesh has no triangle of
+// positive area. Triangles with an index out of range or a non-finite corner are skipped.
+// Deterministic, as above.
+std::vector<Vec3> area_uniform_samples(const TriMesh& mesh, size_t count, uint64_t seed);
+
 }  // namespace semiwave

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <limits>
 #include <optional>
-#include <random>
 
 #include "codec/common/semi_regular.h"
 #include "codec/encoder/base_domain/base_domain.h"
@@ -76,35 +75,8 @@ int levels_for_mesh(size_t input_faces, size_t base_faces) {
 }
 
 double remesh_rms_to_input(const TriMesh& input, const TriMesh& remesh, double diagonal) {
-  std::vector<double> cumulative;
-  cumulative.reserve(input.triangles.size());
-  double total = 0;
-  for (const Triangle& t : input.triangles) {
-    const Vec3& a = input.positions[t[0]];
-    total += 0.5 * norm(cross(input.positions[t[1]] - a, input.positions[t[2]] - a));
-    cumulative.push_back(total);
-  }
-  if (!(total > 0) || !(diagonal > 0)) return 0;
-  // mt19937_64's output is fixed by the standard (the distributions are not): the same points
-  // on every platform.
-  std::mt19937_64 rng(1);
-  auto uniform01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  std::vector<Vec3> points(kRemeshErrorSamples);
-  for (Vec3& p : points) {
-    const double pick = uniform01() * total;
-    const size_t f = std::min<size_t>(
-        static_cast<size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) -
-                            cumulative.begin()),
-        input.triangles.size() - 1);
-    const Triangle& t = input.triangles[f];
-    double u = uniform01(), v = uniform01();
-    if (u + v > 1) {
-      u = 1 - u;
-      v = 1 - v;
-    }
-    const Vec3& a = input.positions[t[0]];
-    p = a + u * (input.positions[t[1]] - a) + v * (input.positions[t[2]] - a);
-  }
+  const std::vector<Vec3> points = area_uniform_samples(input, kRemeshErrorSamples, 1);
+  if (points.empty() || !(diagonal > 0)) return 0;
   const std::vector<double> d = point_distances(remesh, points);
   double sum = 0;
   for (double x : d) sum += x * x;
