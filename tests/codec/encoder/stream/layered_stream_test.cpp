@@ -369,27 +369,23 @@ TEST_CASE("2.0 base units: a coarse base refined to the reconstruction bit for b
   CHECK(base_error(level0(d)) == 0.0);
   CHECK(squared_error(finest(d, 3), e.value().reconstruction[3]) == 0.0);
 
-  // The same stream with HEAD's step_base set to 0: its base units are malformed.
-  std::vector<uint8_t> zeroed = bytes;
-  const size_t step_at = head_at + 8 + 52;
-  std::fill(zeroed.begin() + step_at, zeroed.begin() + step_at + 8, uint8_t{0});
-  format::ByteWriter fixed;
-  format::write_chunk(fixed, format::kChunkHeader, zeroed.data() + head_at + 8,
-                      format::kLayeredHeaderSize);
-  std::copy(fixed.bytes().begin(), fixed.bytes().end(), zeroed.begin() + head_at);
+  // The stream with HEAD's step_base (payload offset 52) replaced, its CRC written anew.
+  auto with_step_base = [&](double step_base) {
+    std::vector<uint8_t> changed = bytes;
+    std::memcpy(changed.data() + head_at + 8 + 52, &step_base, 8);
+    format::ByteWriter fixed;
+    format::write_chunk(fixed, format::kChunkHeader, changed.data() + head_at + 8,
+                        format::kLayeredHeaderSize);
+    std::copy(fixed.bytes().begin(), fixed.bytes().end(), changed.begin() + head_at);
+    return changed;
+  };
+  // step_base 0: the stream's base units are malformed.
   Decoder z;
-  CHECK(z.feed(zeroed) == SWV_ERROR_MALFORMED);
+  CHECK(z.feed(with_step_base(0.0)) == SWV_ERROR_MALFORMED);
   CHECK(z.error_message().find("level 0") != std::string::npos);
   // A step_base so large that a refined coordinate overflows: refused, not returned.
-  std::vector<uint8_t> huge = bytes;
-  const double big = 1e308;
-  std::memcpy(huge.data() + step_at, &big, 8);
-  format::ByteWriter refixed;
-  format::write_chunk(refixed, format::kChunkHeader, huge.data() + head_at + 8,
-                      format::kLayeredHeaderSize);
-  std::copy(refixed.bytes().begin(), refixed.bytes().end(), huge.begin() + head_at);
   Decoder h;
-  CHECK(h.feed(huge) == SWV_ERROR_MALFORMED);
+  CHECK(h.feed(with_step_base(1e308)) == SWV_ERROR_MALFORMED);
   CHECK(h.error_message().find("non-finite") != std::string::npos);
   // A region stream has no base units: the writer refuses them.
   StreamInput regions = input;
