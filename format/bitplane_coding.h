@@ -21,7 +21,9 @@ struct VertexRange {
   uint32_t begin = 0, end = 0;
 };
 
-// Fresh for every unit (a unit decodes without the models of another: regions in any order).
+// The models of one unit's scan: fresh for every unit (a unit decodes without the models of
+// another: regions in any order), except a continuation unit (spec/FORMAT-2.md 4.2), which
+// starts with the models its predecessor, the same plane's previous face range, ended with.
 struct PlaneContexts {
   // component * 6 + (previous vertex's component significant) * 3 + min(2, this vertex's
   // other components significant)
@@ -48,9 +50,8 @@ inline double plane_reconstruction(int32_t q, int k) {
 // `bit(model, kind, c, o)` codes one bit of component c of vertex o and returns it (the
 // encoder derives it from q, the decoder reads it); kind 0 significance, 1 sign, 2 refinement.
 template <typename BitFn>
-inline void scan_plane(int32_t* const a[3], const VertexRange* ranges, size_t range_count,
-                       int plane, BitFn&& bit) {
-  PlaneContexts m;
+inline void scan_plane(PlaneContexts& m, int32_t* const a[3], const VertexRange* ranges,
+                       size_t range_count, int plane, BitFn&& bit) {
   const auto step = static_cast<int32_t>(1u << plane);
   const uint32_t refined = 2u << plane;  // |a| above this: refined before
   for (size_t r = 0; r < range_count; ++r) {
@@ -73,14 +74,15 @@ inline void scan_plane(int32_t* const a[3], const VertexRange* ranges, size_t ra
   }
 }
 
-// Codes plane `plane` of q into `coder`, updating a to the state after the plane.
+// Codes plane `plane` of q into `coder` with `models` (left as the scan ends them), updating a
+// to the state after the plane.
 // Preconditions: plane <= kMaxPlane; every |q| < 2^30; a holds q's bits above `plane`
 // (all zero before q's first plane); ranges lie inside the arrays.
-void encode_plane(RangeEncoder& coder, const int32_t* const q[3], int32_t* const a[3],
-                  const VertexRange* ranges, size_t range_count, int plane);
+void encode_plane(RangeEncoder& coder, PlaneContexts& models, const int32_t* const q[3],
+                  int32_t* const a[3], const VertexRange* ranges, size_t range_count, int plane);
 // The decoder's side: reads plane `plane` into a. Any bytes decode (bounded work: one bit
 // per coefficient of the ranges, plus a sign bit per new significant one).
-void decode_plane(RangeDecoder& coder, int32_t* const a[3], const VertexRange* ranges,
-                  size_t range_count, int plane);
+void decode_plane(RangeDecoder& coder, PlaneContexts& models, int32_t* const a[3],
+                  const VertexRange* ranges, size_t range_count, int plane);
 
 }  // namespace semiwave::format

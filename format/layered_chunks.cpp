@@ -131,7 +131,7 @@ void write_layer_chunk_header(ByteWriter& out, const std::vector<LayerUnit>& uni
   out.u8(static_cast<uint8_t>(units.size()));
   for (const LayerUnit& u : units) {
     out.u8(u.level);
-    out.u8(u.plane);
+    out.u8(static_cast<uint8_t>(u.plane | (u.continues ? kUnitContinues : 0)));
     put_varint(out, u.first_face);
     put_varint(out, u.face_count);
   }
@@ -147,10 +147,17 @@ FormatStatus parse_layer_chunk_header(const uint8_t* payload, size_t length, int
   }
   units->resize(count);
   for (LayerUnit& u : *units) {
-    if (!r.u8(&u.level) || !r.u8(&u.plane) || !get_varint(r, &u.first_face) ||
+    uint8_t plane_byte = 0;
+    if (!r.u8(&u.level) || !r.u8(&plane_byte) || !get_varint(r, &u.first_face) ||
         !get_varint(r, &u.face_count)) {
       return fail(FormatStatus::kMalformed, why, "layer chunk shorter than its unit list");
     }
+    if ((plane_byte & ~(kUnitContinues | kUnitPlaneMask)) != 0) {
+      return fail(FormatStatus::kMalformed, why,
+                  "unit's plane byte " + std::to_string(plane_byte) + " sets reserved bits 5-6");
+    }
+    u.plane = plane_byte & kUnitPlaneMask;
+    u.continues = (plane_byte & kUnitContinues) != 0;
     if (u.level == 0 && (!base_units || u.first_face != 0 || u.face_count != base_faces)) {
       return fail(FormatStatus::kMalformed, why,
                   base_units

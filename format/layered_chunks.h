@@ -52,13 +52,27 @@ FormatStatus parse_layered_header(const uint8_t* payload, size_t length, Layered
 
 // One refinement unit: bit-plane `plane` of level `level` over base faces
 // [first_face, first_face + face_count) (the coefficients those faces own, section 3.2);
-// level 0 (the base vertices' coordinates) always covers every base face.
+// level 0 (the base vertices' coordinates) always covers every base face. A continuation
+// (`continues`, bit 7 of the plane byte) starts with the models the stream's previous unit
+// ended with: that unit must be the same level and plane over the faces just before
+// first_face (checked by the decoder, which knows the previous unit; never in a region stream).
 struct LayerUnit {
   uint8_t level = 1;
   uint8_t plane = 0;
   uint32_t first_face = 0;
   uint32_t face_count = 1;
+  bool continues = false;
 };
+
+inline constexpr uint8_t kUnitContinues = 0x80;  // in the plane byte
+inline constexpr uint8_t kUnitPlaneMask = 0x1F;  // bits 5 and 6 are reserved (0)
+
+// Whether `next` may continue `previous`'s models: the same level and plane, over the faces
+// right after previous's.
+inline bool continues_unit(const LayerUnit& previous, const LayerUnit& next) {
+  return previous.level == next.level && previous.plane == next.plane &&
+         uint64_t{previous.first_face} + previous.face_count == next.first_face;
+}
 
 // Writes unit_count (1..255) then the units; the range-coded bytes follow.
 void write_layer_chunk_header(ByteWriter& out, const std::vector<LayerUnit>& units);

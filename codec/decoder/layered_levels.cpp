@@ -67,6 +67,28 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
       }
     }
   }
+  // A continuation continues the unit before it in the stream (this chunk's or the last one
+  // applied): the same level and plane, over the faces just before its own. A region stream
+  // has none (its chunks may come in any order).
+  for (size_t i = 0; i < units.size(); ++i) {
+    const format::LayerUnit& u = units[i];
+    if (!u.continues) continue;
+    const format::LayerUnit* previous =
+        i > 0 ? &units[i - 1] : (have_last_unit_ ? &last_unit_ : nullptr);
+    if (have_index_ || previous == nullptr || !format::continues_unit(*previous, u)) {
+      return fail(SWV_ERROR_MALFORMED,
+                  label + ": unit " + std::to_string(i) + " (level " + std::to_string(u.level) +
+                      ", plane " + std::to_string(u.plane) + ", faces " +
+                      std::to_string(u.first_face) + " +" + std::to_string(u.face_count) +
+                      ") continues " +
+                      (have_index_ ? std::string("in a region stream")
+                       : previous == nullptr
+                           ? std::string("no unit")
+                           : "a unit of level " + std::to_string(previous->level) + ", plane " +
+                                 std::to_string(previous->plane) + " ending at face " +
+                                 std::to_string(previous->first_face + previous->face_count)));
+    }
+  }
   // Plane order per (level, face), checked for the whole chunk before any unit is applied:
   // every face of a unit must be at the plane above it (or have none yet, for any plane).
   std::vector<std::pair<int, std::vector<uint8_t>>> planes;  // levels this chunk changes
@@ -98,7 +120,9 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
   std::vector<std::array<int32_t, 3>> saved;
   std::vector<std::pair<int, format::VertexRange>> touched;
   format::RangeDecoder coder(chunk.payload + header_size, chunk.length - header_size);
+  format::PlaneContexts models = last_models_;  // kept only if the chunk applies
   for (const format::LayerUnit& u : units) {
+    if (!u.continues) models = format::PlaneContexts{};
     auto& level = received_[u.level];
     if (level[0].empty()) {
       for (auto& component : level) component.assign(unit_vertex_count(*layout_, u.level), 0);
@@ -112,7 +136,7 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
       }
     }
     int32_t* const a[3] = {level[0].data(), level[1].data(), level[2].data()};
-    format::decode_plane(coder, a, ranges.data(), ranges.size(), u.plane);
+    format::decode_plane(coder, models, a, ranges.data(), ranges.size(), u.plane);
   }
   const size_t coded = chunk.length - header_size;
   if (coder.consumed() != coded) {
@@ -127,6 +151,9 @@ swv_status StreamDecoder::handle_layer(const format::ChunkView& chunk) {
                                             std::to_string(coded) + " present");
   }
   for (auto& [j, p] : planes) lowest_plane_[j] = std::move(p);
+  have_last_unit_ = true;
+  last_unit_ = units.back();
+  last_models_ = models;
   for (const format::LayerUnit& u : units) {
     dirty_from_ = std::min<int>(dirty_from_, u.level);
     finest_received_ = std::max<int>(finest_received_, u.level);

@@ -18,6 +18,7 @@
 #include "codec/common/tri_mesh.h"
 #include "codec/common/wavelet.h"
 #include "codec/decoder/semiwave_decoder.h"
+#include "format/bitplane_coding.h"
 #include "format/chunks.h"
 #include "format/container.h"
 #include "format/layered_chunks.h"
@@ -172,6 +173,11 @@ class StreamDecoder {
   int dirty_from_ = 1 << 30;        // lowest level whose positions are stale
   int finest_received_ = 0;         // finest level with at least one unit
   uint64_t units_applied_ = 0;
+  // The last unit applied and the models its scan ended with, where a continuation unit
+  // (spec/FORMAT-2.md 4.2) starts.
+  bool have_last_unit_ = false;
+  format::LayerUnit last_unit_;
+  format::PlaneContexts last_models_;
 
   // Region index: chunk_offsets_[i] is indexed chunk i's stream offset (one more entry: the
   // end of the last); next_indexed_ the chunk expected next; indexed_fed_[i] whether chunk i

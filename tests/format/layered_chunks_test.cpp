@@ -106,3 +106,31 @@ TEST_CASE("layer chunk header: units round trip, ranges and planes checked", "[l
   CHECK(parse_layer_chunk_header(plane.bytes().data(), plane.size(), 3, 250, &back, &size, &why) ==
         FormatStatus::kMalformed);
 }
+
+TEST_CASE("layer chunk header: the continuation flag is bit 7 of the plane byte, bits 5-6 reserved",
+          "[layered]") {
+  LayerUnit continued{2, 7, 40, 10};
+  continued.continues = true;
+  ByteWriter w;
+  write_layer_chunk_header(w, {{2, 7, 0, 40}, continued});
+  CHECK(w.bytes()[2] == 7);
+  CHECK(w.bytes()[6] == (0x80 | 7));
+  std::vector<LayerUnit> back;
+  size_t size = 0;
+  std::string why;
+  REQUIRE(parse_layer_chunk_header(w.bytes().data(), w.size(), 3, 50, &back, &size, &why) ==
+          FormatStatus::kOk);
+  REQUIRE(back.size() == 2);
+  CHECK_FALSE(back[0].continues);
+  CHECK(back[1].continues);
+  CHECK(back[1].plane == 7);
+  CHECK(continues_unit(back[0], back[1]));
+  CHECK_FALSE(continues_unit(back[1], back[0]));
+  for (uint8_t reserved : {0x20, 0x40}) {
+    std::vector<uint8_t> bad = w.bytes();
+    bad[6] |= reserved;
+    CHECK(parse_layer_chunk_header(bad.data(), bad.size(), 3, 50, &back, &size, &why) ==
+          FormatStatus::kMalformed);
+    CHECK(why.find("reserved") != std::string::npos);
+  }
+}

@@ -84,10 +84,11 @@ TEST_CASE("bit planes: decoding plane by plane rebuilds the integers", "[bitplan
   int32_t* const bs[3] = {b[0].data(), b[1].data(), b[2].data()};
   for (int k = kMaxPlane; k >= 0; --k) {
     RangeEncoder e;
-    encode_plane(e, qs, as, ranges, 2, k);
+    PlaneContexts em, dm;
+    encode_plane(e, em, qs, as, ranges, 2, k);
     const std::vector<uint8_t> coded = e.finish();
     RangeDecoder d(coded.data(), coded.size());
-    decode_plane(d, bs, ranges, 2, k);
+    decode_plane(d, dm, bs, ranges, 2, k);
     CHECK(d.consumed() == coded.size());
     for (int c = 0; c < 3; ++c) {
       REQUIRE(b[c] == a[c]);  // both sides hold the same state after every plane
@@ -98,4 +99,57 @@ TEST_CASE("bit planes: decoding plane by plane rebuilds the integers", "[bitplan
       }
     }
   }
+}
+
+TEST_CASE("bit planes: a continuation carries the models into the next coded string (spec 4.2)",
+          "[bitplane]") {
+  std::mt19937 random(11);
+  const uint32_t n = 3000;
+  std::vector<int32_t> q[3], fresh[3], carried[3], decoded[3];
+  for (int c = 0; c < 3; ++c) {
+    q[c].resize(n);
+    for (int32_t& v : q[c]) {
+      v = static_cast<int32_t>(std::geometric_distribution<int>(0.2)(random) % 64);
+      if (random() & 1) v = -v;
+    }
+    for (auto* s : {&fresh[c], &carried[c], &decoded[c]}) {
+      s->resize(n);
+      for (uint32_t o = 0; o < n; ++o) {  // the planes above 2 received
+        const int32_t m = (q[c][o] < 0 ? -q[c][o] : q[c][o]) & ~7;
+        (*s)[o] = q[c][o] < 0 ? -m : m;
+      }
+    }
+  }
+  const int32_t* const qs[3] = {q[0].data(), q[1].data(), q[2].data()};
+  int32_t* const fs[3] = {fresh[0].data(), fresh[1].data(), fresh[2].data()};
+  int32_t* const cs[3] = {carried[0].data(), carried[1].data(), carried[2].data()};
+  int32_t* const ds[3] = {decoded[0].data(), decoded[1].data(), decoded[2].data()};
+  // Plane 2 in two parts, each its own coded string (two chunks): the second part once with
+  // fresh models, once continuing the first part's.
+  const VertexRange first = {0, n / 2}, second = {n / 2, n};
+  PlaneContexts models;
+  RangeEncoder e1;
+  encode_plane(e1, models, qs, cs, &first, 1, 2);
+  const std::vector<uint8_t> part1 = e1.finish();
+  RangeEncoder e2;
+  encode_plane(e2, models, qs, cs, &second, 1, 2);
+  const std::vector<uint8_t> part2 = e2.finish();
+  PlaneContexts own;
+  RangeEncoder e3;
+  encode_plane(e3, own, qs, fs, &second, 1, 2);
+  const std::vector<uint8_t> part2_fresh = e3.finish();
+  // The decoder carries its models the same way and gets the same integers.
+  PlaneContexts dm;
+  RangeDecoder d1(part1.data(), part1.size());
+  decode_plane(d1, dm, ds, &first, 1, 2);
+  CHECK(d1.consumed() == part1.size());
+  RangeDecoder d2(part2.data(), part2.size());
+  decode_plane(d2, dm, ds, &second, 1, 2);
+  CHECK(d2.consumed() == part2.size());
+  for (int c = 0; c < 3; ++c) {
+    REQUIRE(decoded[c] == carried[c]);
+    for (uint32_t o = n / 2; o < n; ++o) REQUIRE(fresh[c][o] == carried[c][o]);
+  }
+  // The learned models pay off: the second part is smaller than with fresh ones.
+  CHECK(part2.size() < part2_fresh.size());
 }

@@ -53,6 +53,7 @@ struct RdArgs {
   std::string plane_gains = "measured";  // its units' order (LayeredOptions)
   double chunk_growth = stream::LayeredOptions{}.chunk_growth;
   double chunk_cap = stream::LayeredOptions{}.chunk_cap;
+  double split_share = stream::LayeredOptions{}.split_share;
   std::vector<int> draco_bits = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   std::vector<int> simplify_bits = {8, 9, 10, 11, 12, 13, 14};
   std::vector<int> fractions = {64, 32, 16, 8, 4, 2, 1};  // denominators
@@ -165,6 +166,7 @@ int run_rd_command(const RdArgs& args) {
     layers.stream.writer.layered.measured_plane_gains = args.plane_gains == "measured";
     layers.stream.writer.layered.chunk_growth = args.chunk_growth;
     layers.stream.writer.layered.chunk_cap = args.chunk_cap;
+    layers.stream.writer.layered.split_share = args.split_share;
     if (args.base_bits > 0) layers.base_coder.quantization_bits = args.base_bits;
     layers.coarse_base_bits = args.coarse_base_bits;
     owned.push_back(make_semiwave_layers_codec(layers));
@@ -312,6 +314,11 @@ void setup_rd(CLI::App& app) {
                   "semiwave-layers: a chunk closes at this fraction of the whole stream, and "
                   "larger units split into face ranges")
       ->check(CLI::Range(0.001, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--split-share", args->split_share,
+                  "semiwave-layers: a unit of more than this many chunk shares goes in parts "
+                  "that continue each other's models (0: never)")
+      ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
   cmd->add_option("--chunk-growth", args->chunk_growth,
                   "semiwave-layers: a chunk closes at this fraction of the bytes before it")

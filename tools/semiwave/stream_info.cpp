@@ -91,7 +91,8 @@ void describe_layered_chunk(const format::ChunkView& c, nlohmann::json* j, nlohm
       list.push_back({{"level", u.level},
                       {"plane", u.plane},
                       {"first_face", u.first_face},
-                      {"faces", u.face_count}});
+                      {"faces", u.face_count},
+                      {"continues", u.continues}});
     }
     (*cj)["units"] = list;
   }

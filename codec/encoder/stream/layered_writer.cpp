@@ -35,13 +35,18 @@ struct LevelData {
   double steps[3];
 };
 
-// Range-codes `units` as one chunk's coded bytes (fresh models per unit, as the decoder).
+// Range-codes `units` as one chunk's coded bytes, as the decoder reads them: fresh models per
+// unit, a continuation's the models the unit before it ended with. `models` (optional) holds
+// those of the unit before the first, and receives the last unit's.
 std::vector<uint8_t> code_units(const std::vector<format::LayerUnit>& units,
                                 const std::vector<LevelData>& data, const SemiRegularLayout& layout,
-                                const std::vector<uint32_t>& edge_starts) {
+                                const std::vector<uint32_t>& edge_starts,
+                                format::PlaneContexts* models = nullptr) {
   format::RangeEncoder coder;
+  format::PlaneContexts m = models ? *models : format::PlaneContexts{};
   std::vector<int32_t> state[3];
   for (const format::LayerUnit& u : units) {
+    if (!u.continues) m = format::PlaneContexts{};
     const auto ranges = decoder::region_vertex_ranges(layout, edge_starts, u.level, u.first_face,
                                                       u.first_face + u.face_count);
     const LevelData& d = data[u.level];
@@ -53,8 +58,9 @@ std::vector<uint8_t> code_units(const std::vector<format::LayerUnit>& units,
       }
     }
     int32_t* const a[3] = {state[0].data(), state[1].data(), state[2].data()};
-    format::encode_plane(coder, d.q, a, ranges.data(), ranges.size(), u.plane);
+    format::encode_plane(coder, m, d.q, a, ranges.data(), ranges.size(), u.plane);
   }
+  if (models) *models = m;
   return coder.finish();
 }
 
@@ -75,7 +81,8 @@ double unit_entropy_bits(const format::LayerUnit& u, const LevelData& d,
   }
   int32_t* const a[3] = {state[0].data(), state[1].data(), state[2].data()};
   std::map<const format::BitModel*, std::array<double, 2>> counts;
-  format::scan_plane(a, ranges.data(), ranges.size(), u.plane,
+  format::PlaneContexts models;
+  format::scan_plane(models, a, ranges.data(), ranges.size(), u.plane,
                      [&](format::BitModel& model, int kind, int c, uint32_t o) {
                        const int32_t v = d.q[c][o];
                        const int b = kind == 1
@@ -92,6 +99,16 @@ double unit_entropy_bits(const format::LayerUnit& u, const LevelData& d,
     }
   }
   return bits;
+}
+
+// Part p of n of unit u: an equal share of its faces.
+format::LayerUnit part_of(const format::LayerUnit& u, uint32_t p, uint32_t n) {
+  format::LayerUnit part = u;
+  const auto a = static_cast<uint32_t>(u.face_count * uint64_t{p} / n);
+  const auto b = static_cast<uint32_t>(u.face_count * uint64_t{p + 1} / n);
+  part.first_face = u.first_face + a;
+  part.face_count = b - a;
+  return part;
 }
 
 size_t unit_header_bytes(const format::LayerUnit& u) {
@@ -298,7 +315,9 @@ Result<std::vector<uint8_t>> write_layered_stream(
     }
   }
 
-  // Units larger than chunk_cap of the stream are split into equal groups of faces.
+  // Units larger than chunk_cap of the stream are split into equal groups of faces; in a
+  // plain stream the parts after the first continue its models (their sizes coded so).
+  const bool continuations = !(options.region_index && groups > 1);
   const size_t fixed = format::kPreambleSize + 3 * format::kChunkOverhead +
                        format::kLayeredHeaderSize + draco_bytes.size();
   const double cap = std::max(64.0, options.chunk_cap * static_cast<double>(total + fixed));
@@ -312,13 +331,12 @@ Result<std::vector<uint8_t>> write_layered_stream(
           split.push_back(u);
           continue;
         }
+        format::PlaneContexts carried;
         for (uint32_t p = 0; p < parts; ++p) {
           Unit s = u;
-          const uint32_t a = u.header.face_count * uint64_t{p} / parts;
-          const uint32_t b = u.header.face_count * uint64_t{p + 1} / parts;
-          s.header.first_face = u.header.first_face + a;
-          s.header.face_count = b - a;
-          s.bytes = code_units({s.header}, data, layout, edge_starts).size() +
+          s.header = part_of(u.header, p, parts);
+          s.header.continues = continuations && p > 0;
+          s.bytes = code_units({s.header}, data, layout, edge_starts, &carried).size() +
                     unit_header_bytes(s.header);
           s.gain = u.gain * s.header.face_count / u.header.face_count;  // estimate: even
           split.push_back(s);
@@ -367,11 +385,12 @@ Result<std::vector<uint8_t>> write_layered_stream(
   size_t estimate = out.size();
   std::vector<format::LayerUnit> pending;
   size_t pending_bytes = 0;
+  format::PlaneContexts models;  // the last unit's, where a continuation in the next chunk starts
   auto flush = [&]() {
     if (pending.empty()) return;
     format::ByteWriter payload;
     format::write_layer_chunk_header(payload, pending);
-    const std::vector<uint8_t> coded = code_units(pending, data, layout, edge_starts);
+    const std::vector<uint8_t> coded = code_units(pending, data, layout, edge_starts, &models);
     payload.raw(coded);
     st.coded_bytes += coded.size();
     const size_t end = out.size() + payload.size() + format::kChunkOverhead;
@@ -389,14 +408,34 @@ Result<std::vector<uint8_t>> write_layered_stream(
   st.complete_bytes = out.size();
   // A chunk closes before the unit that would take it past its share (at most chunk_cap of
   // the stream, so refinement points are never further apart than that plus one unit).
-  for (const Unit& u : order) {
-    st.entropy_bytes += unit_entropy_bits(u.header, data[u.header.level], layout, edge_starts) / 8;
+  auto place = [&](const format::LayerUnit& unit, double bytes) {
     const double share = std::max(
         64.0, std::min(cap, options.chunk_growth * static_cast<double>(estimate - pending_bytes)));
-    if (!pending.empty() && (pending_bytes + u.bytes > share || pending.size() == 255)) flush();
-    pending.push_back(u.header);
-    pending_bytes += u.bytes;
-    estimate += u.bytes;
+    if (!pending.empty() && (pending_bytes + bytes > share || pending.size() == 255)) flush();
+    pending.push_back(unit);
+    pending_bytes += static_cast<size_t>(bytes);
+    estimate += static_cast<size_t>(bytes);
+  };
+  for (const Unit& u : order) {
+    st.entropy_bytes += unit_entropy_bits(u.header, data[u.header.level], layout, edge_starts) / 8;
+    // With split_share, a unit of more than split_share chunk shares (the share a chunk
+    // starting with it gets) goes in parts of about one share, continuing each other's models:
+    // refinement points inside it.
+    const double bytes = static_cast<double>(u.bytes);
+    const double share =
+        std::max(64.0, std::min(cap, options.chunk_growth * static_cast<double>(estimate)));
+    const double parts = std::min<double>(u.header.face_count, std::ceil(bytes / share));
+    if (options.split_share <= 0 || u.header.level == 0 || parts < 2 ||
+        bytes <= options.split_share * share) {
+      place(u.header, bytes);
+      continue;
+    }
+    const auto n = static_cast<uint32_t>(parts);
+    for (uint32_t p = 0; p < n; ++p) {
+      format::LayerUnit part = part_of(u.header, p, n);
+      part.continues = p > 0 || u.header.continues;
+      place(part, bytes * part.face_count / u.header.face_count);
+    }
   }
   flush();
   format::write_chunk(out, format::kChunkEnd, nullptr, 0);

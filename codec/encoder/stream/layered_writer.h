@@ -19,10 +19,19 @@ struct LayeredOptions {
   // rates, where a byte buys the most), or chunk_cap times the whole stream. 2.5 %: with base
   // units at step 1/8192 on the 9 dev meshes, bunny00's worst difference to separate encodes on
   // the rate grid went from -0.62 to -0.36 dB (a 1 KB unit at 2.8 bpv split), the others' worst
-  // unchanged, for 0.3-1.0 % more bytes (units split above the cap re-learn their models) and
-  // gaps between refinement points of at most 2.7-3.4 % of the stream (3.5 % gave 3.5-4.9 %).
+  // unchanged, for 0.3-1.0 % more bytes (then the parts of a unit split above the cap
+  // re-learnt their models; in a plain stream they now continue them, spec/FORMAT-2.md 4.2)
+  // and gaps between refinement points of at most 2.7-3.4 % of the stream (3.5 % gave
+  // 3.5-4.9 %).
   double chunk_growth = 0.15;
   double chunk_cap = 0.025;
+  // > 0: a unit of more than split_share times its chunk's share is sent in parts of about one
+  // share, each continuing the models of the one before (spec/FORMAT-2.md 4.2), so that a
+  // refinement point falls inside it (not in region streams). 0 (only units above chunk_cap
+  // are split): at 1 on camel, elephant and mushroom (step 1/8192) the extra chunks' framing
+  // moved the later points and camel's worst difference to separate encodes went -0.76 ->
+  // -1.15 dB, elephant's unchanged.
+  double split_share = 0;
   // Every unit split into this many groups of base faces (view-dependent streams; 1 = only
   // units above chunk_cap are split).
   uint32_t regions = 1;

@@ -1,7 +1,7 @@
 // Format 2.0 (spec/FORMAT-2.md) end to end: the complete stream is the 1.0 reconstruction bit
 // for bit, every refinement point decodes and brings the mesh closer, pieces of any size give
-// the same state, a cut stream is valid, a face group's units refine only that group, and base
-// units take a coarse base to the encoder's.
+// the same state, a cut stream is valid, a face group's units refine only that group, base
+// units take a coarse base to the encoder's, and continuations carry their predecessor's models.
 #include <catch2/catch.hpp>
 #include <cstring>
 
@@ -41,6 +41,45 @@ double squared_error(const std::vector<double>& a, const std::vector<Vec3>& b) {
     e += dx * dx + dy * dy + dz * dz;
   }
   return e;
+}
+
+struct LayerChunk {
+  size_t offset = 0, size = 0;
+  std::vector<format::LayerUnit> units;
+};
+
+std::vector<LayerChunk> layer_chunks(const std::vector<uint8_t>& bytes, int levels,
+                                     uint32_t faces) {
+  std::vector<LayerChunk> out;
+  size_t pos = format::kPreambleSize;
+  while (pos < bytes.size()) {
+    format::ChunkView c;
+    REQUIRE(format::parse_chunk(bytes.data() + pos, bytes.size() - pos, 1u << 30, &c) ==
+            format::FormatStatus::kOk);
+    if (c.type == format::kChunkLayer) {
+      LayerChunk chunk{pos, c.total_size, {}};
+      size_t header = 0;
+      std::string why;
+      REQUIRE(format::parse_layer_chunk_header(c.payload, c.length, levels, faces, &chunk.units,
+                                               &header, &why, true) == format::FormatStatus::kOk);
+      out.push_back(std::move(chunk));
+    }
+    pos += c.total_size;
+  }
+  return out;
+}
+
+// The stream with the continuation flag set on `chunk`'s first unit, its CRC written anew.
+std::vector<uint8_t> with_first_unit_continuing(const std::vector<uint8_t>& bytes,
+                                                const LayerChunk& chunk) {
+  std::vector<uint8_t> out = bytes;
+  const size_t payload = chunk.offset + 8;
+  out[payload + 2] |= format::kUnitContinues;  // unit_count, level, then the plane byte
+  format::ByteWriter fixed;
+  format::write_chunk(fixed, format::kChunkLayer, out.data() + payload,
+                      chunk.size - format::kChunkOverhead);
+  std::copy(fixed.bytes().begin(), fixed.bytes().end(), out.begin() + chunk.offset);
+  return out;
 }
 
 }  // namespace
@@ -283,6 +322,16 @@ TEST_CASE("2.0 region streams: one group per chunk, the unsplit reconstruction, 
   CHECK(info.chunk_count == cut.value().stats.refinement_points.size());
   CHECK(info.chunk_count > 0);
   CHECK(info.chunk_count < all_chunks);
+  // A region stream has no continuations (its chunks come in any order): the writer sets none,
+  // and one set by hand in the second chunk, after its group's first, is refused.
+  const std::vector<LayerChunk> chunks = layer_chunks(bytes, 3, 320);
+  for (const LayerChunk& c : chunks) {
+    for (const format::LayerUnit& u : c.units) CHECK_FALSE(u.continues);
+  }
+  REQUIRE(chunks.size() > 1);
+  Decoder r;
+  CHECK(r.feed(with_first_unit_continuing(bytes, chunks[1])) == SWV_ERROR_MALFORMED);
+  CHECK(r.error_message().find("in a region stream") != std::string::npos);
 }
 
 TEST_CASE("2.0 base units: a coarse base refined to the reconstruction bit for bit",
@@ -392,4 +441,66 @@ TEST_CASE("2.0 base units: a coarse base refined to the reconstruction bit for b
   regions.options.writer.layered.regions = 4;
   regions.options.writer.layered.region_index = true;
   CHECK(encode_stream(regions).status().code() == StatusCode::kInvalidArgument);
+}
+
+TEST_CASE("2.0 continuations: a large unit goes in face ranges that continue its models",
+          "[stream][layered]") {
+  StreamOptions o = layered_options(3, 1.0 / 4096);
+  o.writer.layered.split_share = 1;
+  auto in = procedural_stream_input(o, 1);
+  REQUIRE(in.is_ok());
+  auto split = encode_stream(in.value());
+  StreamInput whole_units = in.value();
+  whole_units.options.writer.layered.split_share = 0;
+  auto whole = encode_stream(whole_units);
+  REQUIRE(split.is_ok());
+  REQUIRE(whole.is_ok());
+  const std::vector<uint8_t>& bytes = split.value().bytes;
+  const std::vector<LayerChunk> chunks = layer_chunks(bytes, 3, 80);
+  // Every continuation follows its predecessor in stream order: same level and plane, the
+  // faces right before its own.
+  size_t continuations = 0, starts = 0;
+  const format::LayerUnit* previous = nullptr;
+  for (const LayerChunk& c : chunks) {
+    starts += c.units.front().continues;
+    for (const format::LayerUnit& u : c.units) {
+      if (u.continues) {
+        ++continuations;
+        REQUIRE(previous != nullptr);
+        CHECK(format::continues_unit(*previous, u));
+      }
+      previous = &u;
+    }
+  }
+  CHECK(starts >= 1);  // some continue across a chunk boundary, a refinement point inside a unit
+  // Without split_share only the units above chunk_cap go in parts (continuations too).
+  size_t capped = 0;
+  for (const LayerChunk& c : layer_chunks(whole.value().bytes, 3, 80)) {
+    for (const format::LayerUnit& u : c.units) capped += u.continues;
+  }
+  CHECK(continuations > capped);
+  CHECK(split.value().stats.refinement_points.size() >
+        whole.value().stats.refinement_points.size());
+  // Both complete streams are the encoder's reconstruction bit for bit.
+  for (const auto* e : {&split.value(), &whole.value()}) {
+    Decoder d;
+    REQUIRE(d.feed(e->bytes) == SWV_OK);
+    REQUIRE(d.finish() == SWV_OK);
+    CHECK(squared_error(finest(d, 3), e->reconstruction[3]) == 0.0);
+  }
+
+  // A chunk that starts with a continuation, fed after a stream without its predecessor's
+  // chunk: refused as malformed, not decoded with the wrong models.
+  size_t k = 1;
+  while (k < chunks.size() && !chunks[k].units.front().continues) ++k;
+  REQUIRE(k < chunks.size());
+  std::vector<uint8_t> dropped(bytes.begin(), bytes.begin() + chunks[k - 1].offset);
+  dropped.insert(dropped.end(), bytes.begin() + chunks[k].offset, bytes.end());
+  Decoder d;
+  CHECK(d.feed(dropped) == SWV_ERROR_MALFORMED);
+  CHECK(d.error_message().find(" continues ") != std::string::npos);
+  // The flag set on the stream's first unit (CRC written anew): nothing to continue.
+  Decoder f;
+  CHECK(f.feed(with_first_unit_continuing(bytes, chunks[0])) == SWV_ERROR_MALFORMED);
+  CHECK(f.error_message().find("continues no unit") != std::string::npos);
 }
