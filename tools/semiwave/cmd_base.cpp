@@ -101,6 +101,8 @@ int run_base(const BaseArgs& args) {
                         {"cut_vertices", d.stats.cut_vertices},
                         {"straightened_edges", d.stats.straightened_edges},
                         {"straightening_skipped", d.stats.straightening_skipped},
+                        {"flipped_edges", d.stats.flipped_edges},
+                        {"flips_skipped", d.stats.flips_skipped},
                         {"param_fallbacks", d.stats.param_fallbacks},
                         {"moved_sites", d.stats.moved_sites},
                         {"components_detail", domain_components_json(d.components)},

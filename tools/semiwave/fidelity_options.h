@@ -31,6 +31,16 @@ inline void add_fidelity_options(CLI::App* cmd, FidelityOptions* fidelity) {
                   "this many site spacings apart (0: farthest-point sampling alone)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--flip-ratio", fidelity->flip_ratio,
+                  "base domain: flip a base edge whose other diagonal fits the surface with "
+                  "less than this times the squared distance (0: never)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--flip-gain", fidelity->flip_least_gain,
+                  "base domain: a flip must remove at least this times the mean diamond's "
+                  "squared distance")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 }  // namespace semiwave::cli

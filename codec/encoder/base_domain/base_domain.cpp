@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -18,6 +19,7 @@
 #include "codec/common/halfedge.h"
 #include "codec/encoder/base_domain/chart_stretch.h"
 #include "codec/encoder/base_domain/cut_mesh.h"
+#include "codec/encoder/base_domain/diamond_fit.h"
 #include "codec/encoder/base_domain/patch.h"
 #include "codec/encoder/base_domain/segment_insertion.h"
 #include "codec/encoder/parallel/parallel_for.h"
@@ -41,7 +43,10 @@ struct Builder {
   const TriMesh& input;
   const BaseDomainOptions& options;
   const Tiling& tiling;
-  const HalfedgeConnectivity& base_adjacency;  // over tiling.base_triangles
+  // The base triangles (the tiling's, until an edge flip changes two of them) and their
+  // adjacency; a curve of the cut mesh names its base edge by index in it.
+  std::vector<Triangle> base_triangles;
+  HalfedgeConnectivity base_adjacency;
   CutMesh mesh;
   std::vector<Vec2> uv;               // scratch: parameter of every cut vertex (current patch)
   std::vector<uint32_t> chain_point;  // per base edge: cut vertex in the middle of its chain
@@ -323,8 +328,8 @@ Status cut_initial_curves(Builder& b) {
   }
   // Regions: the pieces between the curves, each named by the three sites on it.
   std::map<std::array<uint32_t, 3>, uint32_t> face_of_sites;
-  for (uint32_t t = 0; t < b.tiling.base_triangles.size(); ++t) {
-    std::array<uint32_t, 3> key = b.tiling.base_triangles[t];
+  for (uint32_t t = 0; t < b.base_triangles.size(); ++t) {
+    std::array<uint32_t, 3> key = b.base_triangles[t];
     std::sort(key.begin(), key.end());
     if (!face_of_sites.emplace(key, t).second) {
       return internal("base faces " + std::to_string(face_of_sites[key]) + " and " +
@@ -334,7 +339,7 @@ Status cut_initial_curves(Builder& b) {
   std::unordered_map<uint32_t, uint32_t> base_vertex_of;
   for (uint32_t v = 0; v < b.sites.size(); ++v) base_vertex_of[b.sites[v]] = v;
   b.mesh.region.assign(b.mesh.face_count(), kNone);
-  b.region_seed.assign(b.tiling.base_triangles.size(), kNone);
+  b.region_seed.assign(b.base_triangles.size(), kNone);
   FaceSet unlabeled{&CutMesh::region, kNone, kNone};
   const uint32_t kPending = kNone - 1;
   for (uint32_t seed = 0; seed < b.mesh.face_count(); ++seed) {
@@ -572,57 +577,48 @@ class DiamondSolver {
   std::vector<std::thread> pool_;
 };
 
-// Redraws interior base edge e as the diagonal A -> B of its diamond A, D, B, C mapped onto a
-// square. Returns false (leaving the edge as it was) when the diamond is degenerate or the
-// segment cannot be inserted. `ahead` (may be null): the diamond's map computed earlier.
-bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
-  const HalfedgeConnectivity& ba = b.base_adjacency;
-  const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
-  const uint32_t t1 = h / 3, t2 = ht / 3;
-  const uint32_t A = ba.from_vertex(h), B = ba.to_vertex(h);
-  const uint32_t C = ba.to_vertex(HalfedgeConnectivity::next(h));
-  const uint32_t D = ba.to_vertex(HalfedgeConnectivity::next(ht));
-  if (t1 == t2 || C == D) return false;
-  const std::vector<uint32_t> sites = {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
+// The patch of base faces t1 and t2 (the diamond of interior base edge e) and its map onto the
+// square with corners `sites` (A, D, B, C); false when the diamond is degenerate.
+bool map_diamond(Builder& b, uint32_t e, uint32_t t1, uint32_t t2,
+                 const std::vector<uint32_t>& sites, Patch* p, std::vector<Vec2>* uv) {
   FaceSet set{&CutMesh::region, t1, t2};
-  Patch p;
-  // A direct map ahead of an unchanged diamond: its patch is the one built below.
-  const bool reuse =
-      ahead && ahead->direct && ahead->corners == sites && diamond_unchanged(b, t1, t2, *ahead);
-  if (reuse) p = ahead->patch;
-  for (int attempt = 0; attempt < 2 && !reuse; ++attempt) {
+  for (int attempt = 0; attempt < 2; ++attempt) {
     auto patch = base_domain::make_patch(
         b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
         "a base edge's diamond");
     if (!patch.is_ok()) return false;
-    p = std::move(patch.value());
-    if (base_domain::corner_positions(p, sites).empty()) return false;
-    if (base_domain::split_dividing_edges(b.mesh, p, sites) == 0) break;
+    *p = std::move(patch.value());
+    if (base_domain::corner_positions(*p, sites).empty()) return false;
+    if (base_domain::split_dividing_edges(b.mesh, *p, sites) == 0) break;
     if (attempt == 1) return false;
   }
-  Result<std::vector<Vec2>> uv = std::vector<Vec2>{};
-  if (reuse) {
-    uv = ahead->uv;
-    b.stats.param_fallbacks += ahead->fallbacks;
-  } else {
-    base_domain::PatchMapOptions map_options{b.options.weights};
-    uv = base_domain::map_patch(p, sites, diamond_square(), map_options, &b.stats.param_fallbacks);
-  }
-  if (!uv.is_ok()) return false;
+  base_domain::PatchMapOptions map_options{b.options.weights};
+  auto map =
+      base_domain::map_patch(*p, sites, diamond_square(), map_options, &b.stats.param_fallbacks);
+  if (!map.is_ok()) return false;
+  *uv = std::move(map).value();
+  return true;
+}
+
+// Draws base edge e's curve anew as the straight segment from -> to in the diamond's map (p,
+// uv; the diamond of base faces t1 and t2), drops its old curve, and relabels the diamond:
+// t1 the side left of from -> to, t2 the other. False when the segment cannot be inserted.
+bool redraw_diagonal(Builder& b, uint32_t e, uint32_t t1, uint32_t t2, const Patch& p,
+                     const std::vector<Vec2>& uv, uint32_t from, uint32_t to) {
+  FaceSet set{&CutMesh::region, t1, t2};
   b.uv.resize(b.mesh.vertex_count());
   std::vector<uint8_t> locked(b.mesh.vertex_count(), 0);
-  for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv.value()[i];
+  for (size_t i = 0; i < p.vertices.size(); ++i) b.uv[p.vertices[i]] = uv[i];
   for (uint32_t l : p.loop) locked[p.vertices[l]] = 1;
-  locked[sites[2]] = 0;
+  locked[to] = 0;
   const uint32_t faces_before = static_cast<uint32_t>(b.mesh.face_count());
   base_domain::SegmentOptions so;
   so.crossable_curve = e;
   std::vector<uint32_t> path;
-  if (!base_domain::insert_segment(b.mesh, b.uv, sites[0], sites[2], set, so, locked, &path)
-           .is_ok()) {
+  if (!base_domain::insert_segment(b.mesh, b.uv, from, to, set, so, locked, &path).is_ok()) {
     return false;
   }
-  // Drop the old curve, mark the new one, relabel: t1 = (A, B, C) lies left of A -> B.
+  // Drop the old curve, mark the new one, relabel.
   std::vector<uint32_t> faces = p.faces;
   for (uint32_t f = faces_before; f < b.mesh.face_count(); ++f) faces.push_back(f);
   for (uint32_t f : faces) {
@@ -649,12 +645,48 @@ bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
   return b.region_seed[t2] != kNone;
 }
 
+// Redraws interior base edge e as the diagonal A -> B of its diamond A, D, B, C mapped onto a
+// square. Returns false (leaving the edge as it was) when the diamond is degenerate or the
+// segment cannot be inserted. `ahead` (may be null): the diamond's map computed earlier.
+bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
+  const HalfedgeConnectivity& ba = b.base_adjacency;
+  const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
+  const uint32_t t1 = h / 3, t2 = ht / 3;
+  const uint32_t A = ba.from_vertex(h), B = ba.to_vertex(h);
+  const uint32_t C = ba.to_vertex(HalfedgeConnectivity::next(h));
+  const uint32_t D = ba.to_vertex(HalfedgeConnectivity::next(ht));
+  if (t1 == t2 || C == D) return false;
+  const std::vector<uint32_t> sites = {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
+  // A direct map ahead of an unchanged diamond: its patch is the one map_diamond builds.
+  const bool reuse =
+      ahead && ahead->direct && ahead->corners == sites && diamond_unchanged(b, t1, t2, *ahead);
+  Patch p;
+  std::vector<Vec2> uv;
+  if (reuse) {
+    p = ahead->patch;
+    if (!ahead->uv.is_ok()) return false;
+    uv = ahead->uv.value();
+    b.stats.param_fallbacks += ahead->fallbacks;
+  } else if (!map_diamond(b, e, t1, t2, sites, &p, &uv)) {
+    return false;
+  }
+  // t1 = (A, B, C) lies left of A -> B.
+  return redraw_diagonal(b, e, t1, t2, p, uv, sites[0], sites[2]);
+}
+
+// Whether interior base edge e borders a base face marked in `faces`.
+bool of_faces(const HalfedgeConnectivity& ba, uint32_t e, const std::vector<uint8_t>& faces) {
+  const uint32_t h = ba.edge_halfedge(e);
+  return faces[h / 3] || faces[ba.twin(h) / 3];
+}
+
 // The edges go one by one in index order (each redraws the curves of its two base faces), but
 // with more than one thread their diamonds' maps, the cost, are solved ahead by workers: an
 // edge's diamond is prepared once every earlier edge of its two faces has gone (it is then as it
 // will be at its turn; straighten_edge checks that and maps again if not), and its map solved
 // while the edges before it go.
-Status straighten(Builder& b) {
+// With `faces` (per base face), only the edges of the faces marked go.
+Status straighten(Builder& b, const std::vector<uint8_t>* faces = nullptr) {
   const parallel::ItemProgress progress = b.options.parallel.progress_for("edges");
   const uint32_t edges = b.base_edge_count();
   const HalfedgeConnectivity& ba = b.base_adjacency;
@@ -676,11 +708,13 @@ Status straighten(Builder& b) {
     DiamondSolver solver(b, &maps, workers);  // joined before maps go
     for (uint32_t e = 0; e < edges; ++e) {
       if (progress) progress(e + 1, edges);
-      if (ba.is_boundary_edge(e)) continue;
+      if (ba.is_boundary_edge(e) || (faces && !of_faces(ba, e, *faces))) continue;
       // Later diamonds whose earlier neighbours have all gone: prepared now, solved ahead. The
       // edge itself, if not prepared yet, goes as with one thread (nothing to overlap).
       for (uint32_t f = e + 1; workers > 0 && f < edges && f < e + kLookahead; ++f) {
-        if (ba.is_boundary_edge(f) || maps[f].computed) continue;
+        if (ba.is_boundary_edge(f) || maps[f].computed || (faces && !of_faces(ba, f, *faces))) {
+          continue;
+        }
         if (previous[f] != kNone && previous[f] >= e) continue;
         maps[f] = prepare_diamond(b, f);
         if (maps[f].direct) solver.push(f);
@@ -697,9 +731,149 @@ Status straighten(Builder& b) {
   return Status::ok();
 }
 
+// Whether base vertices u and v share an edge.
+bool base_connected(const HalfedgeConnectivity& ba, uint32_t u, uint32_t v) {
+  for (uint32_t h : ba.outgoing_halfedges(u)) {
+    if (ba.to_vertex(h) == v) return true;
+  }
+  for (uint32_t h : ba.outgoing_halfedges(v)) {
+    if (ba.to_vertex(h) == u) return true;
+  }
+  return false;
+}
+
+std::pair<uint32_t, uint32_t> edge_key(uint32_t u, uint32_t v) {
+  return {std::min(u, v), std::max(u, v)};
+}
+
+// Flips the interior base edges whose other diagonal lets the flat base triangles fit the
+// surface much better: diamond_fit (the squared distance of the diamond's surface points to its
+// two flat triangles) below flip_ratio of the current diagonal's, by at least flip_least_gain
+// times the mean diamond's misfit (a flip where the surface is nearly flat either way buys
+// level 0 nothing and costs the base's regularity). Largest gains first, each in its
+// straightened diamond's square map: the curve is redrawn as the segment D -> C, and base faces
+// t1, t2 become (A, D, C) and (D, B, C); a diamond sharing a face with one flipped before it
+// waits for the next domain build. A flip keeps the base a manifold without repeated edges (C
+// and D not yet connected, A and B interior and keeping valence 3 or more). Then the adjacency
+// is rebuilt and the cut mesh's curves renumbered. *flipped: per base face, whether a flip
+// changed it.
+Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
+  const HalfedgeConnectivity& ba = b.base_adjacency;
+  const uint32_t edges = b.base_edge_count();
+  flipped->assign(b.base_triangles.size(), 0);
+  std::vector<std::pair<uint32_t, uint32_t>> ends(edges);  // per edge, its vertices after the pass
+  for (uint32_t e = 0; e < edges; ++e) {
+    const uint32_t h = ba.edge_halfedge(e);
+    ends[e] = edge_key(ba.from_vertex(h), ba.to_vertex(h));
+  }
+  // The corners (A, D, B, C) of interior edge e's diamond, and its faces; false for an edge a
+  // flip must not touch (boundary, degenerate, or a vertex without a spare edge).
+  std::vector<uint32_t> valence(b.sites.size());
+  for (uint32_t v = 0; v < valence.size(); ++v) valence[v] = ba.valence(v);
+  struct Diamond {
+    uint32_t t1, t2, A, B, C, D;
+  };
+  auto diamond = [&](uint32_t e, Diamond* d) {
+    if (ba.is_boundary_edge(e)) return false;
+    const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
+    *d = {h / 3,
+          ht / 3,
+          ba.from_vertex(h),
+          ba.to_vertex(h),
+          ba.to_vertex(HalfedgeConnectivity::next(h)),
+          ba.to_vertex(HalfedgeConnectivity::next(ht))};
+    return d->t1 != d->t2 && d->C != d->D && !ba.is_boundary_vertex(d->A) &&
+           !ba.is_boundary_vertex(d->B) && !base_connected(ba, d->C, d->D);
+  };
+  auto corners_of = [&](const Diamond& d) {
+    return std::vector<uint32_t>{b.sites[d.A], b.sites[d.D], b.sites[d.B], b.sites[d.C]};
+  };
+  // Every diamond's fit with its current and its other diagonal.
+  struct Wanted {
+    double gain;
+    uint32_t e;
+  };
+  std::vector<Wanted> wanted;
+  double misfit = 0;
+  size_t fitted = 0;
+  for (uint32_t e = 0; e < edges; ++e) {
+    Diamond d{};
+    if (!diamond(e, &d)) continue;
+    const std::vector<uint32_t> sites = corners_of(d);
+    Patch p;
+    std::vector<Vec2> uv;
+    if (!map_diamond(b, e, d.t1, d.t2, sites, &p, &uv)) continue;
+    const std::array<Vec3, 4> corners = {b.mesh.positions[sites[0]], b.mesh.positions[sites[1]],
+                                         b.mesh.positions[sites[2]], b.mesh.positions[sites[3]]};
+    const base_domain::DiamondFit fit = base_domain::diamond_fit(p.positions, corners);
+    misfit += fit.current;
+    ++fitted;
+    if (fit.flipped < b.options.fidelity.flip_ratio * fit.current) {
+      wanted.push_back({fit.current - fit.flipped, e});
+    }
+  }
+  // The largest gains first, each diamond sharing no face with one flipped before it.
+  std::sort(wanted.begin(), wanted.end(), [](const Wanted& x, const Wanted& y) {
+    return x.gain > y.gain || (x.gain == y.gain && x.e < y.e);
+  });
+  const double least_gain = b.options.fidelity.flip_least_gain * misfit /
+                            static_cast<double>(std::max<size_t>(1, fitted));
+  std::set<std::pair<uint32_t, uint32_t>> created;
+  size_t count = 0;
+  for (const Wanted& w : wanted) {
+    if (w.gain < least_gain) break;
+    const uint32_t e = w.e;
+    Diamond d{};
+    diamond(e, &d);
+    if ((*flipped)[d.t1] || (*flipped)[d.t2] || valence[d.A] < 4 || valence[d.B] < 4 ||
+        created.count(edge_key(d.C, d.D))) {
+      continue;
+    }
+    const std::vector<uint32_t> sites = corners_of(d);
+    Patch p;
+    std::vector<Vec2> uv;
+    if (!map_diamond(b, e, d.t1, d.t2, sites, &p, &uv)) continue;
+    // (A, D, C) lies left of D -> C.
+    if (!redraw_diagonal(b, e, d.t1, d.t2, p, uv, sites[1], sites[3])) {
+      ++b.stats.flips_skipped;  // as a straightening that fails: the edge stays
+      continue;
+    }
+    b.base_triangles[d.t1] = {d.A, d.D, d.C};
+    b.base_triangles[d.t2] = {d.D, d.B, d.C};
+    (*flipped)[d.t1] = (*flipped)[d.t2] = 1;
+    --valence[d.A], --valence[d.B], ++valence[d.C], ++valence[d.D];
+    created.insert(edge_key(d.C, d.D));
+    ends[e] = edge_key(d.C, d.D);
+    ++count;
+  }
+  b.stats.flipped_edges += count;
+  if (count == 0) return Status::ok();
+  auto rebuilt = HalfedgeConnectivity::build(b.sites.size(), b.base_triangles);
+  if (!rebuilt.is_ok()) {
+    return internal("base domain: flipped base triangles are not a manifold: " +
+                    rebuilt.status().message());
+  }
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> id;
+  for (uint32_t e = 0; e < rebuilt.value().edge_count(); ++e) {
+    const uint32_t h = rebuilt.value().edge_halfedge(e);
+    id[edge_key(rebuilt.value().from_vertex(h), rebuilt.value().to_vertex(h))] = e;
+  }
+  std::vector<uint32_t> renumbered(edges, kNone);
+  for (uint32_t e = 0; e < edges; ++e) {
+    const auto it = id.find(ends[e]);
+    if (it == id.end()) return internal("base domain: a base edge lost by the flips");
+    renumbered[e] = it->second;
+  }
+  for (uint32_t& c : b.mesh.curve) {
+    if (c != kNone) c = renumbered[c];
+  }
+  b.base_adjacency = std::move(rebuilt).value();
+  return Status::ok();
+}
+
 // Maps each base face's region onto its canonical triangle.
 Status parameterize_regions(Builder& b, BaseDomain& domain) {
-  const size_t faces = b.tiling.base_triangles.size();
+  const size_t faces = b.base_triangles.size();
   domain.charts.assign(faces, {});
   const std::vector<Vec2> canonical = {{0, 0}, {1, 0}, {0, 1}};
   base_domain::PatchMapOptions map_options{b.options.weights};
@@ -709,7 +883,7 @@ Status parameterize_regions(Builder& b, BaseDomain& domain) {
   std::vector<Patch> patches(faces);
   std::vector<std::vector<uint32_t>> corners_of(faces);
   for (uint32_t t = 0; t < faces; ++t) {
-    const Triangle& bt = b.tiling.base_triangles[t];
+    const Triangle& bt = b.base_triangles[t];
     const std::vector<uint32_t> corners = {b.sites[bt[0]], b.sites[bt[1]], b.sites[bt[2]]};
     FaceSet set{&CutMesh::region, t, kNone};
     Patch p;
@@ -807,7 +981,8 @@ Result<BaseDomain> domain_from_tiling(const TriMesh& input, const HalfedgeConnec
   Builder b{input,
             options,
             tl,
-            base_adjacency.value(),
+            tl.base_triangles,
+            std::move(base_adjacency).value(),
             base_domain::make_cut_mesh(input, adjacency),
             {},
             {},
@@ -825,6 +1000,15 @@ Result<BaseDomain> domain_from_tiling(const TriMesh& input, const HalfedgeConnec
 
   start = std::chrono::steady_clock::now();
   SEMIWAVE_RETURN_IF_ERROR(straighten(b));
+  if (options.fidelity.flip_ratio > 0) {
+    // The flipped diamonds' neighbours straightened again in their new diamonds.
+    std::vector<uint8_t> flipped;
+    SEMIWAVE_RETURN_IF_ERROR(flip_edges(b, &flipped));
+    if (std::find(flipped.begin(), flipped.end(), 1) != flipped.end()) {
+      SEMIWAVE_RETURN_IF_ERROR(straighten(b, &flipped));
+    }
+    domain.base.triangles = b.base_triangles;
+  }
   domain.seconds.straightening = seconds_since(start);
 
   start = std::chrono::steady_clock::now();

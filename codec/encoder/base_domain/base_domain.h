@@ -79,6 +79,8 @@ struct BaseDomain {
     size_t straightening_skipped = 0;  // interior base edges left as they were (degenerate diamond)
     size_t param_fallbacks = 0;        // patch maps re-solved (direct solver / mean-value weights)
                                        // because the first solve flipped a triangle
+    size_t flipped_edges = 0;          // interior base edges flipped to fit the surface
+    size_t flips_skipped = 0;          // flips wanted whose diagonal could not be drawn
     size_t fidelity_rounds = 0;        // fidelity rounds that changed the domain
     size_t fidelity_sites = 0;         // sites they added (net of pruning)
   } stats;
@@ -101,6 +103,12 @@ struct FidelityOptions {
   double max_area_share = 2;
   double max_added_sites = 1;
   double decimation_spacing = 0;  // 0: the tiling's own (farthest-point sampling by default)
+  // > 0: after straightening, an interior base edge whose other diagonal lets the two flat
+  // base triangles fit the surface with less than flip_ratio times the squared distance
+  // (diamond_fit.h), by at least flip_least_gain times the mean diamond's, is flipped (a
+  // data-dependent base triangulation; 0: the tiling's dual).
+  double flip_ratio = 0;
+  double flip_least_gain = 1;
 };
 
 struct BaseDomainOptions {

@@ -94,6 +94,8 @@ FidelityOptions default_fidelity() {
   FidelityOptions f;
   f.rounds = kDefaultFidelityRounds;
   f.decimation_spacing = kDefaultDecimationSpacing;
+  f.flip_ratio = kDefaultFlipRatio;
+  f.flip_least_gain = kDefaultFlipLeastGain;
   return f;
 }
 

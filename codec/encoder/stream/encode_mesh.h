@@ -77,6 +77,15 @@ inline constexpr int kDefaultFidelityRounds = 4;
 // up to 8 bpv), knot1 -1.7 at 2 and -0.4 at 4, bones -0.3 at 16 and its best PSNR 84.2 -> 83.8.
 // Spacing 0.7 did worse than 0.5 on bunny00 at 0.5, 1, 8 and 16 bpv (better at 4: +9.7 dB).
 inline constexpr double kDefaultDecimationSpacing = 0.5;
+// Base edges flipped where the other diagonal fits the surface better (FidelityOptions::
+// flip_ratio, flip_least_gain): the other diagonal's squared distance under 0.7 times the
+// current one's, by at least the mean diamond's. Measured with `semiwave rd --codecs semiwave
+// --steps 1/512,...,1/8192 --samples 20000` on the 9 dev meshes, same binary, against no flips:
+// level 0 +0.14 (mushroom) to +2.46 dB (fandisk), the envelope of all prefixes and predictions
+// higher by +0.18 to +1.12 dB on average over 0.5-8 bpv on 8 meshes (ChineseDragon-10kv -0.01).
+// Ratios 0.5 and 0.85, and least gains 0, 0.5 and 2, did worse on at least one mesh (README).
+inline constexpr double kDefaultFlipRatio = 0.7;
+inline constexpr double kDefaultFlipLeastGain = 1.0;
 FidelityOptions default_fidelity();
 
 // EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "codec/common/halfedge.h"
+#include "codec/common/triangle_closest_point.h"
 #include "codec/encoder/base_domain/surface_locator.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "tests/codec/encoder/base_domain/domain_checks.h"
@@ -85,6 +86,46 @@ TEST_CASE("harmonic and mean-value patch maps give valid domains too", "[base_do
       INFO(domain.status().to_string());
       REQUIRE(domain.is_ok());
       check_domain(input, domain.value());
+    }
+  }
+}
+
+// Squared distance of every chart vertex (the surface) to its flat base triangle: what level 0
+// of the remesh misses of the surface.
+double flat_base_misfit(const BaseDomain& d) {
+  double sum = 0;
+  for (size_t t = 0; t < d.charts.size(); ++t) {
+    const Triangle& bt = d.base.triangles[t];
+    for (const Vec3& p : d.charts[t].xyz) {
+      sum += triangle_distance2(p, d.base.positions[bt[0]], d.base.positions[bt[1]],
+                                d.base.positions[bt[2]]);
+    }
+  }
+  return sum;
+}
+
+TEST_CASE("edge flips keep the domain valid and bring the flat base closer to the surface",
+          "[base_domain][real]") {
+  for (const char* name : {"fandisk.off", "knot1.off"}) {
+    SECTION(name) {
+      const Built& plain = built(name);
+      BaseDomainOptions options;
+      options.fidelity.flip_ratio = 0.7;  // the encoder's defaults (encode_mesh.h)
+      options.fidelity.flip_least_gain = 1;
+      auto flipped = build_base_domain(plain.input, options);
+      INFO(flipped.status().to_string());
+      REQUIRE(flipped.is_ok());
+      const BaseDomain& d = flipped.value();
+      check_domain(plain.input, d);
+      INFO(d.stats.flipped_edges << " edges flipped");
+      CHECK(d.stats.flipped_edges > 0);
+      CHECK(plain.domain.stats.flipped_edges == 0);
+      // Same sites, same counts: only the triangulation of the base differs.
+      CHECK(d.base.positions == plain.domain.base.positions);
+      CHECK(d.base.face_count() == plain.domain.base.face_count());
+      CHECK(d.base.triangles != plain.domain.base.triangles);
+      INFO("misfit " << flat_base_misfit(d) << " against " << flat_base_misfit(plain.domain));
+      CHECK(flat_base_misfit(d) < flat_base_misfit(plain.domain));
     }
   }
 }

@@ -68,15 +68,17 @@ TEST_CASE("every Semiwave layer lowers the error and costs bytes", "[rd][semiwav
       CHECK(levels[i].rms < levels[i - 1].rms);
     }
     // A prediction reads the same bytes as its prefix and is closer to the input than the
-    // prefix's own level (measured: 5% to 24% lower RMS on cow and fandisk), except from
-    // fandisk's base: since the decimation-guided sites (encode_mesh.h) its base is closer to
-    // the CAD surface (RMS 0.00755) than the smooth butterfly prediction from it (0.00795).
+    // prefix's own level on the smooth cow (measured: 5% to 24% lower RMS). On the CAD fandisk
+    // the coarse levels follow the creases (decimation-guided sites, base edges flipped onto
+    // them: encode_mesh.h) and the smooth butterfly prediction rounds them off: level 0 RMS
+    // 0.00567 against 0.00708 predicted, level 1 0.00250 against 0.00263 (level 2's prediction
+    // is closer again); a sanity bound of 30 % there.
     for (size_t k = 0; k < predicted.size() && k < levels.size(); ++k) {
       INFO(mesh << " level " << k << " predicted");
       CHECK(predicted[k].level == static_cast<int>(k));
       CHECK(predicted[k].bytes == levels[k].bytes);
-      if (mesh == "fandisk.off" && k == 0) {
-        CHECK(predicted[k].rms < 1.1 * levels[k].rms);
+      if (mesh == "fandisk.off" && k < 2) {
+        CHECK(predicted[k].rms < 1.3 * levels[k].rms);
       } else {
         CHECK(predicted[k].rms < levels[k].rms);
       }
