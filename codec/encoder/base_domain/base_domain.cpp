@@ -799,13 +799,17 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
   for (uint32_t e = 0; e < edges; ++e) {
     Diamond d{};
     if (!diamond(e, &d)) continue;
+    // The fit needs the diamond's surface points only; its map is solved for the flips alone.
     const std::vector<uint32_t> sites = corners_of(d);
-    Patch p;
-    std::vector<Vec2> uv;
-    if (!map_diamond(b, e, d.t1, d.t2, sites, &p, &uv)) continue;
+    FaceSet set{&CutMesh::region, d.t1, d.t2};
+    auto p = base_domain::make_patch(
+        b.mesh,
+        base_domain::collect_faces(b.mesh, set, {b.region_seed[d.t1], b.region_seed[d.t2]}, e),
+        "a base edge's diamond");
+    if (!p.is_ok() || base_domain::corner_positions(p.value(), sites).empty()) continue;
     const std::array<Vec3, 4> corners = {b.mesh.positions[sites[0]], b.mesh.positions[sites[1]],
                                          b.mesh.positions[sites[2]], b.mesh.positions[sites[3]]};
-    const base_domain::DiamondFit fit = base_domain::diamond_fit(p.positions, corners);
+    const base_domain::DiamondFit fit = base_domain::diamond_fit(p.value().positions, corners);
     misfit += fit.current;
     ++fitted;
     if (fit.flipped < b.options.fidelity.flip_ratio * fit.current) {

@@ -81,7 +81,7 @@ inline constexpr double kDefaultDecimationSpacing = 0.5;
 // flip_ratio, flip_least_gain): the other diagonal's squared distance under 0.7 times the
 // current one's, by at least the mean diamond's. Measured with `semiwave rd --codecs semiwave
 // --steps 1/512,...,1/8192 --samples 20000` on the 9 dev meshes, same binary, against no flips:
-// level 0 +0.14 (mushroom) to +2.46 dB (fandisk), the envelope of all prefixes and predictions
+// level 0 +0.08 (mushroom) to +2.46 dB (fandisk), the envelope of all prefixes and predictions
 // higher by +0.18 to +1.12 dB on average over 0.5-8 bpv on 8 meshes (ChineseDragon-10kv -0.01).
 // Ratios 0.5 and 0.85, and least gains 0, 0.5 and 2, did worse on at least one mesh (README).
 inline constexpr double kDefaultFlipRatio = 0.7;
