@@ -766,10 +766,10 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
     const uint32_t h = ba.edge_halfedge(e);
     ends[e] = edge_key(ba.from_vertex(h), ba.to_vertex(h));
   }
-  // The corners (A, D, B, C) of interior edge e's diamond, and its faces; false for an edge a
-  // flip must not touch (boundary, degenerate, or a vertex without a spare edge).
-  std::vector<uint32_t> valence(b.sites.size());
+  std::vector<uint32_t> valence(b.sites.size());  // as the flips so far leave it
   for (uint32_t v = 0; v < valence.size(); ++v) valence[v] = ba.valence(v);
+  // Interior edge e's diamond: its faces and corners; false for an edge a flip must not touch
+  // (degenerate, a boundary vertex at either end, or C and D connected already).
   struct Diamond {
     uint32_t t1, t2, A, B, C, D;
   };
