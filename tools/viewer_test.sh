@@ -40,7 +40,7 @@ semiwave="$build/tools/semiwave"
 native_decode="$build/tools/examples/native_decode"
 "$root/tools/fetch_test_data.sh" > /dev/null
 
-# The bunny at a fine step (72 KB, 15 bits per input vertex): its base mesh is 1.3 % of the
+# The bunny at a fine step (85 KB, 18 bits per input vertex): its header and base mesh are 1.2 % of the
 # stream. At the default step (9.5 KB) the header and base mesh alone are 7.6 %.
 site="$wasm_build/site"
 "$root/tools/viewer/build_site.sh" "$site" "$wasm_build"
