@@ -459,6 +459,14 @@ std::vector<uint32_t> diamond_sites(const Builder& b, uint32_t e) {
   return {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
 }
 
+// The patch of base faces t1 and t2, the diamond of interior base edge e (its curve crossable).
+Result<Patch> diamond_patch(const Builder& b, uint32_t e, uint32_t t1, uint32_t t2) {
+  FaceSet set{&CutMesh::region, t1, t2};
+  return base_domain::make_patch(
+      b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
+      "a base edge's diamond");
+}
+
 // What straighten_edge does before inserting the segment (the diamond's patch, checked for
 // dividing edges), ahead of its turn: reads the cut mesh, so on the thread that changes it.
 DiamondMap prepare_diamond(const Builder& b, uint32_t e) {
@@ -467,10 +475,7 @@ DiamondMap prepare_diamond(const Builder& b, uint32_t e) {
   const HalfedgeConnectivity& ba = b.base_adjacency;
   const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
   const uint32_t t1 = h / 3, t2 = ht / 3;
-  FaceSet set{&CutMesh::region, t1, t2};
-  auto patch = base_domain::make_patch(
-      b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
-      "a base edge's diamond");
+  auto patch = diamond_patch(b, e, t1, t2);
   if (!patch.is_ok()) return out;
   const std::vector<uint32_t> sites = diamond_sites(b, e);
   if (base_domain::corner_positions(patch.value(), sites).empty() ||
@@ -581,11 +586,8 @@ class DiamondSolver {
 // square with corners `sites` (A, D, B, C); false when the diamond is degenerate.
 bool map_diamond(Builder& b, uint32_t e, uint32_t t1, uint32_t t2,
                  const std::vector<uint32_t>& sites, Patch* p, std::vector<Vec2>* uv) {
-  FaceSet set{&CutMesh::region, t1, t2};
   for (int attempt = 0; attempt < 2; ++attempt) {
-    auto patch = base_domain::make_patch(
-        b.mesh, base_domain::collect_faces(b.mesh, set, {b.region_seed[t1], b.region_seed[t2]}, e),
-        "a base edge's diamond");
+    auto patch = diamond_patch(b, e, t1, t2);
     if (!patch.is_ok()) return false;
     *p = std::move(patch.value());
     if (base_domain::corner_positions(*p, sites).empty()) return false;
@@ -785,9 +787,6 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
     return d->t1 != d->t2 && d->C != d->D && !ba.is_boundary_vertex(d->A) &&
            !ba.is_boundary_vertex(d->B) && !base_connected(ba, d->C, d->D);
   };
-  auto corners_of = [&](const Diamond& d) {
-    return std::vector<uint32_t>{b.sites[d.A], b.sites[d.D], b.sites[d.B], b.sites[d.C]};
-  };
   // Every diamond's fit with its current and its other diagonal.
   struct Wanted {
     double gain;
@@ -800,12 +799,8 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
     Diamond d{};
     if (!diamond(e, &d)) continue;
     // The fit needs the diamond's surface points only; its map is solved for the flips alone.
-    const std::vector<uint32_t> sites = corners_of(d);
-    FaceSet set{&CutMesh::region, d.t1, d.t2};
-    auto p = base_domain::make_patch(
-        b.mesh,
-        base_domain::collect_faces(b.mesh, set, {b.region_seed[d.t1], b.region_seed[d.t2]}, e),
-        "a base edge's diamond");
+    const std::vector<uint32_t> sites = diamond_sites(b, e);
+    auto p = diamond_patch(b, e, d.t1, d.t2);
     if (!p.is_ok() || base_domain::corner_positions(p.value(), sites).empty()) continue;
     const std::array<Vec3, 4> corners = {b.mesh.positions[sites[0]], b.mesh.positions[sites[1]],
                                          b.mesh.positions[sites[2]], b.mesh.positions[sites[3]]};
@@ -833,7 +828,7 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
         created.count(edge_key(d.C, d.D))) {
       continue;
     }
-    const std::vector<uint32_t> sites = corners_of(d);
+    const std::vector<uint32_t> sites = diamond_sites(b, e);
     Patch p;
     std::vector<Vec2> uv;
     if (!map_diamond(b, e, d.t1, d.t2, sites, &p, &uv)) continue;
