@@ -1,10 +1,10 @@
-// `semiwave bench-level0 [MESH...] [--samples N] [--json]`: the encoder's level 0 against
-// OpenMesh's quadric decimation of the input to the same vertex count (issue 13: "level 0
-// within 1 dB of the decimation"), and against the decimation's triangles over the base's own
-// vertices (the base's sites locked), which separates the choice of vertices from the choice
-// of triangles. Level 0 is the base domain's base mesh at full precision (no Draco
-// quantization: the geometry, not the coding). PSNR per the project's metric
-// (surface_distance.h), 20 log10(diagonal / RMS).
+// `semiwave bench-level0 [MESH...] [--samples N] [--json] [base domain options]`: the encoder's
+// level 0 against OpenMesh's quadric decimation of the input to the same vertex count (issue 13:
+// "level 0 within 1 dB of the decimation"), and against the decimation's triangles over the base's
+// own vertices (the base's sites locked), which separates the choice of vertices from the choice of
+// triangles. Level 0 is the base domain's base mesh at full precision (no Draco quantization: the
+// geometry, not the coding). PSNR per the project's metric (surface_distance.h), 20 log10(diagonal
+// / RMS).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +20,7 @@
 #include "codec/encoder/stream/encode_mesh.h"
 #include "tools/semiwave/command.h"
 #include "tools/semiwave/dev_meshes.h"
+#include "tools/semiwave/fidelity_options.h"
 
 namespace semiwave::cli {
 namespace {
@@ -28,6 +29,7 @@ struct BenchLevel0Args {
   std::vector<std::string> meshes;
   size_t samples = 50000;
   bool json = false;
+  FidelityOptions fidelity = stream::default_fidelity();  // the encoder's unless overridden
 };
 
 struct Level0Row {
@@ -36,10 +38,12 @@ struct Level0Row {
   double level0 = 0, same_vertices = 0, decimated = 0;  // PSNR, dB
 };
 
-Result<Level0Row> measure(const std::string& path, const DistanceOptions& metric) {
+Result<Level0Row> measure(const std::string& path, const FidelityOptions& fidelity,
+                          const DistanceOptions& metric) {
   Result<TriMesh> input = read_mesh_for_codec(path);
   if (!input.is_ok()) return input.status();
-  const stream::EncodeMeshOptions options;  // the encoder's defaults
+  stream::EncodeMeshOptions options;  // the encoder's defaults but for the base domain's options
+  options.fidelity = fidelity;
   Result<BaseDomain> domain = stream::build_encoder_domain(input.value(), options);
   if (!domain.is_ok()) return domain.status();
   const TriMesh& base = domain.value().base;
@@ -72,7 +76,7 @@ int run_bench_level0(const BenchLevel0Args& a) {
                 "same vertices", "decimated", "gap");
   }
   for (const std::string& path : a.meshes.empty() ? dev_mesh_paths() : a.meshes) {
-    Result<Level0Row> r = measure(path, metric);
+    Result<Level0Row> r = measure(path, a.fidelity, metric);
     if (!r.is_ok()) return report_error(r.status());
     const Level0Row& row = r.value();
     if (a.json) {
@@ -105,6 +109,7 @@ void setup_bench_level0(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "print the rows as JSON");
+  add_fidelity_options(cmd, &a->fidelity);
   cmd->callback([a] { exit_code() = run_bench_level0(*a); });
 }
 

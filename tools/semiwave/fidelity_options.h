@@ -36,6 +36,10 @@ inline void add_fidelity_options(CLI::App* cmd, FidelityOptions* fidelity) {
                   "less than this times the squared distance (0: never)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--flip-passes", fidelity->flip_passes,
+                  "base domain: rounds of fits and flips per domain build")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--flip-gain", fidelity->flip_least_gain,
                   "base domain: a flip must remove at least this times the mean diamond's "
                   "squared distance")

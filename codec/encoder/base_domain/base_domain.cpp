@@ -755,11 +755,21 @@ std::pair<uint32_t, uint32_t> edge_key(uint32_t u, uint32_t v) {
 // level 0 nothing and costs the base's regularity). Largest gains first, each in its
 // straightened diamond's square map: the curve is redrawn as the segment D -> C, and base faces
 // t1, t2 become (A, D, C) and (D, B, C); a diamond sharing a face with one flipped before it
-// waits for the next domain build. A flip keeps the base a manifold without repeated edges (C
-// and D not yet connected, A and B interior and keeping valence 3 or more). Then the adjacency
-// is rebuilt and the cut mesh's curves renumbered. *flipped: per base face, whether a flip
-// changed it.
-Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
+// waits for the next pass (FidelityOptions::flip_passes). A flip keeps the base a manifold
+// without repeated edges (C and D not yet connected, A and B interior and keeping valence 3 or
+// more). Then the adjacency is rebuilt and the cut mesh's curves renumbered. *flipped: per base
+// face, whether a flip changed it.
+// Each pass after the first refits only the diamonds the last one changed: `fits` keeps, per
+// base edge, its diamond's fit from the pass before, valid while neither of its faces was
+// flipped or lost a curve to the straightening after it (a diamond's patch and corners depend
+// on its two faces' curves alone).
+struct FlipFits {
+  std::vector<uint8_t> known;     // per base edge: fit (or fittable) holds
+  std::vector<uint8_t> fittable;  // the diamond has a patch with its four corners
+  std::vector<base_domain::DiamondFit> fit;
+};
+
+Status flip_edges(Builder& b, std::vector<uint8_t>* flipped, FlipFits* fits) {
   const HalfedgeConnectivity& ba = b.base_adjacency;
   const uint32_t edges = b.base_edge_count();
   flipped->assign(b.base_triangles.size(), 0);
@@ -795,16 +805,28 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
   std::vector<Wanted> wanted;
   double misfit = 0;
   size_t fitted = 0;
+  fits->known.resize(edges, 0);
+  fits->fittable.resize(edges, 0);
+  fits->fit.resize(edges);
   for (uint32_t e = 0; e < edges; ++e) {
     Diamond d{};
     if (!diamond(e, &d)) continue;
-    // The fit needs the diamond's surface points only; its map is solved for the flips alone.
-    const std::vector<uint32_t> sites = diamond_sites(b, e);
-    auto p = diamond_patch(b, e, d.t1, d.t2);
-    if (!p.is_ok() || base_domain::corner_positions(p.value(), sites).empty()) continue;
-    const std::array<Vec3, 4> corners = {b.mesh.positions[sites[0]], b.mesh.positions[sites[1]],
-                                         b.mesh.positions[sites[2]], b.mesh.positions[sites[3]]};
-    const base_domain::DiamondFit fit = base_domain::diamond_fit(p.value().positions, corners);
+    if (!fits->known[e]) {
+      // The fit needs the diamond's surface points only; its map is solved for the flips alone.
+      const std::vector<uint32_t> sites = diamond_sites(b, e);
+      auto p = diamond_patch(b, e, d.t1, d.t2);
+      fits->known[e] = 1;
+      fits->fittable[e] =
+          p.is_ok() && !base_domain::corner_positions(p.value(), sites).empty() ? 1 : 0;
+      if (fits->fittable[e]) {
+        const std::array<Vec3, 4> corners = {b.mesh.positions[sites[0]], b.mesh.positions[sites[1]],
+                                             b.mesh.positions[sites[2]],
+                                             b.mesh.positions[sites[3]]};
+        fits->fit[e] = base_domain::diamond_fit(p.value().positions, corners);
+      }
+    }
+    if (!fits->fittable[e]) continue;
+    const base_domain::DiamondFit fit = fits->fit[e];
     misfit += fit.current;
     ++fitted;
     if (fit.flipped < b.options.fidelity.flip_ratio * fit.current) {
@@ -867,6 +889,30 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped) {
     if (c != kNone) c = renumbered[c];
   }
   b.base_adjacency = std::move(rebuilt).value();
+  // The straightening after the flips redraws every edge of a flipped face, which changes the
+  // faces on both sides: their diamonds are fitted again in the next pass.
+  const HalfedgeConnectivity& nb = b.base_adjacency;
+  std::vector<uint8_t> changed(*flipped);
+  for (uint32_t f = 0; f < nb.face_count(); ++f) {
+    if (!(*flipped)[f]) continue;
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t t = nb.twin(3 * f + k);
+      if (t != HalfedgeConnectivity::kInvalid) changed[t / 3] = 1;
+    }
+  }
+  FlipFits next;
+  next.known.assign(edges, 0);
+  next.fittable.assign(edges, 0);
+  next.fit.resize(edges);
+  for (uint32_t e = 0; e < edges; ++e) {
+    const uint32_t r = renumbered[e];
+    const uint32_t h = nb.edge_halfedge(r), t = nb.twin(h);
+    if (changed[h / 3] || (t != HalfedgeConnectivity::kInvalid && changed[t / 3])) continue;
+    next.known[r] = fits->known[e];
+    next.fittable[r] = fits->fittable[e];
+    next.fit[r] = fits->fit[e];
+  }
+  *fits = std::move(next);
   return Status::ok();
 }
 
@@ -1001,9 +1047,11 @@ Result<BaseDomain> domain_from_tiling(const TriMesh& input, const HalfedgeConnec
   SEMIWAVE_RETURN_IF_ERROR(straighten(b));
   if (options.fidelity.flip_ratio > 0) {
     // The flipped diamonds' neighbours straightened again in their new diamonds.
-    std::vector<uint8_t> flipped;
-    SEMIWAVE_RETURN_IF_ERROR(flip_edges(b, &flipped));
-    if (std::find(flipped.begin(), flipped.end(), 1) != flipped.end()) {
+    FlipFits fits;
+    for (int pass = 0; pass < options.fidelity.flip_passes; ++pass) {
+      std::vector<uint8_t> flipped;
+      SEMIWAVE_RETURN_IF_ERROR(flip_edges(b, &flipped, &fits));
+      if (std::find(flipped.begin(), flipped.end(), 1) == flipped.end()) break;
       SEMIWAVE_RETURN_IF_ERROR(straighten(b, &flipped));
     }
     domain.base.triangles = b.base_triangles;
@@ -1051,10 +1099,13 @@ Result<BaseDomain> build_base_domain(const TriMesh& input, const BaseDomainOptio
   if (options.target_base_faces < 0 || options.straightening_passes < 0 ||
       options.fidelity.rounds < 0 || !(options.fidelity.max_stretch > 0) ||
       !(options.fidelity.max_area_share > 0) || !(options.fidelity.max_added_sites >= 0) ||
-      !(options.fidelity.decimation_spacing >= 0)) {
+      !(options.fidelity.decimation_spacing >= 0) || options.fidelity.flip_passes < 0 ||
+      !(options.fidelity.flip_ratio >= 0 && options.fidelity.flip_ratio <= 1) ||
+      !(options.fidelity.flip_least_gain >= 0)) {
     return Status(StatusCode::kInvalidArgument,
-                  "base domain: target_base_faces, straightening_passes, fidelity rounds and "
-                  "decimation_spacing must be >= 0, fidelity limits > 0");
+                  "base domain: target_base_faces, straightening_passes, fidelity rounds, "
+                  "decimation_spacing, flip_passes and flip_least_gain must be >= 0, fidelity "
+                  "limits > 0, flip_ratio in [0, 1]");
   }
   auto adjacency = validate_base_domain_input(input);
   if (!adjacency.is_ok()) return adjacency.status();

@@ -109,6 +109,9 @@ struct FidelityOptions {
   // data-dependent base triangulation; 0: the tiling's dual).
   double flip_ratio = 0;
   double flip_least_gain = 1;
+  // Rounds of fits and flips per domain build (each straightens the flipped diamonds'
+  // neighbours again before the next round fits every diamond anew).
+  int flip_passes = 1;
 };
 
 struct BaseDomainOptions {

@@ -96,6 +96,7 @@ FidelityOptions default_fidelity() {
   f.decimation_spacing = kDefaultDecimationSpacing;
   f.flip_ratio = kDefaultFlipRatio;
   f.flip_least_gain = kDefaultFlipLeastGain;
+  f.flip_passes = kDefaultFlipPasses;
   return f;
 }
 

@@ -86,6 +86,14 @@ inline constexpr double kDefaultDecimationSpacing = 0.5;
 // Ratios 0.5 and 0.85, and least gains 0, 0.5 and 2, did worse on at least one mesh (README).
 inline constexpr double kDefaultFlipRatio = 0.7;
 inline constexpr double kDefaultFlipLeastGain = 1.0;
+// Three rounds of fits and flips per domain build (FidelityOptions::flip_passes; a diamond next
+// to a flip is fitted again after its new neighbours are straightened, and may flip in turn).
+// Same command against one round: level 0 +0.04 (ChineseDragon-10kv) to +1.49 dB (fandisk), the
+// envelope's mean over 0.5-8 bpv from -0.09 (bunny00) to +0.70 dB (fandisk), +0.18 over the 9;
+// bunny00's and knot1's flips end after 3 rounds, fandisk's after 5, and rounds until none is
+// left gave +0.17. The later rounds refit only the diamonds the last one changed: bunny00's
+// base domain takes 0.37 s more (2.9 -> 3.3 s).
+inline constexpr int kDefaultFlipPasses = 3;
 FidelityOptions default_fidelity();
 
 // EncodeMeshOptions::stream.levels value: choose J with levels_for_mesh.

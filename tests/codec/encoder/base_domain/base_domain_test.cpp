@@ -126,6 +126,18 @@ TEST_CASE("edge flips keep the domain valid and bring the flat base closer to th
       CHECK(d.base.triangles != plain.domain.base.triangles);
       INFO("misfit " << flat_base_misfit(d) << " against " << flat_base_misfit(plain.domain));
       CHECK(flat_base_misfit(d) < flat_base_misfit(plain.domain));
+      // More rounds (the encoder's default 3): the flipped diamonds' neighbours fitted again
+      // in their new shape, and flipped where that pays.
+      options.fidelity.flip_passes = 3;
+      auto rounds = build_base_domain(plain.input, options);
+      INFO(rounds.status().to_string());
+      REQUIRE(rounds.is_ok());
+      check_domain(plain.input, rounds.value());
+      INFO(rounds.value().stats.flipped_edges << " edges flipped in 3 rounds");
+      CHECK(rounds.value().stats.flipped_edges > d.stats.flipped_edges);
+      CHECK(rounds.value().base.positions == plain.domain.base.positions);
+      INFO("misfit " << flat_base_misfit(rounds.value()) << " in 3 rounds");
+      CHECK(flat_base_misfit(rounds.value()) < flat_base_misfit(d));
     }
   }
 }
@@ -168,6 +180,14 @@ TEST_CASE("inputs the base domain cannot take give clear errors", "[base_domain]
     auto r = build_base_domain(test::icosphere(3), options);
     REQUIRE(!r.is_ok());
     CHECK(r.status().code() == StatusCode::kInvalidArgument);
+    options.straightening_passes = 1;
+    options.fidelity.flip_passes = -1;
+    CHECK(build_base_domain(test::icosphere(3), options).status().code() ==
+          StatusCode::kInvalidArgument);
+    options.fidelity.flip_passes = 1;
+    options.fidelity.flip_ratio = std::nan("");
+    CHECK(build_base_domain(test::icosphere(3), options).status().code() ==
+          StatusCode::kInvalidArgument);
   }
 }
 

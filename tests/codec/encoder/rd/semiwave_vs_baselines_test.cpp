@@ -70,15 +70,15 @@ TEST_CASE("every Semiwave layer lowers the error and costs bytes", "[rd][semiwav
     // A prediction reads the same bytes as its prefix and is closer to the input than the
     // prefix's own level on the smooth cow (measured: 5% to 24% lower RMS). On the CAD fandisk
     // the coarse levels follow the creases (decimation-guided sites, base edges flipped onto
-    // them: encode_mesh.h) and the smooth butterfly prediction rounds them off: level 0 RMS
-    // 0.00567 against 0.00708 predicted, level 1 0.00250 against 0.00263 (level 2's prediction
-    // is closer again); a sanity bound of 30 % there.
+    // them in three rounds: encode_mesh.h) and the smooth butterfly prediction rounds them off:
+    // level 0 RMS 0.00475 against 0.00661 predicted, level 1 0.00227 against 0.00252 (level 2's
+    // prediction is closer again); sanity bounds of 50 % and 30 % there.
     for (size_t k = 0; k < predicted.size() && k < levels.size(); ++k) {
       INFO(mesh << " level " << k << " predicted");
       CHECK(predicted[k].level == static_cast<int>(k));
       CHECK(predicted[k].bytes == levels[k].bytes);
       if (mesh == "fandisk.off" && k < 2) {
-        CHECK(predicted[k].rms < 1.3 * levels[k].rms);
+        CHECK(predicted[k].rms < (k == 0 ? 1.5 : 1.3) * levels[k].rms);
       } else {
         CHECK(predicted[k].rms < levels[k].rms);
       }
