@@ -227,13 +227,10 @@ class alignas(64) FaceSynthesizer {
     for (int start = 0; start < row.count; start += LaneOutput::kCapacity) {
       const int count = std::min(row.count - start, LaneOutput::kCapacity);
       const uint32_t first = row.first + static_cast<uint32_t>(start * row.index_step);
+      run.zero_detail = true;  // without coefficients the local details stay 0
       if (q_.normal != nullptr) {
         const uint32_t o = first - coarse_count_;
-        if (row.index_step == 1) {
-          dequantize<1>(o, count);
-        } else {
-          dequantize<2>(o, count);
-        }
+        run.zero_detail = row.index_step == 1 ? dequantize<1>(o, count) : dequantize<2>(o, count);
       }
       const int first_cell = offset(row.xi + start * row.di, row.xk + start * row.dk);
       int given = 0;
@@ -300,18 +297,21 @@ class alignas(64) FaceSynthesizer {
   }
 
   // The local details of `count` lanes from new vertex o on, every kStep-th (a constant,
-  // so that the loop vectorizes).
+  // so that the loop vectorizes); true when all of them are 0.
   template <int kStep>
-  void dequantize(uint32_t o, int count) {
+  bool dequantize(uint32_t o, int count) {
     const int32_t* qn = q_.normal + o;
     const int32_t* qt = q_.tangent + o;
     const int32_t* qb = q_.bitangent + o;
     const double sn = q_.steps.normal, st = q_.steps.tangent;
+    int32_t any = 0;
     for (int lane = 0; lane < count; ++lane) {
       lanes_.local[0][lane] = qn[lane * kStep] * sn;
       lanes_.local[1][lane] = qt[lane * kStep] * st;
       lanes_.local[2][lane] = qb[lane * kStep] * st;
+      any |= qn[lane * kStep] | qt[lane * kStep] | qb[lane * kStep];
     }
+    return any == 0;
   }
 
   // New vertex `index` on the boundary edge from lattice point (xi, xk) of face f in

@@ -106,7 +106,7 @@ inline __attribute__((always_inline)) void unit_normal(const double (&a)[3], con
 }
 
 // One loop body for unit and other steps: `kUnit` lets the compiler see contiguous loads.
-template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kUnit, bool kGiven>
+template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kUnit, bool kGiven, bool kZero>
 inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int count, int step,
                                                         LaneOutput* __restrict o) {
   SEMIWAVE_INDEPENDENT_ITERATIONS
@@ -128,18 +128,21 @@ inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int co
     const double len = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2);
     const double rl = 1.0 / len;
     const double n0 = s0 * rl, n1 = s1 * rl, n2 = s2 * rl;
-    // tangent = normalized(edge - dot(edge, normal) normal)
-    const double en = e0 * n0 + e1 * n1 + e2 * n2;
-    const double t0 = e0 - n0 * en, t1 = e1 - n1 * en, t2 = e2 - n2 * en;
-    const double tt = t0 * t0 + t1 * t1 + t2 * t2;
-    const double ee = e0 * e0 + e1 * e1 + e2 * e2;
-    const double rt = 1.0 / std::sqrt(tt);
-    const double w0 = t0 * rt, w1 = t1 * rt, w2 = t2 * rt;
-    // bitangent = normal x tangent
-    const double b0 = n1 * w2 - n2 * w1, b1 = n2 * w0 - n0 * w2, b2 = n0 * w1 - n1 * w0;
     // Without short-circuits (&, not &&): no branch in the loop.
-    const bool ok = (q1 > 0.0) & (q2 > 0.0) & (len > 1e-6) & (len <= DBL_MAX) &
-                    (tt >= kTangentRatio2 * ee) & (ee >= kMinEdge2) & (tt <= DBL_MAX);
+    bool ok = (q1 > 0.0) & (q2 > 0.0) & (len > 1e-6) & (len <= DBL_MAX);
+    double w0 = 0, w1 = 0, w2 = 0, b0 = 0, b1 = 0, b2 = 0;
+    if (!kZero) {
+      // tangent = normalized(edge - dot(edge, normal) normal)
+      const double en = e0 * n0 + e1 * n1 + e2 * n2;
+      const double t0 = e0 - n0 * en, t1 = e1 - n1 * en, t2 = e2 - n2 * en;
+      const double tt = t0 * t0 + t1 * t1 + t2 * t2;
+      const double ee = e0 * e0 + e1 * e1 + e2 * e2;
+      const double rt = 1.0 / std::sqrt(tt);
+      w0 = t0 * rt, w1 = t1 * rt, w2 = t2 * rt;
+      // bitangent = normal x tangent
+      b0 = n1 * w2 - n2 * w1, b1 = n2 * w0 - n0 * w2, b2 = n0 * w1 - n1 * w0;
+      ok = ok & (tt >= kTangentRatio2 * ee) & (ee >= kMinEdge2) & (tt <= DBL_MAX);
+    }
     // The base point: the prediction, its normal part, or the midpoint on a crease.
     double p0 = predict<kStencil>(s, 0, i), p1 = predict<kStencil>(s, 1, i),
            p2 = predict<kStencil>(s, 2, i);
@@ -165,11 +168,16 @@ inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int co
       p1 = select(creased, m1, p1);
       p2 = select(creased, m2, p2);
     }
-    // to_world(frame, local) + base point
-    const double l0 = o->local[0][lane], l1 = o->local[1][lane], l2 = o->local[2][lane];
-    const double out0 = (n0 * l0 + w0 * l1 + b0 * l2) + p0;
-    const double out1 = (n1 * l0 + w1 * l1 + b1 * l2) + p1;
-    const double out2 = (n2 * l0 + w2 * l1 + b2 * l2) + p2;
+    // to_world(frame, local) + base point; with zero detail +-0 + p = p where p != 0.
+    double out0 = p0, out1 = p1, out2 = p2;
+    if (kZero) {
+      ok = ok & (p0 != 0.0) & (p1 != 0.0) & (p2 != 0.0);
+    } else {
+      const double l0 = o->local[0][lane], l1 = o->local[1][lane], l2 = o->local[2][lane];
+      out0 = (n0 * l0 + w0 * l1 + b0 * l2) + p0;
+      out1 = (n1 * l0 + w1 * l1 + b1 * l2) + p1;
+      out2 = (n2 * l0 + w2 * l1 + b2 * l2) + p2;
+    }
     o->out[0][lane] = out0;
     o->out[1][lane] = out1;
     o->out[2][lane] = out2;
@@ -179,25 +187,35 @@ inline __attribute__((always_inline)) void finish_lanes(const Streams& s, int co
   }
 }
 
+template <Stencil kStencil, bool kNormalPart, bool kCrease, bool kZero>
+inline __attribute__((always_inline)) void finish_steps(const Streams& s, const LaneRun& run,
+                                                        LaneOutput* o) {
+  // Given predictions come only near base vertices and boundaries: a few rows of a face.
+  if constexpr (!kLoopVariants) {
+    finish_lanes<kStencil, kNormalPart, kCrease, false, true, kZero>(s, run.count, run.step, o);
+  } else if (run.step == 1) {
+    if (run.given) {
+      finish_lanes<kStencil, kNormalPart, kCrease, true, true, kZero>(s, run.count, 1, o);
+    } else {
+      finish_lanes<kStencil, kNormalPart, kCrease, true, false, kZero>(s, run.count, 1, o);
+    }
+  } else if (run.given) {
+    finish_lanes<kStencil, kNormalPart, kCrease, false, true, kZero>(s, run.count, run.step, o);
+  } else {
+    finish_lanes<kStencil, kNormalPart, kCrease, false, false, kZero>(s, run.count, run.step, o);
+  }
+}
+
 template <Stencil kStencil, bool kNormalPart, bool kCrease>
 inline __attribute__((always_inline)) void finish_any(const LaneRun& run, LaneOutput* o) {
   Streams s;
   for (int k = 0; k < kLanePoints; ++k)
     for (int j = 0; j < 3; ++j)
       s.at[k][j] = run.positions + j * run.cells + run.first + run.offset[k];
-  // Given predictions come only near base vertices and boundaries: a few rows of a face.
-  if constexpr (!kLoopVariants) {
-    finish_lanes<kStencil, kNormalPart, kCrease, false, true>(s, run.count, run.step, o);
-  } else if (run.step == 1) {
-    if (run.given) {
-      finish_lanes<kStencil, kNormalPart, kCrease, true, true>(s, run.count, 1, o);
-    } else {
-      finish_lanes<kStencil, kNormalPart, kCrease, true, false>(s, run.count, 1, o);
-    }
-  } else if (run.given) {
-    finish_lanes<kStencil, kNormalPart, kCrease, false, true>(s, run.count, run.step, o);
+  if (run.zero_detail) {
+    finish_steps<kStencil, kNormalPart, kCrease, true>(s, run, o);
   } else {
-    finish_lanes<kStencil, kNormalPart, kCrease, false, false>(s, run.count, run.step, o);
+    finish_steps<kStencil, kNormalPart, kCrease, false>(s, run, o);
   }
 }
 

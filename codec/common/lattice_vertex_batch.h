@@ -39,6 +39,10 @@ struct LaneRun {
   int offset[kLanePoints] = {};
   int count = 0;       // at most LaneOutput::kCapacity
   bool given = false;  // some lanes take their prediction from LaneOutput::p (LaneOutput::given)
+  // Every lane's local detail is +-0 (most of a finest level's): the frame's tangent and
+  // bitangent are not needed, since to_world then gives +-0 and the position is the base point
+  // (a lane whose base point has a zero coordinate, where that sign would show, is flagged).
+  bool zero_detail = false;
 };
 
 struct LaneOutput {

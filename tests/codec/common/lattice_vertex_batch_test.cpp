@@ -108,9 +108,11 @@ Awkward awkward(std::mt19937& rng) {
 
 // Runs `cases` as lanes of runs with the given cell step and checks every ok lane.
 // Returns which lanes were ok.
-// With `given`, every third lane takes a prediction of its own (LaneOutput::given).
+// With `given`, every third lane takes a prediction of its own (LaneOutput::given); with
+// `zero_detail` (LaneRun::zero_detail) every local must be +-0.
 std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& cases,
-                              const std::vector<Vec3>& locals, int step, bool given = false) {
+                              const std::vector<Vec3>& locals, int step, bool given = false,
+                              bool zero_detail = false) {
   const int lanes = LaneOutput::kCapacity;
   std::vector<bool> ok(cases.size(), false);
   for (size_t first = 0; first < cases.size(); first += lanes) {
@@ -126,6 +128,7 @@ std::vector<bool> check_lanes(const LaneRule& rule, const std::vector<Stencil>& 
     run.step = step;
     run.count = count;
     run.given = given;
+    run.zero_detail = zero_detail;
     for (int k = 0; k < kLanePoints; ++k) run.offset[k] = k * span;
     LaneOutput out;
     const auto given_p = [&](int i) {
@@ -184,6 +187,16 @@ TEST_CASE("lanes: ok lanes hold finish_vertex's bits on ordinary geometry", "[la
   std::uniform_int_distribution<int> q(-9, 9);
   std::vector<Vec3> locals = {{0, 0, 0}, {-0.0, 0, 0}};
   for (int i = 0; i < 40; ++i) locals.push_back({q(rng) * 0.004, q(rng) * 0.008, q(rng) * 0.008});
+  // Zero details (a finest level's usual case): the frame's tangent is skipped. Lanes whose
+  // base point has a zero coordinate (the planar stencils below: z = 0) must be redone, as
+  // +-0 + 0 would show the tangent's sign.
+  const std::vector<Vec3> zeros = {{0, 0, 0}, {-0.0, 0, -0.0}, {0, -0.0, 0}};
+  std::vector<Stencil> planar;
+  for (int i = 0; i < 64; ++i) {
+    Stencil t = ordinary(rng, 1.0);
+    for (Vec3& v : t) v.z = 0;
+    planar.push_back(t);
+  }
   for (const LaneRule& rule : every_rule()) {
     for (int step : {1, 3}) {
       for (bool given : {false, true}) {
@@ -191,6 +204,16 @@ TEST_CASE("lanes: ok lanes hold finish_vertex's bits on ordinary geometry", "[la
         const std::vector<bool> ok = check_lanes(rule, cases, locals, step, given);
         CHECK(static_cast<size_t>(std::count(ok.begin(), ok.end(), true)) >=
               cases.size() * 95 / 100);
+        const std::vector<bool> zero_ok = check_lanes(rule, cases, zeros, step, given, true);
+        CHECK(static_cast<size_t>(std::count(zero_ok.begin(), zero_ok.end(), true)) >=
+              cases.size() * 95 / 100);
+        const std::vector<bool> planar_ok = check_lanes(rule, planar, zeros, step, given, true);
+        for (size_t i = 0; i < planar.size(); ++i) {
+          // A given prediction has z = 1/3; the other lanes' base points lie in the plane z = 0
+          // (butterfly-normal's normal part is 0 there too).
+          INFO("planar lane " << i);
+          if (!(given && i % 3 == 0)) CHECK(!planar_ok[i]);
+        }
       }
     }
   }
@@ -203,9 +226,11 @@ TEST_CASE("lanes: where local_frame branches, a lane is redone or exact", "[latt
   for (const LaneRule& rule : every_rule()) {
     for (bool given : {false, true}) {
       const std::vector<bool> ok = check_lanes(rule, a.cases, locals, 1, given);
+      const std::vector<bool> zero_ok = check_lanes(rule, a.cases, {{0, 0, 0}}, 1, given, true);
       for (size_t i = 0; i < a.cases.size(); ++i) {
         INFO("case " << i << (given ? ", given predictions" : ""));
         if (a.must_redo[i]) CHECK(!ok[i]);
+        if (a.must_redo[i]) CHECK(!zero_ok[i]);
       }
     }
   }
