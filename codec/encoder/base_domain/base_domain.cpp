@@ -808,23 +808,35 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped, FlipFits* fits) {
   fits->known.resize(edges, 0);
   fits->fittable.resize(edges, 0);
   fits->fit.resize(edges);
+  // The diamonds not fitted yet, each on its own (patches read the cut mesh only).
+  std::vector<uint32_t> unfitted;
+  for (uint32_t e = 0; e < edges; ++e) {
+    Diamond d{};
+    if (diamond(e, &d) && !fits->known[e]) unfitted.push_back(e);
+  }
+  SEMIWAVE_RETURN_IF_ERROR(
+      parallel::parallel_for(unfitted.size(), b.options.parallel.threads, [&](size_t i) {
+        const uint32_t e = unfitted[i];
+        Diamond d{};
+        diamond(e, &d);
+        // The fit needs the diamond's surface points only; its map is solved for the flips
+        // alone.
+        const std::vector<uint32_t> sites = diamond_sites(b, e);
+        auto p = diamond_patch(b, e, d.t1, d.t2);
+        fits->known[e] = 1;
+        fits->fittable[e] =
+            p.is_ok() && !base_domain::corner_positions(p.value(), sites).empty() ? 1 : 0;
+        if (fits->fittable[e]) {
+          const std::array<Vec3, 4> corners = {
+              b.mesh.positions[sites[0]], b.mesh.positions[sites[1]], b.mesh.positions[sites[2]],
+              b.mesh.positions[sites[3]]};
+          fits->fit[e] = base_domain::diamond_fit(p.value().positions, corners);
+        }
+        return Status::ok();
+      }));
   for (uint32_t e = 0; e < edges; ++e) {
     Diamond d{};
     if (!diamond(e, &d)) continue;
-    if (!fits->known[e]) {
-      // The fit needs the diamond's surface points only; its map is solved for the flips alone.
-      const std::vector<uint32_t> sites = diamond_sites(b, e);
-      auto p = diamond_patch(b, e, d.t1, d.t2);
-      fits->known[e] = 1;
-      fits->fittable[e] =
-          p.is_ok() && !base_domain::corner_positions(p.value(), sites).empty() ? 1 : 0;
-      if (fits->fittable[e]) {
-        const std::array<Vec3, 4> corners = {b.mesh.positions[sites[0]], b.mesh.positions[sites[1]],
-                                             b.mesh.positions[sites[2]],
-                                             b.mesh.positions[sites[3]]};
-        fits->fit[e] = base_domain::diamond_fit(p.value().positions, corners);
-      }
-    }
     if (!fits->fittable[e]) continue;
     const base_domain::DiamondFit fit = fits->fit[e];
     misfit += fit.current;
