@@ -40,8 +40,8 @@ semiwave="$build/tools/semiwave"
 native_decode="$build/tools/examples/native_decode"
 "$root/tools/fetch_test_data.sh" > /dev/null
 
-# The bunny at a fine step (85 KB, 18 bits per input vertex): its header and base mesh are 1.2 % of the
-# stream. At the default step (9.5 KB) the header and base mesh alone are 7.6 %.
+# The bunny at a fine step (168 KB, 36 bits per input vertex, J = 6): its header and base mesh are
+# 0.65 % of the stream. At the default step (10.7 KB) the header and base mesh alone are 7.4 %.
 site="$wasm_build/site"
 "$root/tools/viewer/build_site.sh" "$site" "$wasm_build"
 "$semiwave" encode "${SEMIWAVE_DATA_DIR:-$HOME/.cache/semiwave/meshes}/bunny00.off" "$site/bunny.swv" \
