@@ -109,8 +109,8 @@ struct FidelityOptions {
   // data-dependent base triangulation; 0: the tiling's dual).
   double flip_ratio = 0;
   double flip_least_gain = 1;
-  // Rounds of fits and flips per domain build (each straightens the flipped diamonds'
-  // neighbours again before the next round fits every diamond anew).
+  // Rounds of fits and flips per domain build, until a round flips nothing: each straightens
+  // the flipped diamonds' neighbours again, and the next fits the diamonds that changed.
   int flip_passes = 1;
 };
 
