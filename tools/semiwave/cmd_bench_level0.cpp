@@ -1,10 +1,11 @@
-// `semiwave bench-level0 [MESH...] [--samples N] [--json] [base domain options]`: the encoder's
-// level 0 against OpenMesh's quadric decimation of the input to the same vertex count (issue 13:
-// "level 0 within 1 dB of the decimation"), and against the decimation's triangles over the base's
-// own vertices (the base's sites locked), which separates the choice of vertices from the choice of
-// triangles. Level 0 is the base domain's base mesh at full precision (no Draco quantization: the
-// geometry, not the coding). PSNR per the project's metric (surface_distance.h), 20 log10(diagonal
-// / RMS).
+// `semiwave bench-level0 [MESH...] [--samples N] [--json] [base domain options]`: the
+// encoder's level 0 against OpenMesh's quadric decimation of the input to the same vertex count
+// (issue 13: "level 0 within 1 dB of the decimation"), and against the decimation's triangles
+// over the base's own vertices (the base's sites locked), which separates the choice of
+// vertices from the choice of triangles. Level 0 is the base domain's base mesh at full
+// precision (no Draco quantization: the geometry, not the coding). PSNR per the project's
+// metric (surface_distance.h), 20 log10(diagonal / RMS). The base domain options are encode's
+// (--flip-passes, --decimation-spacing, ...), so that a variant's level 0 can be measured.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
