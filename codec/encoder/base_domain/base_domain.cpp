@@ -764,8 +764,8 @@ std::pair<uint32_t, uint32_t> edge_key(uint32_t u, uint32_t v) {
 // flipped or lost a curve to the straightening after it (a diamond's patch and corners depend
 // on its two faces' curves alone).
 struct FlipFits {
-  std::vector<uint8_t> known;     // per base edge: fit (or fittable) holds
-  std::vector<uint8_t> fittable;  // the diamond has a patch with its four corners
+  enum State : uint8_t { kUnknown, kUnfittable, kFitted };  // kUnfittable: no patch with corners
+  std::vector<uint8_t> state;                               // per base edge
   std::vector<base_domain::DiamondFit> fit;
 };
 
@@ -805,44 +805,46 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped, FlipFits* fits) {
   std::vector<Wanted> wanted;
   double misfit = 0;
   size_t fitted = 0;
-  fits->known.resize(edges, 0);
-  fits->fittable.resize(edges, 0);
+  fits->state.resize(edges, FlipFits::kUnknown);
   fits->fit.resize(edges);
-  // The diamonds not fitted yet, each on its own (patches read the cut mesh only).
-  std::vector<uint32_t> unfitted;
-  for (uint32_t e = 0; e < edges; ++e) {
-    Diamond d{};
-    if (diamond(e, &d) && !fits->known[e]) unfitted.push_back(e);
-  }
-  SEMIWAVE_RETURN_IF_ERROR(
-      parallel::parallel_for(unfitted.size(), b.options.parallel.threads, [&](size_t i) {
-        const uint32_t e = unfitted[i];
-        Diamond d{};
-        diamond(e, &d);
-        // The fit needs the diamond's surface points only; its map is solved for the flips
-        // alone.
-        const std::vector<uint32_t> sites = diamond_sites(b, e);
-        auto p = diamond_patch(b, e, d.t1, d.t2);
-        fits->known[e] = 1;
-        fits->fittable[e] =
-            p.is_ok() && !base_domain::corner_positions(p.value(), sites).empty() ? 1 : 0;
-        if (fits->fittable[e]) {
-          const std::array<Vec3, 4> corners = {
-              b.mesh.positions[sites[0]], b.mesh.positions[sites[1]], b.mesh.positions[sites[2]],
-              b.mesh.positions[sites[3]]};
-          fits->fit[e] = base_domain::diamond_fit(p.value().positions, corners);
-        }
-        return Status::ok();
-      }));
+  // The flippable diamonds; those not fitted yet are fitted each on its own (patches read the
+  // cut mesh only).
+  struct Candidate {
+    uint32_t e;
+    Diamond d;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<size_t> unfitted;
   for (uint32_t e = 0; e < edges; ++e) {
     Diamond d{};
     if (!diamond(e, &d)) continue;
-    if (!fits->fittable[e]) continue;
-    const base_domain::DiamondFit fit = fits->fit[e];
+    if (fits->state[e] == FlipFits::kUnknown) unfitted.push_back(candidates.size());
+    candidates.push_back({e, d});
+  }
+  SEMIWAVE_RETURN_IF_ERROR(
+      parallel::parallel_for(unfitted.size(), b.options.parallel.threads, [&](size_t i) {
+        const Candidate& c = candidates[unfitted[i]];
+        // The fit needs the diamond's surface points only; its map is solved for the flips
+        // alone.
+        const std::vector<uint32_t> sites = diamond_sites(b, c.e);
+        auto p = diamond_patch(b, c.e, c.d.t1, c.d.t2);
+        fits->state[c.e] = FlipFits::kUnfittable;
+        if (p.is_ok() && !base_domain::corner_positions(p.value(), sites).empty()) {
+          const std::array<Vec3, 4> corners = {
+              b.mesh.positions[sites[0]], b.mesh.positions[sites[1]], b.mesh.positions[sites[2]],
+              b.mesh.positions[sites[3]]};
+          fits->fit[c.e] = base_domain::diamond_fit(p.value().positions, corners);
+          fits->state[c.e] = FlipFits::kFitted;
+        }
+        return Status::ok();
+      }));
+  for (const Candidate& c : candidates) {
+    if (fits->state[c.e] != FlipFits::kFitted) continue;
+    const base_domain::DiamondFit fit = fits->fit[c.e];
     misfit += fit.current;
     ++fitted;
     if (fit.flipped < b.options.fidelity.flip_ratio * fit.current) {
-      wanted.push_back({fit.current - fit.flipped, e});
+      wanted.push_back({fit.current - fit.flipped, c.e});
     }
   }
   // The largest gains first, each diamond sharing no face with one flipped before it.
@@ -913,15 +915,13 @@ Status flip_edges(Builder& b, std::vector<uint8_t>* flipped, FlipFits* fits) {
     }
   }
   FlipFits next;
-  next.known.assign(edges, 0);
-  next.fittable.assign(edges, 0);
+  next.state.assign(edges, FlipFits::kUnknown);
   next.fit.resize(edges);
   for (uint32_t e = 0; e < edges; ++e) {
     const uint32_t r = renumbered[e];
     const uint32_t h = nb.edge_halfedge(r), t = nb.twin(h);
     if (changed[h / 3] || (t != HalfedgeConnectivity::kInvalid && changed[t / 3])) continue;
-    next.known[r] = fits->known[e];
-    next.fittable[r] = fits->fittable[e];
+    next.state[r] = fits->state[e];
     next.fit[r] = fits->fit[e];
   }
   *fits = std::move(next);
