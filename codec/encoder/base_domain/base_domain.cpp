@@ -384,9 +384,9 @@ Status cut_initial_curves(Builder& b) {
 }
 
 // The square map of a base edge's diamond made ahead of its turn: the patch built from the cut
-// mesh on the straightening's thread, its map solved by a worker (or by that thread, if it gets
-// there first), used at the edge's turn if the diamond is unchanged by then. Only for diamonds
-// without dividing edges (the others, about one in ten, are mapped at their turn).
+// mesh on the straightening's thread (its dividing edges split there), its map solved by a
+// worker (or by that thread, if it gets there first), used at the edge's turn if the diamond is
+// unchanged by then. A diamond that cannot be prepared (degenerate) is mapped at its turn.
 struct DiamondMap {
   bool computed = false;  // tried (a diamond that could not be mapped ahead maps at its turn)
   bool direct = false;    // patch, corners and the record below are there; uv once solved
@@ -414,25 +414,34 @@ void record_diamond(const Builder& b, uint32_t t1, uint32_t t2, DiamondMap* d) {
   }
 }
 
-// Whether the cut mesh still reads as it did when the direct map `d` was made, so that
-// collect_faces and make_patch would build the same patch from it (every face they reach is
-// reached through the recorded halfedges, and the patch is made of the recorded triangles and
-// positions) and split_dividing_edges would still find no edge to split.
-bool diamond_unchanged(const Builder& b, uint32_t t1, uint32_t t2, const DiamondMap& d) {
+// Whether the cut mesh still reads as it did when the direct map `d` of base edge e's diamond
+// was made, so that collect_faces and make_patch would build the same patch from it (every face
+// they reach is reached through the recorded halfedges, and the patch is made of the recorded
+// triangles and positions) and split_dividing_edges would still find no edge to split. Beyond a
+// halfedge on another edge's curve neither looks (collect_faces does not cross it, and
+// dividing_edges skips a twin outside the patch), so the faces there may have changed: they do
+// when a neighbouring diamond is straightened.
+bool diamond_unchanged(const Builder& b, uint32_t e, uint32_t t1, uint32_t t2,
+                       const DiamondMap& d) {
   if (d.seeds[0] != b.region_seed[t1] || d.seeds[1] != b.region_seed[t2]) return false;
   const Patch& p = d.patch;
   for (uint32_t s : d.seeds) {  // a seed outside the patch (none expected) is not checked here
     if (s != kNone && !std::binary_search(p.faces.begin(), p.faces.end(), s)) return false;
   }
+  const auto outside = [&p](uint32_t twin) {
+    return twin == kNone || !std::binary_search(p.faces.begin(), p.faces.end(), twin / 3);
+  };
   for (size_t i = 0; i < p.faces.size(); ++i) {
     const uint32_t f = p.faces[i];
     if (f >= b.mesh.face_count() || b.mesh.region[f] != d.region[i]) return false;
     for (uint32_t k = 0; k < 3; ++k) {
       const size_t j = 3 * i + k;
-      const uint32_t t = b.mesh.twin[3 * f + k];
-      if (b.mesh.triangles[f][k] != p.vertices[p.triangles[i][k]] || t != d.twin[j] ||
-          b.mesh.curve[3 * f + k] != d.curve[j] ||
-          (t == kNone ? kNone : b.mesh.region[t / 3]) != d.twin_region[j]) {
+      const uint32_t t = b.mesh.twin[3 * f + k], c = b.mesh.curve[3 * f + k];
+      if (b.mesh.triangles[f][k] != p.vertices[p.triangles[i][k]] || c != d.curve[j]) {
+        return false;
+      }
+      if (c != kNone && c != e && outside(t) && outside(d.twin[j])) continue;
+      if (t != d.twin[j] || (t == kNone ? kNone : b.mesh.region[t / 3]) != d.twin_region[j]) {
         return false;
       }
     }
@@ -467,22 +476,35 @@ Result<Patch> diamond_patch(const Builder& b, uint32_t e, uint32_t t1, uint32_t 
       "a base edge's diamond");
 }
 
-// What straighten_edge does before inserting the segment (the diamond's patch, checked for
-// dividing edges), ahead of its turn: reads the cut mesh, so on the thread that changes it.
-DiamondMap prepare_diamond(const Builder& b, uint32_t e) {
+// The patch of base faces t1 and t2, the diamond of interior base edge e, with the input edges
+// that would divide it split (its map needs them split); false when it is degenerate or still
+// divided after one split.
+bool split_diamond_patch(Builder& b, uint32_t e, uint32_t t1, uint32_t t2,
+                         const std::vector<uint32_t>& sites, Patch* p) {
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    auto patch = diamond_patch(b, e, t1, t2);
+    if (!patch.is_ok()) return false;
+    *p = std::move(patch.value());
+    if (base_domain::corner_positions(*p, sites).empty()) return false;
+    if (base_domain::split_dividing_edges(b.mesh, *p, sites) == 0) return true;
+  }
+  return false;
+}
+
+// What straighten_edge does before inserting the segment (the diamond's patch, its dividing
+// edges split), ahead of its turn: changes the cut mesh inside the diamond only, so on the
+// thread that changes it, once the diamond is final.
+DiamondMap prepare_diamond(Builder& b, uint32_t e) {
   DiamondMap out;
   out.computed = true;
   const HalfedgeConnectivity& ba = b.base_adjacency;
   const uint32_t h = ba.edge_halfedge(e), ht = ba.twin(h);
   const uint32_t t1 = h / 3, t2 = ht / 3;
-  auto patch = diamond_patch(b, e, t1, t2);
-  if (!patch.is_ok()) return out;
   const std::vector<uint32_t> sites = diamond_sites(b, e);
-  if (base_domain::corner_positions(patch.value(), sites).empty() ||
-      !base_domain::dividing_edges(b.mesh, patch.value(), sites).empty()) {
+  if (t1 == t2 || !split_diamond_patch(b, e, t1, t2, sites, &out.patch)) {
+    out.patch = Patch{};
     return out;
   }
-  out.patch = std::move(patch).value();
   out.corners = sites;
   out.direct = true;
   record_diamond(b, t1, t2, &out);
@@ -496,8 +518,8 @@ void solve_diamond(const Builder& b, DiamondMap* d) {
       base_domain::map_patch(d->patch, d->corners, diamond_square(), map_options, &d->fallbacks);
 }
 
-// Solves prepared diamonds on worker threads while the straightening goes on: push(e) after
-// maps[e] is prepared; take(e) at e's turn solves it on the caller's thread unless a worker has
+// Solves prepared diamonds on worker threads while the straightening goes on: push(i) after
+// maps[i] is prepared; take(i) at i's turn solves it on the caller's thread unless a worker has
 // started it (then waits for it). Each map is solved once, by whoever claims it, from the
 // prepared diamond alone, so the maps do not depend on the threads.
 class DiamondSolver {
@@ -559,8 +581,9 @@ class DiamondSolver {
         std::unique_lock<std::mutex> guard(lock_);
         wake_.wait(guard, [&] { return stop_ || !queue_.empty(); });
         if (stop_) return;
-        e = queue_.front();
-        queue_.pop_front();
+        // The latest pushed: the farthest from the caller's turn, which claims from the front.
+        e = queue_.back();
+        queue_.pop_back();
       }
       if (!claim(e)) continue;  // the caller got there first
       solve_diamond(b_, &maps_[e]);
@@ -586,14 +609,7 @@ class DiamondSolver {
 // square with corners `sites` (A, D, B, C); false when the diamond is degenerate.
 bool map_diamond(Builder& b, uint32_t e, uint32_t t1, uint32_t t2,
                  const std::vector<uint32_t>& sites, Patch* p, std::vector<Vec2>* uv) {
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    auto patch = diamond_patch(b, e, t1, t2);
-    if (!patch.is_ok()) return false;
-    *p = std::move(patch.value());
-    if (base_domain::corner_positions(*p, sites).empty()) return false;
-    if (base_domain::split_dividing_edges(b.mesh, *p, sites) == 0) break;
-    if (attempt == 1) return false;
-  }
+  if (!split_diamond_patch(b, e, t1, t2, sites, p)) return false;
   base_domain::PatchMapOptions map_options{b.options.weights};
   auto map =
       base_domain::map_patch(*p, sites, diamond_square(), map_options, &b.stats.param_fallbacks);
@@ -661,7 +677,7 @@ bool straighten_edge(Builder& b, uint32_t e, const DiamondMap* ahead) {
   const std::vector<uint32_t> sites = {b.sites[A], b.sites[D], b.sites[B], b.sites[C]};
   // A direct map ahead of an unchanged diamond: its patch is the one map_diamond builds.
   const bool reuse =
-      ahead && ahead->direct && ahead->corners == sites && diamond_unchanged(b, t1, t2, *ahead);
+      ahead && ahead->direct && ahead->corners == sites && diamond_unchanged(b, e, t1, t2, *ahead);
   Patch p;
   std::vector<Vec2> uv;
   if (reuse) {
@@ -682,52 +698,75 @@ bool of_faces(const HalfedgeConnectivity& ba, uint32_t e, const std::vector<uint
   return faces[h / 3] || faces[ba.twin(h) / 3];
 }
 
-// The edges go one by one in index order (each redraws the curves of its two base faces), but
-// with more than one thread their diamonds' maps, the cost, are solved ahead by workers: an
-// edge's diamond is prepared once every earlier edge of its two faces has gone (it is then as it
-// will be at its turn; straighten_edge checks that and maps again if not), and its map solved
-// while the edges before it go.
-// With `faces` (per base face), only the edges of the faces marked go.
+// The order the straightening takes interior base edges in. Each edge redraws the curves of its
+// two base faces, so the edges of a face must go in index order, but edges of different faces
+// commute: an edge goes at its depth, one more than the deepest earlier edge (in index order) of
+// either of its faces, and the edges of one depth, which share no face, go in index order. The
+// curves come out as in index order (only the cut mesh's numbering of new vertices and faces
+// differs), while a whole depth can be mapped ahead at once (in index order, consecutive edges
+// mostly share a face and wait for each other). With `faces` (per base face), only the edges of
+// the faces marked.
+std::vector<uint32_t> straightening_order(const HalfedgeConnectivity& ba,
+                                          const std::vector<uint8_t>* faces) {
+  std::vector<std::pair<uint32_t, uint32_t>> by_depth;   // (depth, edge)
+  std::vector<uint32_t> face_depth(ba.face_count(), 0);  // deepest edge of the face so far
+  for (uint32_t e = 0; e < ba.edge_count(); ++e) {
+    if (ba.is_boundary_edge(e) || (faces && !of_faces(ba, e, *faces))) continue;
+    const uint32_t h = ba.edge_halfedge(e);
+    const uint32_t t1 = h / 3, t2 = ba.twin(h) / 3;
+    const uint32_t depth = std::max(face_depth[t1], face_depth[t2]) + 1;
+    face_depth[t1] = face_depth[t2] = depth;
+    by_depth.emplace_back(depth, e);
+  }
+  std::sort(by_depth.begin(), by_depth.end());
+  std::vector<uint32_t> order;
+  order.reserve(by_depth.size());
+  for (const auto& [depth, e] : by_depth) order.push_back(e);
+  return order;
+}
+
+// The edges go one by one in straightening_order, and with more than one thread their diamonds'
+// maps, the cost, are solved ahead by workers: an edge's diamond is prepared once every edge
+// before it in the order that shares one of its two faces has gone (it is then as it will be at
+// its turn; straighten_edge checks that and maps again if not), and its map solved while the
+// edges before it go.
 Status straighten(Builder& b, const std::vector<uint8_t>* faces = nullptr) {
   const parallel::ItemProgress progress = b.options.parallel.progress_for("edges");
-  const uint32_t edges = b.base_edge_count();
   const HalfedgeConnectivity& ba = b.base_adjacency;
-  // Per edge: the last earlier edge sharing one of its faces (kNone: none).
-  std::vector<uint32_t> last_edge_of_face(ba.face_count(), kNone), previous(edges, kNone);
-  for (uint32_t e = 0; e < edges; ++e) {
-    const uint32_t h = ba.edge_halfedge(e);
-    for (uint32_t half : {h, ba.twin(h)}) {
-      if (half == HalfedgeConnectivity::kInvalid) continue;
-      uint32_t& last = last_edge_of_face[half / 3];
-      if (last != kNone && (previous[e] == kNone || last > previous[e])) previous[e] = last;
-      last = e;
+  const std::vector<uint32_t> order = straightening_order(ba, faces);
+  const auto count = static_cast<uint32_t>(order.size());
+  // Per position in the order: the last earlier position whose edge shares a face (kNone: none).
+  std::vector<uint32_t> last_of_face(ba.face_count(), kNone), previous(count, kNone);
+  for (uint32_t i = 0; i < count; ++i) {
+    const uint32_t h = ba.edge_halfedge(order[i]);
+    for (uint32_t t : {h / 3, ba.twin(h) / 3}) {
+      if (last_of_face[t] != kNone && (previous[i] == kNone || last_of_face[t] > previous[i])) {
+        previous[i] = last_of_face[t];
+      }
+      last_of_face[t] = i;
     }
   }
   constexpr uint32_t kLookahead = 256;  // edges prepared ahead at most (memory)
-  const int workers = parallel::resolve_threads(b.options.parallel.threads, edges) - 1;
+  const int workers = parallel::resolve_threads(b.options.parallel.threads, count) - 1;
   for (int pass = 0; pass < b.options.straightening_passes; ++pass) {
-    std::vector<DiamondMap> maps(edges);
+    std::vector<DiamondMap> maps(count);      // per position
     DiamondSolver solver(b, &maps, workers);  // joined before maps go
-    for (uint32_t e = 0; e < edges; ++e) {
-      if (progress) progress(e + 1, edges);
-      if (ba.is_boundary_edge(e) || (faces && !of_faces(ba, e, *faces))) continue;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (progress) progress(i + 1, count);
       // Later diamonds whose earlier neighbours have all gone: prepared now, solved ahead. The
       // edge itself, if not prepared yet, goes as with one thread (nothing to overlap).
-      for (uint32_t f = e + 1; workers > 0 && f < edges && f < e + kLookahead; ++f) {
-        if (ba.is_boundary_edge(f) || maps[f].computed || (faces && !of_faces(ba, f, *faces))) {
-          continue;
-        }
-        if (previous[f] != kNone && previous[f] >= e) continue;
-        maps[f] = prepare_diamond(b, f);
-        if (maps[f].direct) solver.push(f);
+      for (uint32_t j = i + 1; j < count && j < i + kLookahead; ++j) {
+        if (maps[j].computed || (previous[j] != kNone && previous[j] >= i)) continue;
+        maps[j] = prepare_diamond(b, order[j]);
+        if (maps[j].direct) solver.push(j);
       }
-      if (maps[e].direct) solver.take(e);
-      if (straighten_edge(b, e, maps[e].direct ? &maps[e] : nullptr)) {
+      if (maps[i].direct) solver.take(i);
+      if (straighten_edge(b, order[i], maps[i].direct ? &maps[i] : nullptr)) {
         ++b.stats.straightened_edges;
       } else {
         ++b.stats.straightening_skipped;
       }
-      if (maps[e].direct) maps[e] = DiamondMap{};  // free its patch (solved: no worker has it)
+      if (maps[i].direct) maps[i] = DiamondMap{};  // free its patch (solved: no worker has it)
     }
   }
   return Status::ok();

@@ -54,9 +54,15 @@ std::vector<uint32_t> collect_faces(const CutMesh& mesh, const FaceSet& set,
 Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const char* what) {
   Patch patch;
   patch.faces = std::move(faces);
-  std::vector<uint32_t>& local = marks(1, mesh.vertex_count());  // cut vertex -> local
+  const auto fail = [what](const std::string& why) {
+    return Status(StatusCode::kInternal, std::string(what) + " is not " + why);
+  };
+  std::vector<uint32_t>& local = marks(1, mesh.vertex_count());     // cut vertex -> local
+  std::vector<uint32_t>& local_face = marks(0, mesh.face_count());  // cut face -> local
   patch.triangles.reserve(patch.faces.size());
-  for (uint32_t f : patch.faces) {
+  for (size_t i = 0; i < patch.faces.size(); ++i) {
+    const uint32_t f = patch.faces[i];
+    local_face[f] = static_cast<uint32_t>(i);
     Triangle t;
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = mesh.triangles[f][k];
@@ -70,21 +76,54 @@ Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const
     patch.triangles.push_back(t);
   }
   for (uint32_t v : patch.vertices) local[v] = kNone;
-  auto adjacency = HalfedgeConnectivity::build(patch.vertices.size(), patch.triangles);
-  if (!adjacency.is_ok()) {
-    return Status(StatusCode::kInternal,
-                  std::string(what) + " is not a manifold: " + adjacency.status().message());
+  // The patch's halfedges are the cut mesh's (3 i + k for patch face i): a twin is the cut
+  // mesh's when its face is in the patch, else none. The boundary is traced as
+  // HalfedgeConnectivity::boundary_loops traces it (same loops, same starts), without building
+  // one: patches are built for every tile, diamond and region, several times per domain.
+  const size_t hcount = 3 * patch.faces.size();
+  std::vector<uint32_t> twin(hcount, kNone);
+  for (size_t i = 0; i < patch.faces.size(); ++i) {
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t t = mesh.twin[3 * patch.faces[i] + k];
+      if (t != kNone && local_face[t / 3] != kNone) twin[3 * i + k] = 3 * local_face[t / 3] + t % 3;
+    }
   }
-  auto loops = adjacency.value().boundary_loops();
-  const long euler = static_cast<long>(patch.vertices.size()) -
-                     static_cast<long>(adjacency.value().edge_count()) +
-                     static_cast<long>(patch.faces.size());
-  if (loops.size() != 1 || euler != 1) {
-    return Status(StatusCode::kInternal,
-                  std::string(what) + " is not a disc (" + std::to_string(loops.size()) +
-                      " boundary loops, Euler characteristic " + std::to_string(euler) + ")");
+  for (uint32_t f : patch.faces) local_face[f] = kNone;
+  const auto from = [&patch](uint32_t h) { return patch.triangles[h / 3][h % 3]; };
+  std::vector<uint8_t> visited(hcount, 0), on_loop(patch.vertices.size(), 0);
+  size_t loops = 0, boundary = 0;
+  for (uint32_t h0 = 0; h0 < hcount; ++h0) {
+    if (twin[h0] != kNone || visited[h0]) continue;
+    if (++loops > 1) return fail("a disc (more than one boundary loop)");
+    for (uint32_t h = h0; !visited[h];) {
+      visited[h] = 1;
+      ++boundary;
+      const uint32_t v = from(h);
+      // A vertex met twice on the boundary has faces in more than one fan.
+      if (on_loop[v]) return fail("a manifold: a vertex has faces in more than one fan");
+      on_loop[v] = 1;
+      patch.loop.push_back(v);
+      uint32_t g = CutMesh::next(h);  // the boundary halfedge leaving to(h), clockwise
+      for (size_t turns = 0; twin[g] != kNone; ++turns) {
+        if (turns > hcount) return fail("a manifold");
+        g = CutMesh::next(twin[g]);
+      }
+      h = g;
+    }
   }
-  patch.loop = std::move(loops[0]);
+  for (size_t i = 0; i < patch.triangles.size(); ++i) {
+    const Triangle& t = patch.triangles[i];
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+      return fail("a manifold: a face repeats a vertex");
+  }
+  // Each interior edge has two halfedges, each boundary edge one.
+  const long edges = static_cast<long>((hcount + boundary) / 2);
+  const long euler =
+      static_cast<long>(patch.vertices.size()) - edges + static_cast<long>(patch.faces.size());
+  if (loops != 1 || euler != 1) {
+    return fail("a disc (" + std::to_string(loops) + " boundary loops, Euler characteristic " +
+                std::to_string(euler) + ")");
+  }
   return patch;
 }
 

@@ -255,5 +255,57 @@ TEST_CASE("dividing edges are found without touching the mesh, then split",
   REQUIRE(dividing_edges(mesh, split.value(), corners).empty());
 }
 
+// make_patch traces the boundary itself: it must give HalfedgeConnectivity's loop (same start,
+// same order) on discs, and refuse what is not one.
+TEST_CASE("patches have HalfedgeConnectivity's boundary loop and refuse non-discs",
+          "[base_domain][patch]") {
+  std::vector<Vec2> uv;
+  CutMesh mesh = planar_cut_mesh(6, 0.2, &uv);
+  // Faces by grid cell (planar_grid: two faces per cell, row by row; the cut mesh keeps them).
+  const auto cell_of = [](uint32_t f) {
+    return std::array<int, 2>{static_cast<int>(f / 2 % 6), static_cast<int>(f / 2 / 6)};
+  };
+  const auto faces_where = [&](auto keep) {
+    std::vector<uint32_t> faces;
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+      if (keep(cell_of(f))) faces.push_back(f);
+    }
+    return faces;
+  };
+  const auto same_as_halfedges = [&](const std::vector<uint32_t>& faces) {
+    auto patch = make_patch(mesh, faces, "a test patch");
+    REQUIRE(patch.is_ok());
+    auto adjacency =
+        HalfedgeConnectivity::build(patch.value().vertices.size(), patch.value().triangles);
+    REQUIRE(adjacency.is_ok());
+    const auto loops = adjacency.value().boundary_loops();
+    REQUIRE(loops.size() == 1);
+    CHECK(patch.value().loop == loops[0]);
+  };
+  same_as_halfedges(faces_where([](std::array<int, 2>) { return true; }));
+  same_as_halfedges(faces_where([](std::array<int, 2> c) { return c[0] <= 3 && c[1] >= 1; }));
+  // An L shape: a concave corner on the boundary.
+  same_as_halfedges(faces_where([](std::array<int, 2> c) { return c[0] <= 1 || c[1] <= 1; }));
+  // A ring: two boundary loops.
+  auto ring = make_patch(mesh, faces_where([](std::array<int, 2> c) {
+                           return !(c[0] >= 2 && c[0] <= 3 && c[1] >= 2 && c[1] <= 3);
+                         }),
+                         "a ring");
+  CHECK(ring.status().code() == StatusCode::kInternal);
+  // Two blocks touching at one corner vertex: one loop through that vertex twice.
+  auto bowtie = make_patch(mesh, faces_where([](std::array<int, 2> c) {
+                             return (c[0] <= 1 && c[1] <= 1) ||
+                                    (c[0] >= 2 && c[0] <= 3 && c[1] >= 2 && c[1] <= 3);
+                           }),
+                           "a bowtie");
+  CHECK(bowtie.status().code() == StatusCode::kInternal);
+  // Two separate blocks.
+  auto apart = make_patch(mesh, faces_where([](std::array<int, 2> c) {
+                            return (c[0] == 0 && c[1] == 0) || (c[0] == 5 && c[1] == 5);
+                          }),
+                          "two blocks");
+  CHECK(apart.status().code() == StatusCode::kInternal);
+}
+
 }  // namespace
 }  // namespace semiwave::base_domain
