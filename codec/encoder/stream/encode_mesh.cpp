@@ -166,6 +166,7 @@ Result<PreparedMesh> prepare_mesh(const TriMesh& input, const BaseDomain& d,
   t0 = std::chrono::steady_clock::now();
   StreamOptions stream_options = options.stream;
   stream_options.writer.layered.threads = options.threads;
+  stream_options.writer.threads = options.threads;
   if (stream_options.levels == kAutomaticLevels) {
     stream_options.levels =
         levels_for_mesh(input.triangles.size(), coded.value().decoded.triangles.size());

@@ -10,6 +10,7 @@
 
 #include "codec/common/semi_regular.h"
 #include "codec/common/semi_regular_layout.h"
+#include "codec/encoder/parallel/parallel_for.h"
 #include "codec/encoder/wavelet/basis_energy.h"
 #include "codec/encoder/wavelet/closed_loop.h"
 #include "format/byte_io.h"
@@ -155,12 +156,16 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
   format::write_chunk(out, format::kChunkBaseMesh, draco_bytes.data(), draco_bytes.size());
   st.level_bytes[0] = out.size() - st.preamble_and_header_bytes;
 
-  std::unique_ptr<ZSTD_CCtx, CCtxDeleter> cctx(ZSTD_createCCtx());
-  if (!cctx) return Status(StatusCode::kInternal, "cannot create a zstd context");
-  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.zstd_level);
-  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_contentSizeFlag, 1);
-  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 0);  // the chunk CRC covers it
-  std::vector<uint8_t> packed, payload, frame, best;
+  // Every part of every level: its frame is coded on the writer's threads, then the chunks are
+  // written in order (zstd's output depends only on the input and the parameters, so the
+  // stream does not depend on the threads).
+  struct Part {
+    size_t level = 0, first = 0, count = 0, parts = 0, index = 0;
+    std::vector<uint8_t> frame;
+    size_t packed_bytes = 0;
+    bool zero_runs = false;
+  };
+  std::vector<Part> parts;
   for (size_t j = 1; j < levels.size(); ++j) {
     const QuantizedLevel& q = levels[j];
     if (q.tangent.size() != q.size() || q.bitangent.size() != q.size() || q.size() == 0) {
@@ -169,33 +174,43 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
     }
     const size_t n = q.size();
     const size_t per_part = options.max_vertices_per_chunk ? options.max_vertices_per_chunk : n;
-    const size_t parts = (n + per_part - 1) / per_part;
-    if (parts > 0xFFFF) {
+    const size_t count = (n + per_part - 1) / per_part;
+    if (count > 0xFFFF) {
       return Status(StatusCode::kInvalidArgument, "stream writer: more than 65535 parts");
     }
-    const size_t start = out.size();
-    for (size_t p = 0; p < parts; ++p) {
-      const size_t first = p * per_part, count = std::min(per_part, n - first);
-      const int32_t* components[3] = {q.normal.data() + first, q.tangent.data() + first,
-                                      q.bitangent.data() + first};
-      format::ByteWriter chunk;
-      format::LevelChunkHeader h;
-      h.level = static_cast<uint8_t>(j);
-      h.part = static_cast<uint16_t>(p);
-      h.part_count = static_cast<uint16_t>(parts);
-      h.first_vertex = static_cast<uint32_t>(first);
-      h.vertex_count = static_cast<uint32_t>(count);
-      format::write_level_chunk_header(chunk, h);
-      payload = std::move(chunk.bytes());
-      // Coding 1: both layouts, the smaller frame kept (planar on a tie, so a dense part
-      // costs only the layout byte more than in coding 0).
-      const bool both = options.coefficient_coding == format::kCodingPerPartLayout;
-      best.clear();
-      size_t best_packed = 0;
-      for (uint8_t layout : {format::kLayoutPlanar, format::kLayoutZeroRuns}) {
-        if (layout == format::kLayoutZeroRuns && !both) break;
-        packed.clear();
-        format::pack_part_content(options.coefficient_coding, layout, components, count, &packed);
+    for (size_t p = 0; p < count; ++p) {
+      Part part;
+      part.level = j;
+      part.first = p * per_part;
+      part.count = std::min(per_part, n - part.first);
+      part.parts = count;
+      part.index = p;
+      parts.push_back(std::move(part));
+    }
+  }
+  // Coding 1: both layouts, the smaller frame kept (planar on a tie, so a dense part costs only
+  // the layout byte more than in coding 0). Item 2 i + l: part i in layout l.
+  const size_t layouts = options.coefficient_coding == format::kCodingPerPartLayout ? 2 : 1;
+  std::vector<std::vector<uint8_t>> frames(layouts * parts.size());
+  std::vector<size_t> packed_bytes(frames.size(), 0);
+  const Status coded =
+      parallel::parallel_for(frames.size(), options.threads, [&](size_t item) -> Status {
+        const Part& part = parts[item / layouts];
+        const uint8_t layout =
+            item % layouts == 0 ? format::kLayoutPlanar : format::kLayoutZeroRuns;
+        const QuantizedLevel& q = levels[part.level];
+        thread_local std::unique_ptr<ZSTD_CCtx, CCtxDeleter> cctx(ZSTD_createCCtx());
+        if (!cctx) return Status(StatusCode::kInternal, "cannot create a zstd context");
+        ZSTD_CCtx_reset(cctx.get(), ZSTD_reset_session_and_parameters);
+        ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.zstd_level);
+        ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_contentSizeFlag, 1);
+        ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 0);  // the chunk CRC covers it
+        const int32_t* components[3] = {q.normal.data() + part.first, q.tangent.data() + part.first,
+                                        q.bitangent.data() + part.first};
+        std::vector<uint8_t> packed;
+        format::pack_part_content(options.coefficient_coding, layout, components, part.count,
+                                  &packed);
+        std::vector<uint8_t>& frame = frames[item];
         frame.resize(ZSTD_compressBound(packed.size()));
         const size_t z =
             ZSTD_compress2(cctx.get(), frame.data(), frame.size(), packed.data(), packed.size());
@@ -203,17 +218,38 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
           return Status(StatusCode::kInternal, std::string("zstd: ") + ZSTD_getErrorName(z));
         }
         frame.resize(z);
-        if (best.empty() || frame.size() < best.size()) {
-          std::swap(best, frame);
-          best_packed = packed.size();
-          if (layout == format::kLayoutZeroRuns) ++st.level_zero_run_parts[j];
-        }
+        packed_bytes[item] = packed.size();
+        return Status::ok();
+      });
+  if (!coded.is_ok()) return coded;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    for (size_t l = 0; l < layouts; ++l) {
+      std::vector<uint8_t>& frame = frames[layouts * i + l];
+      if (parts[i].frame.empty() || frame.size() < parts[i].frame.size()) {
+        std::swap(parts[i].frame, frame);
+        parts[i].packed_bytes = packed_bytes[layouts * i + l];
+        parts[i].zero_runs = l == 1;
       }
-      st.level_packed_bytes[j] += best_packed;
-      payload.insert(payload.end(), best.begin(), best.end());
-      format::write_chunk(out, format::kChunkLevel, payload.data(), payload.size());
+      std::vector<uint8_t>().swap(frame);
     }
-    st.level_bytes[j] = out.size() - start;
+  }
+  for (Part& part : parts) {
+    const size_t start = out.size();
+    format::ByteWriter chunk;
+    format::LevelChunkHeader h;
+    h.level = static_cast<uint8_t>(part.level);
+    h.part = static_cast<uint16_t>(part.index);
+    h.part_count = static_cast<uint16_t>(part.parts);
+    h.first_vertex = static_cast<uint32_t>(part.first);
+    h.vertex_count = static_cast<uint32_t>(part.count);
+    format::write_level_chunk_header(chunk, h);
+    std::vector<uint8_t> payload = std::move(chunk.bytes());
+    payload.insert(payload.end(), part.frame.begin(), part.frame.end());
+    format::write_chunk(out, format::kChunkLevel, payload.data(), payload.size());
+    st.level_packed_bytes[part.level] += part.packed_bytes;
+    if (part.zero_runs) ++st.level_zero_run_parts[part.level];
+    st.level_bytes[part.level] += out.size() - start;
+    std::vector<uint8_t>().swap(part.frame);
   }
   format::write_chunk(out, format::kChunkEnd, nullptr, 0);
   st.end_bytes = format::kChunkOverhead;

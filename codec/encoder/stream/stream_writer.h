@@ -35,6 +35,8 @@ struct WriterOptions {
   // The 1.0 fields above do not apply to 2.0.
   uint8_t format_major = 1;
   LayeredOptions layered;
+  // Threads coding the 1.0 parts' frames (0: all cores; the stream does not depend on it).
+  int threads = 0;
 };
 
 struct StreamOptions {
