@@ -59,12 +59,14 @@ inline TriMesh from_openmesh(const OMesh& om) {
 // Deleted elements stay marked: their status is requested here and outlives the decimater
 // (whose destructor releases its own request), so `om.vertices()` skips them and
 // `om.garbage_collection()` removes them; until then handles keep their input indices.
-inline void decimate_quadric(OMesh* om, size_t target_vertices) {
+// Mesh: OMesh or a type derived from it (the decimater calls Mesh's is_collapse_ok).
+template <class Mesh>
+void decimate_quadric(Mesh* om, size_t target_vertices) {
   om->request_vertex_status();
   om->request_edge_status();
   om->request_face_status();
-  OpenMesh::Decimater::DecimaterT<OMesh> decimater(*om);
-  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
+  OpenMesh::Decimater::DecimaterT<Mesh> decimater(*om);
+  typename OpenMesh::Decimater::ModQuadricT<Mesh>::Handle quadric;
   decimater.add(quadric);
   decimater.module(quadric).unset_max_err();
   decimater.initialize();

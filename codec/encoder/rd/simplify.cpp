@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "codec/encoder/mesh/openmesh_mesh.h"
+#include "codec/encoder/mesh/decimation_mesh.h"
 
 namespace semiwave::rd {
 namespace {
@@ -72,7 +72,7 @@ TriMesh simplify_meshopt(const TriMesh& mesh, size_t target_vertices) {
 }
 
 TriMesh simplify_openmesh(const TriMesh& mesh, size_t target_vertices) {
-  OMesh om;
+  DecimationMesh om;
   to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
   decimate_quadric(&om, target_vertices);
   om.garbage_collection();
@@ -114,7 +114,7 @@ Result<TriMesh> simplify_keeping(const TriMesh& mesh, const std::vector<uint32_t
   if (distinct < 4) {
     return Status(StatusCode::kInvalidArgument, "simplify_keeping: fewer than 4 vertices to keep");
   }
-  OMesh om;
+  DecimationMesh om;
   to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
   om.request_vertex_status();
   for (const auto v : om.vertices()) {

@@ -6,12 +6,12 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#include "codec/encoder/mesh/openmesh_mesh.h"
+#include "codec/encoder/mesh/decimation_mesh.h"
 
 namespace semiwave {
 
 std::vector<uint32_t> decimation_survivors(const TriMesh& mesh, size_t target_vertices) {
-  OMesh om;
+  DecimationMesh om;
   to_openmesh(mesh, &om);  // skips faces it cannot add (non-manifold ones)
   decimate_quadric(&om, target_vertices);
   // No garbage collection: handles keep the input's indices; vertices() skips deleted ones.

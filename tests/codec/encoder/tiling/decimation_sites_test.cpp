@@ -2,10 +2,17 @@
 // decimation, and a tiling that takes its sites there and still meets Eck's conditions.
 #include "codec/encoder/tiling/decimation_sites.h"
 
+// GCC 12's maybe-uninitialized false positive in OpenMesh's property storage (as in
+// decimation_sites.cpp).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <set>
 
+#include "codec/encoder/mesh/decimation_mesh.h"
 #include "codec/encoder/tiling/surface_topology.h"
 #include "codec/encoder/tiling/voronoi_tiling.h"
 #include "tests/codec/encoder/tiling/tiling_fixture.h"
@@ -72,6 +79,47 @@ TEST_CASE("A negative decimation spacing is refused", "[tiling][real]") {
   auto tiling = build_voronoi_tiling(m.mesh, m.adjacency, options);
   REQUIRE_FALSE(tiling.is_ok());
   CHECK(tiling.status().code() == StatusCode::kInvalidArgument);
+}
+
+// DecimationMesh's collapse test must answer as OpenMesh's own on every halfedge, on meshes with
+// and without boundaries, before and during a decimation (deleted elements, boundary fans,
+// low valences), so that the decimater collapses the same edges.
+TEST_CASE("DecimationMesh's collapse test answers as OpenMesh's on every halfedge",
+          "[tiling][real]") {
+  for (const char* name : {"mushroom.off", "fandisk.off", "bones.off"}) {
+    SECTION(name) {
+      const test::TiledMesh& m = test::tiled_real_mesh(name);
+      for (size_t target :
+           {m.mesh.vertex_count(), m.mesh.vertex_count() / 4, size_t{300}, size_t{40}}) {
+        DecimationMesh om;
+        to_openmesh(m.mesh, &om);
+        decimate_quadric(&om, target);
+        size_t checked = 0, legal = 0, differ = 0;
+        for (const auto h : om.halfedges()) {
+          const bool ours = om.is_collapse_ok(h);
+          const bool theirs = om.OMesh::is_collapse_ok(h);
+          differ += ours != theirs;
+          legal += theirs;
+          ++checked;
+        }
+        INFO(name << " decimated to " << target << ": " << checked << " halfedges, " << legal
+                  << " legal");
+        CHECK(differ == 0);
+        CHECK(legal > 0);
+        CHECK(legal < checked);
+      }
+    }
+  }
+  // The survivors are those of a decimation with OpenMesh's own test.
+  const test::TiledMesh& m = test::tiled_real_mesh("mushroom.off");
+  OMesh plain;
+  to_openmesh(m.mesh, &plain);
+  decimate_quadric(&plain, 120);
+  std::vector<uint32_t> kept;
+  for (const auto v : plain.vertices()) {
+    if (!plain.is_isolated(v)) kept.push_back(static_cast<uint32_t>(v.idx()));
+  }
+  CHECK(decimation_survivors(m.mesh, 120) == kept);
 }
 
 }  // namespace
