@@ -96,12 +96,6 @@ Result<HalfedgeConnectivity> HalfedgeConnectivity::build(size_t vertex_count,
   for (uint32_t h = 0; h < hcount; ++h) {
     const uint32_t a = c.from_vertex(h), b = c.to_vertex(h);
     c.twin_[h] = rows.find(b, a);
-    if (c.edge_of_[h] == kInvalid) {
-      const auto e = static_cast<uint32_t>(c.edge_halfedge_.size());
-      c.edge_halfedge_.push_back(h);
-      c.edge_of_[h] = e;
-      if (c.twin_[h] != kInvalid) c.edge_of_[c.twin_[h]] = e;
-    }
   }
   // Three faces on an undirected edge show up as a twin that does not point back.
   for (uint32_t h = 0; h < hcount; ++h) {
@@ -112,14 +106,9 @@ Result<HalfedgeConnectivity> HalfedgeConnectivity::build(size_t vertex_count,
                                                   std::to_string(c.to_vertex(h)) + ")");
     }
   }
-
-  // Outgoing halfedge: prefer one on the boundary so that ccw rotation sees the whole fan.
+  c.index_edges_and_outgoing();
   std::vector<uint32_t> incident(vertex_count, 0);
-  for (uint32_t h = 0; h < hcount; ++h) {
-    const uint32_t v = c.from_vertex(h);
-    ++incident[v];
-    if (c.outgoing_[v] == kInvalid || c.twin_[h] == kInvalid) c.outgoing_[v] = h;
-  }
+  for (uint32_t h = 0; h < hcount; ++h) ++incident[c.from_vertex(h)];
   // A manifold vertex's faces form one fan: the rotation from outgoing_ visits all.
   for (uint32_t v = 0; v < vertex_count; ++v) {
     if (c.outgoing_[v] == kInvalid) continue;
@@ -136,6 +125,35 @@ Result<HalfedgeConnectivity> HalfedgeConnectivity::build(size_t vertex_count,
     }
   }
   return c;
+}
+
+HalfedgeConnectivity HalfedgeConnectivity::from_twins(size_t vertex_count,
+                                                      const std::vector<Triangle>& triangles,
+                                                      std::vector<uint32_t> twins) {
+  HalfedgeConnectivity c;
+  c.triangles_ = &triangles;
+  c.twin_ = std::move(twins);
+  c.edge_of_.assign(c.twin_.size(), kInvalid);
+  c.outgoing_.assign(vertex_count, kInvalid);
+  c.index_edges_and_outgoing();
+  return c;
+}
+
+void HalfedgeConnectivity::index_edges_and_outgoing() {
+  const auto hcount = static_cast<uint32_t>(twin_.size());
+  for (uint32_t h = 0; h < hcount; ++h) {
+    if (edge_of_[h] == kInvalid) {
+      const auto e = static_cast<uint32_t>(edge_halfedge_.size());
+      edge_halfedge_.push_back(h);
+      edge_of_[h] = e;
+      if (twin_[h] != kInvalid) edge_of_[twin_[h]] = e;
+    }
+  }
+  // Outgoing halfedge: prefer one on the boundary so that ccw rotation sees the whole fan.
+  for (uint32_t h = 0; h < hcount; ++h) {
+    const uint32_t v = from_vertex(h);
+    if (outgoing_[v] == kInvalid || twin_[h] == kInvalid) outgoing_[v] = h;
+  }
 }
 
 std::vector<uint32_t> HalfedgeConnectivity::outgoing_halfedges(uint32_t v) const {

@@ -25,6 +25,13 @@ class HalfedgeConnectivity {
   // Isolated vertices are allowed (they have no outgoing halfedge).
   static Result<HalfedgeConnectivity> build(size_t vertex_count,
                                             const std::vector<Triangle>& triangles);
+  // The adjacency build() gives (same edge numbering, same outgoing halfedges) from twins
+  // already known, without matching vertex pairs: for sub-meshes cut from a mesh whose
+  // adjacency is at hand. Precondition: what build() would accept, with twins[h] its twin of
+  // h (kInvalid on the boundary); nothing is checked.
+  static HalfedgeConnectivity from_twins(size_t vertex_count,
+                                         const std::vector<Triangle>& triangles,
+                                         std::vector<uint32_t> twins);
 
   size_t vertex_count() const { return outgoing_.size(); }
   size_t face_count() const { return twin_.size() / 3; }
@@ -73,6 +80,9 @@ class HalfedgeConnectivity {
   std::vector<uint32_t> edge_of_;
   std::vector<uint32_t> edge_halfedge_;
   std::vector<uint32_t> outgoing_;
+
+  // Edge numbers in order of first appearance and outgoing halfedges, from twin_.
+  void index_edges_and_outgoing();
 };
 
 }  // namespace semiwave

@@ -124,6 +124,7 @@ Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const
     return fail("a disc (" + std::to_string(loops) + " boundary loops, Euler characteristic " +
                 std::to_string(euler) + ")");
   }
+  patch.twins = std::move(twin);
   return patch;
 }
 
@@ -241,13 +242,21 @@ Result<std::vector<Vec2>> map_patch(const Patch& patch, const std::vector<uint32
   const Attempt attempts[] = {{options.weights, param::Solver::kBiCgStab},
                               {options.weights, param::Solver::kDirect},
                               {param::Weights::kMeanValue, param::Solver::kDirect}};
+  // One adjacency for every attempt (make_patch knows the twins; a patch without them gets
+  // its adjacency built).
+  Result<HalfedgeConnectivity> adjacency =
+      patch.twins.size() == 3 * patch.triangles.size()
+          ? Result<HalfedgeConnectivity>(HalfedgeConnectivity::from_twins(
+                patch.vertices.size(), patch.triangles, patch.twins))
+          : HalfedgeConnectivity::build(patch.vertices.size(), patch.triangles);
+  if (!adjacency.is_ok()) return adjacency.status();
   Status last_error(StatusCode::kInternal, "patch map flips triangles with every weight tried");
   for (size_t i = 0; i < 3; ++i) {
     if (i == 2 && options.weights == param::Weights::kMeanValue) break;
     param::ParamOptions po;
     po.weights = attempts[i].weights;
     po.solver = attempts[i].solver;
-    auto result = param::parameterize(patch.positions, patch.triangles, fixed, po);
+    auto result = param::parameterize(patch.positions, adjacency.value(), fixed, po);
     if (!result.is_ok()) {
       last_error = result.status();
       if (result.status().code() == StatusCode::kInvalidMesh) break;

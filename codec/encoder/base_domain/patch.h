@@ -20,6 +20,7 @@ struct Patch {
   std::vector<Vec3> positions;      // local
   std::vector<Triangle> triangles;  // local, same order as faces
   std::vector<uint32_t> loop;       // the boundary loop (local indices, ccw)
+  std::vector<uint32_t> twins;      // per local halfedge (3 face + k), kNone on the boundary
 };
 
 // The faces of `set` reachable from `seeds` through edges that are not curves (other than

@@ -91,9 +91,14 @@ const char* solver_name(Solver solver) {
   return "unknown";
 }
 
-Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
-                                 const std::vector<Triangle>& triangles, const FixedBoundary& fixed,
-                                 const ParamOptions& options) {
+namespace {
+
+// parameterize with the adjacency given (`given`) or built from `triangles`, after the checks
+// of the arguments.
+Result<ParamResult> parameterize_patch(const std::vector<Vec3>& positions,
+                                       const std::vector<Triangle>* triangles,
+                                       const HalfedgeConnectivity* given,
+                                       const FixedBoundary& fixed, const ParamOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const size_t n = positions.size();
   for (size_t v = 0; v < n; ++v) {
@@ -110,9 +115,14 @@ Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
                   "warm start has " + std::to_string(options.warm_start->size()) +
                       " coordinates for " + std::to_string(n) + " vertices");
   }
-  Result<HalfedgeConnectivity> built = HalfedgeConnectivity::build(n, triangles);
-  if (!built.is_ok()) return built.status();
-  const HalfedgeConnectivity& adjacency = built.value();
+  Result<HalfedgeConnectivity> built = HalfedgeConnectivity{};
+  if (given == nullptr) {
+    built = HalfedgeConnectivity::build(n, *triangles);
+    if (!built.is_ok()) return built.status();
+  } else if (given->vertex_count() != n) {
+    return Status(StatusCode::kInvalidArgument, "the adjacency is not of these positions");
+  }
+  const HalfedgeConnectivity& adjacency = given ? *given : built.value();
   SEMIWAVE_RETURN_IF_ERROR(check_disc(adjacency));
   std::vector<char> is_fixed;
   SEMIWAVE_RETURN_IF_ERROR(check_fixed(adjacency, fixed, &is_fixed));
@@ -195,6 +205,20 @@ Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
   result.solve_seconds = stats.seconds;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
+                                 const std::vector<Triangle>& triangles, const FixedBoundary& fixed,
+                                 const ParamOptions& options) {
+  return parameterize_patch(positions, &triangles, nullptr, fixed, options);
+}
+
+Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
+                                 const HalfedgeConnectivity& adjacency, const FixedBoundary& fixed,
+                                 const ParamOptions& options) {
+  return parameterize_patch(positions, nullptr, &adjacency, fixed, options);
 }
 
 }  // namespace semiwave::param

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "codec/common/halfedge.h"
 #include "codec/common/status.h"
 #include "codec/common/tri_mesh.h"
 #include "codec/common/vec3.h"
@@ -69,6 +70,11 @@ struct ParamResult {
 // kInternal when a solver breaks down numerically.
 Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
                                  const std::vector<Triangle>& triangles, const FixedBoundary& fixed,
+                                 const ParamOptions& options = {});
+// The same with the patch's adjacency given (built from `triangles`, e.g. by
+// HalfedgeConnectivity::from_twins), for callers that map one patch several times.
+Result<ParamResult> parameterize(const std::vector<Vec3>& positions,
+                                 const HalfedgeConnectivity& adjacency, const FixedBoundary& fixed,
                                  const ParamOptions& options = {});
 
 // Boundary maps: `loop` = ordered boundary vertices (ccw as HalfedgeConnectivity::boundary_loops

@@ -84,3 +84,28 @@ TEST_CASE("non-manifold input is refused with the offending element", "[halfedge
     REQUIRE_FALSE(r.is_ok());
   }
 }
+
+TEST_CASE("from_twins gives build()'s adjacency: edges, outgoing halfedges, loops", "[halfedge]") {
+  for (const TriMesh& m :
+       {semiwave::icosphere(2), semiwave::torus(12, 6), semiwave::planar_grid(7, 5, 0.3, 3)}) {
+    const HalfedgeConnectivity built = build(m);
+    std::vector<uint32_t> twins(built.halfedge_count());
+    for (uint32_t h = 0; h < twins.size(); ++h) twins[h] = built.twin(h);
+    const HalfedgeConnectivity given =
+        HalfedgeConnectivity::from_twins(m.positions.size(), m.triangles, twins);
+    REQUIRE(given.edge_count() == built.edge_count());
+    REQUIRE(given.vertex_count() == built.vertex_count());
+    for (uint32_t h = 0; h < twins.size(); ++h) {
+      CHECK(given.twin(h) == built.twin(h));
+      CHECK(given.edge(h) == built.edge(h));
+    }
+    for (uint32_t e = 0; e < built.edge_count(); ++e) {
+      CHECK(given.edge_halfedge(e) == built.edge_halfedge(e));
+    }
+    for (uint32_t v = 0; v < built.vertex_count(); ++v) {
+      CHECK(given.outgoing(v) == built.outgoing(v));
+      CHECK(given.one_ring(v) == built.one_ring(v));
+    }
+    CHECK(given.boundary_loops() == built.boundary_loops());
+  }
+}
