@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "codec/common/semi_regular.h"
@@ -193,13 +194,25 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
   const size_t layouts = options.coefficient_coding == format::kCodingPerPartLayout ? 2 : 1;
   std::vector<std::vector<uint8_t>> frames(layouts * parts.size());
   std::vector<size_t> packed_bytes(frames.size(), 0);
+  // zstd contexts, each used by one item at a time and freed with the writer (reused: a
+  // context keeps its workspace between frames).
+  std::mutex pool_lock;
+  std::vector<std::unique_ptr<ZSTD_CCtx, CCtxDeleter>> pool;
   const Status coded =
       parallel::parallel_for(frames.size(), options.threads, [&](size_t item) -> Status {
         const Part& part = parts[item / layouts];
         const uint8_t layout =
             item % layouts == 0 ? format::kLayoutPlanar : format::kLayoutZeroRuns;
         const QuantizedLevel& q = levels[part.level];
-        thread_local std::unique_ptr<ZSTD_CCtx, CCtxDeleter> cctx(ZSTD_createCCtx());
+        std::unique_ptr<ZSTD_CCtx, CCtxDeleter> cctx;
+        {
+          std::lock_guard<std::mutex> guard(pool_lock);
+          if (!pool.empty()) {
+            cctx = std::move(pool.back());
+            pool.pop_back();
+          }
+        }
+        if (!cctx) cctx.reset(ZSTD_createCCtx());
         if (!cctx) return Status(StatusCode::kInternal, "cannot create a zstd context");
         ZSTD_CCtx_reset(cctx.get(), ZSTD_reset_session_and_parameters);
         ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, options.zstd_level);
@@ -218,7 +231,10 @@ Result<std::vector<uint8_t>> write_stream(const format::StreamHeader& header,
           return Status(StatusCode::kInternal, std::string("zstd: ") + ZSTD_getErrorName(z));
         }
         frame.resize(z);
+        frame.shrink_to_fit();  // the bound, reserved above, is kept for every part otherwise
         packed_bytes[item] = packed.size();
+        std::lock_guard<std::mutex> guard(pool_lock);
+        pool.push_back(std::move(cctx));
         return Status::ok();
       });
   if (!coded.is_ok()) return coded;
