@@ -77,54 +77,42 @@ Result<Patch> make_patch(const CutMesh& mesh, std::vector<uint32_t> faces, const
   }
   for (uint32_t v : patch.vertices) local[v] = kNone;
   // The patch's halfedges are the cut mesh's (3 i + k for patch face i): a twin is the cut
-  // mesh's when its face is in the patch, else none. The boundary is traced as
-  // HalfedgeConnectivity::boundary_loops traces it (same loops, same starts), without building
-  // one: patches are built for every tile, diamond and region, several times per domain.
+  // mesh's when its face is in the patch, else none. Taking them from the cut mesh instead of
+  // matching vertex pairs (HalfedgeConnectivity::build) matters: patches are built for every
+  // tile, diamond and region, several times per domain.
   const size_t hcount = 3 * patch.faces.size();
-  std::vector<uint32_t> twin(hcount, kNone);
+  patch.twins.assign(hcount, kNone);
   for (size_t i = 0; i < patch.faces.size(); ++i) {
     for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t t = mesh.twin[3 * patch.faces[i] + k];
-      if (t != kNone && local_face[t / 3] != kNone) twin[3 * i + k] = 3 * local_face[t / 3] + t % 3;
+      if (t != kNone && local_face[t / 3] != kNone) {
+        patch.twins[3 * i + k] = 3 * local_face[t / 3] + t % 3;
+      }
     }
   }
   for (uint32_t f : patch.faces) local_face[f] = kNone;
-  const auto from = [&patch](uint32_t h) { return patch.triangles[h / 3][h % 3]; };
-  std::vector<uint8_t> visited(hcount, 0), on_loop(patch.vertices.size(), 0);
-  size_t loops = 0, boundary = 0;
-  for (uint32_t h0 = 0; h0 < hcount; ++h0) {
-    if (twin[h0] != kNone || visited[h0]) continue;
-    if (++loops > 1) return fail("a disc (more than one boundary loop)");
-    for (uint32_t h = h0; !visited[h];) {
-      visited[h] = 1;
-      ++boundary;
-      const uint32_t v = from(h);
-      // A vertex met twice on the boundary has faces in more than one fan.
-      if (on_loop[v]) return fail("a manifold: a vertex has faces in more than one fan");
-      on_loop[v] = 1;
-      patch.loop.push_back(v);
-      uint32_t g = CutMesh::next(h);  // the boundary halfedge leaving to(h), clockwise
-      for (size_t turns = 0; twin[g] != kNone; ++turns) {
-        if (turns > hcount) return fail("a manifold");
-        g = CutMesh::next(twin[g]);
-      }
-      h = g;
+  for (const Triangle& t : patch.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+      return fail("a manifold: a face repeats a vertex");
     }
   }
-  for (size_t i = 0; i < patch.triangles.size(); ++i) {
-    const Triangle& t = patch.triangles[i];
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
-      return fail("a manifold: a face repeats a vertex");
+  const HalfedgeConnectivity adjacency =
+      HalfedgeConnectivity::from_twins(patch.vertices.size(), patch.triangles, patch.twins);
+  auto loops = adjacency.boundary_loops();
+  const long euler = static_cast<long>(patch.vertices.size()) -
+                     static_cast<long>(adjacency.edge_count()) +
+                     static_cast<long>(patch.faces.size());
+  if (loops.size() != 1 || euler != 1) {
+    return fail("a disc (" + std::to_string(loops.size()) +
+                " boundary loops, Euler characteristic " + std::to_string(euler) + ")");
   }
-  // Each interior edge has two halfedges, each boundary edge one.
-  const long edges = static_cast<long>((hcount + boundary) / 2);
-  const long euler =
-      static_cast<long>(patch.vertices.size()) - edges + static_cast<long>(patch.faces.size());
-  if (loops != 1 || euler != 1) {
-    return fail("a disc (" + std::to_string(loops) + " boundary loops, Euler characteristic " +
-                std::to_string(euler) + ")");
+  // A vertex met twice on the boundary has faces in more than one fan.
+  std::vector<uint8_t> on_loop(patch.vertices.size(), 0);
+  for (uint32_t v : loops[0]) {
+    if (on_loop[v]) return fail("a manifold: a vertex has faces in more than one fan");
+    on_loop[v] = 1;
   }
-  patch.twins = std::move(twin);
+  patch.loop = std::move(loops[0]);
   return patch;
 }
 
@@ -242,21 +230,19 @@ Result<std::vector<Vec2>> map_patch(const Patch& patch, const std::vector<uint32
   const Attempt attempts[] = {{options.weights, param::Solver::kBiCgStab},
                               {options.weights, param::Solver::kDirect},
                               {param::Weights::kMeanValue, param::Solver::kDirect}};
-  // One adjacency for every attempt (make_patch knows the twins; a patch without them gets
-  // its adjacency built).
-  Result<HalfedgeConnectivity> adjacency =
-      patch.twins.size() == 3 * patch.triangles.size()
-          ? Result<HalfedgeConnectivity>(HalfedgeConnectivity::from_twins(
-                patch.vertices.size(), patch.triangles, patch.twins))
-          : HalfedgeConnectivity::build(patch.vertices.size(), patch.triangles);
-  if (!adjacency.is_ok()) return adjacency.status();
+  if (patch.twins.size() != 3 * patch.triangles.size()) {
+    return Status(StatusCode::kInvalidArgument, "map_patch: the patch is not make_patch's");
+  }
+  // One adjacency for every attempt, from the twins make_patch found.
+  const HalfedgeConnectivity adjacency =
+      HalfedgeConnectivity::from_twins(patch.vertices.size(), patch.triangles, patch.twins);
   Status last_error(StatusCode::kInternal, "patch map flips triangles with every weight tried");
   for (size_t i = 0; i < 3; ++i) {
     if (i == 2 && options.weights == param::Weights::kMeanValue) break;
     param::ParamOptions po;
     po.weights = attempts[i].weights;
     po.solver = attempts[i].solver;
-    auto result = param::parameterize(patch.positions, adjacency.value(), fixed, po);
+    auto result = param::parameterize(patch.positions, adjacency, fixed, po);
     if (!result.is_ok()) {
       last_error = result.status();
       if (result.status().code() == StatusCode::kInvalidMesh) break;

@@ -48,7 +48,8 @@ struct PatchMapOptions {
 // Maps the patch onto `polygon` (convex, ccw) with corners[i] (cut-mesh vertex) pinned to
 // polygon[i], or onto the unit circle when `polygon` is empty. Requires the corners in the loop's
 // cyclic order. If the map flips or flattens a triangle, re-solves with the direct solver, then
-// with mean-value weights (counted in *fallbacks); fails if it still does.
+// with mean-value weights (counted in *fallbacks); fails if it still does. `patch` comes from
+// make_patch (kInvalidArgument otherwise: it needs the patch's twins).
 Result<std::vector<Vec2>> map_patch(const Patch& patch, const std::vector<uint32_t>& corners,
                                     const std::vector<Vec2>& polygon,
                                     const PatchMapOptions& options, size_t* fallbacks);
