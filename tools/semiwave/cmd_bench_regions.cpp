@@ -1,4 +1,5 @@
-// `semiwave bench-regions MESH... [--regions 4,8,16,32] [--area 0.1] [--step S] [--json]`:
+// `semiwave bench-regions MESH... [--regions 4,8,16,32] [--area 0.1] [--step S] [--base-faces N]
+// [--json]`:
 // issue #16's region goal, measured. Each mesh is prepared once (base domain, remesh) and
 // written as a format 2.0 region stream for each region count R. A region of about `area` of
 // the surface is taken: the groups whose box centres are nearest the input's first vertex,
@@ -38,7 +39,8 @@ struct BenchRegionsArgs {
   std::vector<std::string> meshes;
   std::vector<unsigned> regions = {4, 8, 16, 32, 64};
   double area = 0.1;
-  double step = 0;  // 0: the encoder's default
+  double step = 0;     // 0: the encoder's default
+  int base_faces = 0;  // 0: the encoder's automatic base size
   bool json = false;
 };
 
@@ -235,6 +237,7 @@ int run_bench_regions(const BenchRegionsArgs& a) {
     Result<TriMesh> input = read_mesh_for_codec(path);
     if (!input.is_ok()) return report_error(input.status());
     stream::EncodeMeshOptions o;
+    o.base_faces = a.base_faces;
     o.stream.writer.format_major = format::kLayeredMajorVersion;
     // Region streams keep their base whole (no base units, FORMAT-2.md 3.3), and so does the
     // unsplit stream they are compared with.
@@ -323,6 +326,9 @@ void setup_bench_regions(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--step", a->step, "normal quantization step (relative to the diagonal)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--base-faces", a->base_faces,
+                  "target base mesh faces, as encode's (0: automatic; the levels follow)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", a->json, "one JSON row per mesh and region count");
   cmd->callback([a] { exit_code() = run_bench_regions(*a); });
 }

@@ -99,6 +99,11 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
                                std::to_string(bytes.size()) + "-byte file can hold");
   }
   scan.positions.resize(scan.vertex_count);
+  scan.complete_soup = scan.exact_positions;
+  if (scan.complete_soup) {
+    scan.faces.offsets.reserve(scan.polygon_count + 1);
+    scan.faces.indices.reserve(3 * scan.polygon_count);
+  }
   for (size_t v = 0; v < scan.vertex_count; ++v) {
     if (!cursor.next_content(&line)) {
       return malformed(path, "truncated OFF: the header declares " + std::to_string(nv) +
@@ -136,7 +141,9 @@ Result<FileScan> scan_off(std::string_view bytes, const std::string& path) {
       }
       SEMIWAVE_RETURN_IF_ERROR(
           check_index(index, scan.vertex_count, f, cursor.line_number(), path));
+      if (scan.complete_soup) scan.faces.indices.push_back(index);
     }
+    if (scan.complete_soup) scan.faces.offsets.push_back(scan.faces.indices.size());
   }
   return scan;
 }

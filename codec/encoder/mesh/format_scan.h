@@ -32,7 +32,12 @@ struct FileScan {
   // PLY only: the face lists hold 8- or 16-bit indices, which CGAL's PLY reader refuses;
   // then `faces` holds them (indices and offsets), read_mesh uses them with `positions`.
   bool narrow_face_indices = false;
-  PolygonSoup faces;
+  // OFF with x y z positions (not 4OFF), binary PLY with at most one face index list:
+  // `positions` and `faces` hold the whole file, parsed as CGAL's reader parses it (every
+  // number correctly rounded, or binary values widened; tests compare the two on the dev
+  // meshes), so read_mesh needs no second parse.
+  bool complete_soup = false;
+  PolygonSoup faces;  // with narrow_face_indices or complete_soup
 };
 
 // Each takes the whole file's bytes; `path` only names the file in messages. Errors are

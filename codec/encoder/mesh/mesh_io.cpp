@@ -1,14 +1,17 @@
-// read_mesh: pre-scan, CGAL's (or tinygltf's) reader into a soup, then triangulate, weld, drop.
+// read_mesh: pre-scan, then the scan's own soup or CGAL's (or tinygltf's) reader, then triangulate,
+// weld, drop.
 #include "codec/encoder/mesh/mesh_io.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "codec/encoder/mesh/cgal_soup_reader.h"
 #include "codec/encoder/mesh/format_scan.h"
@@ -42,12 +45,19 @@ Result<std::string> read_bytes(const std::string& path) {
   if (!in) {
     return Status(StatusCode::kIoError, "cannot open '" + path + "': " + std::strerror(errno));
   }
-  std::ostringstream contents;
-  contents << in.rdbuf();
+  // Blocks appended to a string reserved at the file's size (a hint only: read to the end),
+  // not a stringstream: its growth and final copy took a third of bunny00's read.
+  std::string contents;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size <= (std::uintmax_t{1} << 32)) contents.reserve(static_cast<size_t>(size));
+  std::vector<char> block(size_t{1} << 16);
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0) {
+    contents.append(block.data(), static_cast<size_t>(in.gcount()));
+  }
   if (in.bad()) {
     return Status(StatusCode::kIoError, "error while reading '" + path + "'");
   }
-  return contents.str();
+  return contents;
 }
 
 // `strip_faces`: triangles of PLY strips appended to CGAL's faces (not in scan's count).
@@ -157,13 +167,13 @@ Result<TriMesh> read_mesh(const std::string& path, MeshReadReport* report) {
     if (scan.polygon_count_known && scan.polygon_count == 0 && scan.strip_triangles.empty()) {
       return no_faces();
     }
-    if (scan.narrow_face_indices) {
-      // 8- or 16-bit PLY face lists, which CGAL refuses: the scan has read them, and every
-      // vertex at double precision.
+    if (scan.narrow_face_indices || scan.complete_soup) {
+      // 8- or 16-bit PLY face lists, which CGAL refuses, or a file the scan has read whole:
+      // every vertex at double precision and every face.
       soup.indices = std::move(scan.faces.indices);
       soup.offsets = std::move(scan.faces.offsets);
       soup.positions = std::move(scan.positions);
-      r.reader = "semiwave PLY scan";
+      r.reader = r.format == "ply" ? "semiwave PLY scan" : "semiwave OFF scan";
     } else {
       Result<PolygonSoup> read = mesh_internal::read_soup_with_cgal(bytes.value(), r.format, path);
       if (!read.is_ok()) return read.status();

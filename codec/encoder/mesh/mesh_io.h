@@ -21,10 +21,12 @@ namespace semiwave {
 
 // What read_mesh() did to the file's contents on the way to a TriMesh.
 struct MeshReadReport {
-  std::string format;        // "obj", "off", "ply", "stl", "gltf", "glb"
-  std::string reader;        // "CGAL", "tinygltf", or "semiwave PLY scan" (8/16-bit face lists)
-  size_t file_vertices = 0;  // vertices as the reader delivered them
-  size_t file_faces = 0;     // polygons as the reader delivered them
+  std::string format;  // "obj", "off", "ply", "stl", "gltf", "glb"
+  // "CGAL", "tinygltf", "semiwave OFF scan" (OFF except 4OFF) or "semiwave PLY scan" (binary
+  // PLY, 8/16-bit face lists)
+  std::string reader;
+  size_t file_vertices = 0;              // vertices as the reader delivered them
+  size_t file_faces = 0;                 // polygons as the reader delivered them
   size_t polygons_triangulated = 0;      // faces with more than 3 corners
   size_t nonconvex_polygons = 0;         // of those, the ones ear-clipped instead of fanned
   size_t duplicate_vertices_welded = 0;  // vertices merged into an identical earlier one

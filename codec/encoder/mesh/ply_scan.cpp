@@ -254,6 +254,15 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
       }
     }
   }
+  // A binary file's values are read exactly as CGAL reads them (the declared types widened to
+  // double), so with one face index list its faces and positions are the whole file: read_mesh
+  // then parses it once. ASCII floats are not (CGAL reads a float property as a float).
+  size_t face_index_lists = 0;
+  for (const Element& element : header.elements) {
+    for (const Property& p : element.properties) face_index_lists += p.is_face_indices ? 1 : 0;
+  }
+  scan.complete_soup = header.encoding != Encoding::kAscii && face_index_lists <= 1;
+  const bool keep_faces = scan.narrow_face_indices || scan.complete_soup;
   ValueReader reader(data, header.encoding, header.lines);
   for (const Element& element : header.elements) {
     const bool is_vertex = &element == vertex_element;
@@ -323,11 +332,11 @@ Result<FileScan> scan_ply(std::string_view bytes, const std::string& path) {
                           std::to_string(static_cast<int64_t>(value)) + ", but the file has " +
                           std::to_string(scan.vertex_count) + " vertices");
           }
-          if (property.is_face_indices && scan.narrow_face_indices) {
+          if (property.is_face_indices && keep_faces) {
             scan.faces.indices.push_back(static_cast<int64_t>(value));
           }
         }
-        if (property.is_face_indices && scan.narrow_face_indices) {
+        if (property.is_face_indices && keep_faces) {
           scan.faces.offsets.push_back(scan.faces.indices.size());
         }
         end_strip();

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "codec/encoder/mesh/cgal_soup_reader.h"
+#include "codec/encoder/mesh/format_scan.h"
 #include "codec/encoder/mesh/mesh_io.h"
 #include "codec/encoder/mesh/mesh_report.h"
 #include "tests/support/procedural_meshes.h"
@@ -60,7 +62,7 @@ TEST_CASE("OFF: comment header, comments between sections, blank lines", "[mesh_
   off += "\n# End of OFF #\n";
   MeshReadReport read;
   check_closed_cube(read_ok_of("commented.off", off, &read));
-  CHECK(read.reader == "CGAL");
+  CHECK(read.reader == "semiwave OFF scan");
   CHECK(read.file_faces == 6);
   CHECK(read.polygons_triangulated == 6);
   CHECK(read.double_precision);
@@ -103,12 +105,77 @@ TEST_CASE("OFF: NOFF, CNOFF, STOFF, 4OFF and counts on the header line", "[mesh_
   std::string off = "4OFF\n8 6 0\n";
   for (const char* v : kCubeVertices) off += std::string(v) + " 0.5\n";
   for (const char* f : kCubeQuads) off += std::string(f) + "\n";
-  const TriMesh big = read_ok_of("homogeneous.off", off);
+  MeshReadReport read;
+  const TriMesh big = read_ok_of("homogeneous.off", off, &read);
+  CHECK(read.reader == "CGAL");  // the scan does not divide by w
   CHECK(surface_area(big) == Approx(24.0));
   CHECK(big.positions[6] == Vec3{2, 2, 2});
 
   const TriMesh one = read_ok_of("inline.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   CHECK(one.face_count() == 1);
+}
+
+TEST_CASE("OFF: the scan reads the dev meshes exactly as CGAL's reader", "[mesh_io][formats]") {
+  // read_mesh takes an OFF file's positions and faces from the scan (one parse, not two):
+  // they must be CGAL's bit for bit, comments, CAD coordinates and boundaries included.
+  for (const char* name : {"bunny00.off", "fandisk.off", "mushroom.off", "bones.off"}) {
+    INFO(name);
+    const std::string bytes = test::read_file(test::real_mesh(name));
+    auto scan = mesh_internal::scan_off(bytes, name);
+    auto cgal = mesh_internal::read_soup_with_cgal(bytes, "off", name);
+    REQUIRE(scan.is_ok());
+    REQUIRE(cgal.is_ok());
+    REQUIRE(scan.value().complete_soup);
+    const mesh_internal::PolygonSoup& ours = scan.value().faces;
+    CHECK(scan.value().positions == cgal.value().positions);
+    CHECK(ours.indices == cgal.value().indices);
+    CHECK(ours.offsets == cgal.value().offsets);
+  }
+}
+
+TEST_CASE("PLY: the scan reads binary files exactly as CGAL's reader", "[mesh_io][formats]") {
+  // bunny00 as write_mesh writes it (double x y z, int lists), then as float coordinates
+  // with extra properties, big-endian: read_mesh takes both from the scan.
+  auto bunny = read_mesh(test::real_mesh("bunny00.off"));
+  REQUIRE(bunny.is_ok());
+  const std::string path = test::temp_dir() + "/bunny00.ply";
+  REQUIRE(write_mesh(path, bunny.value()).is_ok());
+  std::string floats = "ply\nformat binary_big_endian 1.0\nelement vertex " +
+                       std::to_string(bunny.value().vertex_count()) +
+                       "\nproperty float x\nproperty float y\nproperty float z\n"
+                       "property uchar red\nelement face " +
+                       std::to_string(bunny.value().face_count()) +
+                       "\nproperty list uchar uint vertex_indices\nproperty float q\nend_header\n";
+  const auto put_big = [&floats](auto value) {
+    char b[sizeof(value)];
+    std::memcpy(b, &value, sizeof(value));
+    for (size_t i = sizeof(value); i-- > 0;) floats.push_back(b[i]);
+  };
+  for (const Vec3& p : bunny.value().positions) {
+    for (int k = 0; k < 3; ++k) put_big(static_cast<float>(p[k]));
+    put_big(uint8_t{7});
+  }
+  for (const Triangle& t : bunny.value().triangles) {
+    put_big(uint8_t{3});
+    for (uint32_t v : t) put_big(v);
+    put_big(0.5f);
+  }
+  for (const std::string& bytes : {test::read_file(path), floats}) {
+    auto scan = mesh_internal::scan_ply(bytes, "bunny00.ply");
+    auto cgal = mesh_internal::read_soup_with_cgal(bytes, "ply", "bunny00.ply");
+    REQUIRE(scan.is_ok());
+    REQUIRE(cgal.is_ok());
+    REQUIRE(scan.value().complete_soup);
+    CHECK(scan.value().positions == cgal.value().positions);
+    CHECK(scan.value().faces.indices == cgal.value().indices);
+    CHECK(scan.value().faces.offsets == cgal.value().offsets);
+  }
+  MeshReadReport read;
+  auto again = read_mesh(path, &read);
+  REQUIRE(again.is_ok());
+  CHECK(read.reader == "semiwave PLY scan");
+  CHECK(again.value().positions == bunny.value().positions);
+  CHECK(again.value().triangles == bunny.value().triangles);
 }
 
 TEST_CASE("OFF: binary OFF is refused as unsupported", "[mesh_io][formats]") {
