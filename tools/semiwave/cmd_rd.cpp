@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -71,8 +72,14 @@ std::string layers_gap_table(const std::string& name, const std::vector<rd::RdPo
                              size_t input_vertices) {
   const auto one = rd::select_codec(points, "semiwave-layers");
   const auto separate = rd::select_codec(points, "semiwave");
+  // A prefix is reported once per level it can show: its best view, in byte order.
+  std::map<uint64_t, rd::RdPoint> prefixes;
+  for (const rd::RdPoint& p : one) {
+    auto [it, inserted] = prefixes.emplace(p.bytes, p);
+    if (!inserted && p.psnr > it->second.psnr) it->second = p;
+  }
   std::ostringstream out;
-  out << name << ": one 2.0 stream (" << one.size() - 1
+  out << name << ": one 2.0 stream (" << (prefixes.empty() ? 0 : prefixes.size() - 1)
       << " refinement points) minus the envelope of separate encodes, dB\n";
   double worst = std::numeric_limits<double>::infinity(), worst_rate = 0;
   char line[160];
@@ -90,7 +97,7 @@ std::string layers_gap_table(const std::string& name, const std::vector<rd::RdPo
   // At the stream's own refinement points (the rate of each prefix) rather than on the grid,
   // where the gap also holds the stair between two points.
   double worst_point = std::numeric_limits<double>::infinity(), worst_point_rate = 0;
-  for (const rd::RdPoint& p : one) {
+  for (const auto& [bytes, p] : prefixes) {
     const double b = rd::best_psnr_at(separate, p.bpv);
     if (p.bpv < 0.5 || p.bpv > 8 || !std::isfinite(b)) continue;
     if (p.psnr - b < worst_point) worst_point = p.psnr - b, worst_point_rate = p.bpv;
@@ -98,15 +105,16 @@ std::string layers_gap_table(const std::string& name, const std::vector<rd::RdPo
   std::snprintf(line, sizeof line, "  at its own points in 0.5..8 bpv: worst %.2f dB at %.2f bpv\n",
                 worst_point, worst_point_rate);
   out << line;
-  size_t widest = 0;
-  for (size_t i = 1; i < one.size(); ++i) {
-    widest = std::max<size_t>(widest, one[i].bytes - one[i - 1].bytes);
+  uint64_t widest = 0, previous = 0;
+  for (const auto& [bytes, p] : prefixes) {
+    if (previous > 0) widest = std::max(widest, bytes - previous);
+    previous = bytes;
   }
   std::snprintf(line, sizeof line,
                 "  worst %.2f dB at %.2f bpv; widest gap between points %.1f%% of the stream "
                 "(%zu input vertices)\n",
-                worst, worst_rate, one.empty() ? 0.0 : 100.0 * widest / one.back().bytes,
-                input_vertices);
+                worst, worst_rate,
+                prefixes.empty() ? 0.0 : 100.0 * widest / prefixes.rbegin()->first, input_vertices);
   out << line;
   return out.str();
 }

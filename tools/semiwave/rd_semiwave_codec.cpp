@@ -159,23 +159,35 @@ class SemiwaveLayersCodec : public rd::RdCodec {
                     e.stats.refinement_points.end());
       for (size_t i = 0; i < points.size(); ++i) {
         const auto t0 = std::chrono::steady_clock::now();
-        swv_status s = decoder.feed(e.bytes.data() + fed, points[i] - fed);
-        std::vector<double> xyz;
-        std::vector<uint32_t> indices;
-        if (s == SWV_OK) s = decoder.predicted_mesh(finest, &xyz, &indices);
+        const swv_status fed_status = decoder.feed(e.bytes.data() + fed, points[i] - fed);
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (s != SWV_OK) {
-          return Status(StatusCode::kInternal, "decoder on a " + std::to_string(points[i]) +
-                                                   "-byte prefix: " + decoder.error_message());
-        }
         fed = points[i];
-        rd::DecodedState state;
-        state.setting = "layers " + step_name(step);
-        state.level = static_cast<int>(i);
-        state.bytes = points[i];
-        state.decode_seconds = seconds;
-        state.mesh = SemiwaveCodec::to_mesh(xyz, indices);
-        sink(std::move(state));
+        // The finest level predicted from the prefix, then every coarser level as the prefix
+        // has it: a viewer may show any of them, as the separate streams' envelope counts
+        // each prefix's own level and its prediction (on CAD shapes the coarse levels, whose
+        // flat triangles keep the creases, beat the butterfly-smoothed prediction).
+        for (int level = finest; level >= 0; --level) {
+          std::vector<double> xyz;
+          std::vector<uint32_t> indices;
+          const auto t1 = std::chrono::steady_clock::now();
+          swv_status s = fed_status;
+          if (s == SWV_OK) s = decoder.predicted_mesh(level, &xyz, &indices);
+          if (level == finest) {
+            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+          }
+          if (s != SWV_OK) {
+            return Status(StatusCode::kInternal, "decoder on a " + std::to_string(points[i]) +
+                                                     "-byte prefix: " + decoder.error_message());
+          }
+          rd::DecodedState state;
+          state.setting = "layers " + step_name(step);
+          if (level != finest) state.setting += " level " + std::to_string(level);
+          state.level = static_cast<int>(i);
+          state.bytes = points[i];
+          state.decode_seconds = seconds;
+          state.mesh = SemiwaveCodec::to_mesh(xyz, indices);
+          sink(std::move(state));
+        }
       }
     }
     return Status::ok();

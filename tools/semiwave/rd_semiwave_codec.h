@@ -47,7 +47,8 @@ stream::EncodeMeshOptions encode_options(const SemiwaveRdOptions& options);
 std::unique_ptr<rd::RdCodec> make_semiwave_codec(const SemiwaveRdOptions& options = {});
 // Codec "semiwave-layers": one format 2.0 stream per step of options.steps (normally one, the
 // finest), every refinement point reported as the decoder's finest level predicted from that
-// prefix (swv_decoder_predicted_mesh of level J), `level` = the point's index.
+// prefix (swv_decoder_predicted_mesh of level J; setting "layers step S") and as each coarser
+// level j as the prefix has it (setting "layers step S level j"), `level` = the point's index.
 std::unique_ptr<rd::RdCodec> make_semiwave_layers_codec(const SemiwaveRdOptions& options);
 
 // The encoder up to the quantizer for one step (the step picks the base mesh's Draco bits),

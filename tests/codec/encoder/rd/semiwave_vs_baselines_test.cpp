@@ -123,6 +123,28 @@ const Point& draco8(const std::vector<Point>& points) {
 // stream at 1/625 grew from 1709 to 2053 B (66.69 dB), and the one under Draco's size, step
 // 1/500, is 1858 B at 64.52 dB vs 65.27 (-0.8 dB); at J = 5 and the rd suite's steps it is
 // +4.8 dB over the best alternative at 4 bpv and +4.6 at 8.
+TEST_CASE("semiwave-layers: every prefix is reported at each level it can show", "[rd][semiwave]") {
+  const std::vector<Point> all =
+      run_rd({semiwave::test::real_mesh("fandisk.off"), "--codecs", "semiwave-layers", "--levels",
+              "3", "--layers-step", "0.001"});
+  std::map<double, std::vector<Point>> by_prefix;
+  for (const Point& p : all) by_prefix[p.bytes].push_back(p);
+  REQUIRE(by_prefix.size() >= 3);  // the base alone and at least two refinement points
+  for (const auto& [bytes, views] : by_prefix) {
+    INFO("prefix of " << bytes << " bytes");
+    REQUIRE(views.size() == 4);  // level 3 predicted, then levels 2, 1, 0
+    CHECK(views[0].setting == "layers step 1/1000");
+    for (int j = 0; j < 3; ++j) {
+      CHECK(views[1 + j].setting == "layers step 1/1000 level " + std::to_string(2 - j));
+      CHECK(views[1 + j].level == views[0].level);
+    }
+  }
+  // The base alone: fandisk's flat base keeps its creases, which the butterfly prediction of
+  // level 3 rounds off (measured at J = 5: 46.4 dB against 43.6), so level 0 is the better view.
+  const std::vector<Point>& base_only = by_prefix.begin()->second;
+  CHECK(base_only.back().rms < base_only.front().rms);
+}
+
 TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size beats its PSNR",
           "[rd][semiwave]") {
   struct Case {
