@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "codec/common/union_find.h"
+#include "codec/encoder/mesh/edge_key_sort.h"
 #include "codec/encoder/mesh/mesh_report.h"
 #include "codec/encoder/mesh/separate_boundary_loops.h"
 
@@ -179,9 +180,8 @@ Sheets split_into_sheets(const std::vector<Vec3>& positions, const std::vector<T
   for (uint32_t h = 0; h < 3 * face_count; ++h) {
     uses.push_back({edge_key(vertex_at(h), vertex_at(next(h))), h});
   }
-  std::sort(uses.begin(), uses.end(), [](const Use& a, const Use& b) {
-    return a.key != b.key ? a.key < b.key : a.half < b.half;
-  });
+  // By (key, half): the uses are made in halfedge order, so a stable sort by key.
+  mesh_internal::stable_sort_by_edge_key(&uses, n);
   std::vector<uint32_t> mate(3 * faces.size(), kNone);
   std::vector<std::pair<uint32_t, uint32_t>> shared_runs;  // [begin, end) of edges with 2+ faces
   std::vector<uint32_t> runs_forward, runs_backward;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "codec/common/union_find.h"
+#include "codec/encoder/mesh/edge_key_sort.h"
 
 namespace semiwave {
 namespace {
@@ -61,12 +62,12 @@ MeshReport compute_mesh_report(const TriMesh& mesh) {
       uses.push_back({(static_cast<uint64_t>(lo) << 32) | hi, f, a == lo});
     }
   }
-  std::stable_sort(uses.begin(), uses.end(),
-                   [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
-
-  // Corners around a vertex are one fan when linked across two-triangle edges.
+  // Corners around a vertex are one fan when linked across two-triangle edges. (Made before
+  // the sort: after it, GCC 12 warns of a memset out of bounds in the constructor, falsely.)
   UnionFind fans(3 * tris.size());
   UnionFind vertex_sets(r.vertices);
+  mesh_internal::stable_sort_by_edge_key(&uses, r.vertices);
+
   for (uint32_t f = 0; f < tris.size(); ++f) {
     if (tris[f][0] < r.vertices && tris[f][1] < r.vertices && tris[f][2] < r.vertices) {
       vertex_sets.unite(tris[f][0], tris[f][1]);
@@ -195,8 +196,7 @@ std::vector<uint32_t> count_vertex_fans(size_t vertex_count, const std::vector<T
       uses.push_back({(static_cast<uint64_t>(lo) << 32) | hi, f, a == lo});
     }
   }
-  std::sort(uses.begin(), uses.end(),
-            [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
+  mesh_internal::stable_sort_by_edge_key(&uses, vertex_count);
   UnionFind fans(3 * tris.size());
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
