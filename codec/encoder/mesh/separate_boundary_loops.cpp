@@ -28,10 +28,12 @@ Result<TriMesh> separate_boundary_loops(const TriMesh& mesh, size_t* split_edges
     for (uint32_t e = 0; e < he.edge_count(); ++e) {
       if (he.is_boundary_edge(e)) continue;
       const uint32_t h = he.edge_halfedge(e), t = he.twin(h);
-      const uint32_t u = he.from_vertex(h), w = he.to_vertex(h);
-      if (loop_of[u] == kNone || loop_of[w] == kNone || loop_of[u] == loop_of[w]) continue;
+      // A face split this pass is rewritten in place (and `he` reads out.triangles), so its
+      // corners may hold the new midpoint: skip it before reading any of its vertices.
       const uint32_t f = h / 3, g = t / 3;
       if (touched[f] || touched[g]) continue;
+      const uint32_t u = he.from_vertex(h), w = he.to_vertex(h);
+      if (loop_of[u] == kNone || loop_of[w] == kNone || loop_of[u] == loop_of[w]) continue;
       touched[f] = touched[g] = 1;
       const auto m = static_cast<uint32_t>(out.positions.size());
       out.positions.push_back(0.5 * (out.positions[u] + out.positions[w]));
