@@ -180,6 +180,7 @@ int run_rd_command(const RdArgs& args) {
     owned.push_back(make_semiwave_layers_codec(layers));
   }
   std::vector<const rd::RdCodec*> codecs;
+  codecs.reserve(owned.size());
   for (const auto& c : owned) codecs.push_back(c.get());
   const std::vector<std::string> families = {"draco", "simplify+draco", "draco-lod", "semiwave"};
 

@@ -45,7 +45,7 @@ class SemiwaveCodec : public rd::RdCodec {
       prepared.value().seconds.base_domain = domain_seconds;
       Result<stream::EncodedStream> encoded = encode_prepared(prepared.value(), options_, step);
       if (!encoded.is_ok()) return encoded.status();
-      const Status reported =
+      Status reported =
           report_truncations(encoded.value(), step_name(step), options_.predicted, sink);
       if (!reported.is_ok()) return reported;
     }
