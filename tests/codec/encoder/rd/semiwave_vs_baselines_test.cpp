@@ -109,20 +109,6 @@ const Point& draco8(const std::vector<Point>& points) {
 
 }  // namespace
 
-// Issue #8: at Draco's 8-bit size, a complete Semiwave stream (J = 4, default encoder) is better.
-// The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 3
-// geometric levels, base bits from the step, coefficient coding 1):
-//   ChineseDragon-10kv step 1/1000: 12725 B, 66.89 dB vs Draco q8 14792 B, 65.40 dB (+1.5); with
-//     the base domain's fidelity rounds (its base has 40 more faces) step 1/1429 gives 15008 B,
-//     over Draco's size (before them: 14086 B, 67.50 dB)
-//   fandisk step 1/625:              4364 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
-//   mushroom step 1/625:             1709 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9),
-//     before the decimation-guided sites (below)
-// Camel is the dev mesh where this fails (64.1 dB at 7654 B vs 65.2 dB at 8161 B; J = 4 caps
-// its remesh at 65 dB). So does mushroom since the decimation-guided sites (2026-12-15): its
-// stream at 1/625 grew from 1709 to 2053 B (66.69 dB), and the one under Draco's size, step
-// 1/500, is 1858 B at 64.52 dB vs 65.27 (-0.8 dB); at J = 5 and the rd suite's steps it is
-// +4.8 dB over the best alternative at 4 bpv and +4.6 at 8.
 TEST_CASE("semiwave-layers: every prefix is reported at each level it can show", "[rd][semiwave]") {
   const std::vector<Point> all =
       run_rd({semiwave::test::real_mesh("fandisk.off"), "--codecs", "semiwave-layers", "--levels",
@@ -145,6 +131,20 @@ TEST_CASE("semiwave-layers: every prefix is reported at each level it can show",
   CHECK(base_only.back().rms < base_only.front().rms);
 }
 
+// Issue #8: at Draco's 8-bit size, a complete Semiwave stream (J = 4, default encoder) is better.
+// The step of each mesh puts the stream just under Draco's size. Measured (20k samples, 3
+// geometric levels, base bits from the step, coefficient coding 1):
+//   ChineseDragon-10kv step 1/1000: 12725 B, 66.89 dB vs Draco q8 14792 B, 65.40 dB (+1.5); with
+//     the base domain's fidelity rounds (its base has 40 more faces) step 1/1429 gives 15008 B,
+//     over Draco's size (before them: 14086 B, 67.50 dB)
+//   fandisk step 1/625:              4364 B, 65.54 dB vs Draco q8  5160 B, 63.42 dB (+2.1)
+//   mushroom step 1/625:             1709 B, 66.20 dB vs Draco q8  1908 B, 65.27 dB (+0.9),
+//     before the decimation-guided sites (below)
+// Camel is the dev mesh where this fails (64.1 dB at 7654 B vs 65.2 dB at 8161 B; J = 4 caps
+// its remesh at 65 dB). So does mushroom since the decimation-guided sites (2026-12-15): its
+// stream at 1/625 grew from 1709 to 2053 B (66.69 dB), and the one under Draco's size, step
+// 1/500, is 1858 B at 64.52 dB vs 65.27 (-0.8 dB); at J = 5 and the rd suite's steps it is
+// +4.8 dB over the best alternative at 4 bpv and +4.6 at 8.
 TEST_CASE("small meshes: a complete Semiwave stream under Draco 8-bit's size beats its PSNR",
           "[rd][semiwave]") {
   struct Case {
